@@ -1,0 +1,21 @@
+# Plain data types shared by the cores (header only, standard library).
+add_library(poleguard_core_types INTERFACE)
+add_library(poleguard::core_types ALIAS poleguard_core_types)
+target_include_directories(poleguard_core_types INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+# Core helpers: no LCM.
+add_library(poleguard_common
+  src/config_reader.cpp
+  src/depth_compression.cpp
+  src/depth_file.cpp)
+add_library(poleguard::common ALIAS poleguard_common)
+target_include_directories(poleguard_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(poleguard_common
+  PUBLIC yaml-cpp poleguard::core_types
+  PRIVATE zstd::libzstd_shared OpenCV::imgcodecs OpenCV::core)
+
+# Process-shell helpers: LCM, signals, status.
+add_library(poleguard_process_shell src/process_shell.cpp)
+add_library(poleguard::process_shell ALIAS poleguard_process_shell)
+target_include_directories(poleguard_process_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(poleguard_process_shell PUBLIC PkgConfig::LCM poleguard::lcmtypes)

@@ -1,0 +1,65 @@
+#pragma once
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace poleguard {
+
+// A configuration problem: the message names the file and the key.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Reads one YAML mapping into typed values with defaults. Every key read is remembered so that
+// finish() can reject keys nobody asked for (a misspelt key is an error, not a silent default).
+class ConfigReader {
+ public:
+  // `source` names where the node came from (a file path) for error messages.
+  ConfigReader(YAML::Node node, std::string source, std::string prefix = "");
+  static ConfigReader fromFile(const std::string& path);
+  static ConfigReader fromString(const std::string& yaml_text, const std::string& source = "<string>");
+
+  // The value at `key`, or `fallback` when the key is absent. Throws ConfigError when the value has the
+  // wrong type.
+  template <typename T>
+  T get(const std::string& key, const T& fallback);
+
+  // Like get(), then checks lo <= value <= hi.
+  double getInRange(const std::string& key, double fallback, double lo, double hi);
+  int getIntInRange(const std::string& key, int fallback, int lo, int hi);
+  bool has(const std::string& key) const;
+
+  // A nested mapping (an empty one when absent); its keys are checked by its own finish().
+  ConfigReader child(const std::string& key);
+
+  // Throws ConfigError naming every key of this mapping that was never read.
+  void finish() const;
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  std::string qualified(const std::string& key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+  const std::string& source() const { return source_; }
+
+ private:
+  YAML::Node node_;
+  std::string source_;
+  std::string prefix_;
+  std::set<std::string> used_;
+};
+
+template <typename T>
+T ConfigReader::get(const std::string& key, const T& fallback) {
+  used_.insert(key);
+  if (!node_ || !node_[key]) return fallback;
+  try {
+    return node_[key].template as<T>();
+  } catch (const YAML::Exception& e) {
+    fail(key, "has the wrong type (" + std::string(e.what()) + ")");
+  }
+}
+
+}  // namespace poleguard

@@ -1,0 +1,59 @@
+#pragma once
+// Helpers every process shell shares: opening LCM, stop signals, the 1 Hz PROCESS_STATUS report and
+// rate-limited logging. Cores never include this.
+#include <lcm/lcm-cpp.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace poleguard {
+
+struct ProcessCounters {
+  std::int64_t received = 0;
+  std::int64_t published = 0;
+  std::int64_t dropped = 0;
+  std::int64_t rejected = 0;
+};
+
+// Wall-clock time in microseconds since the epoch (shells only; cores take time as an argument).
+std::int64_t wallClockMicros();
+
+// Opens LCM at `url` (empty: LCM_DEFAULT_URL, else LCM's default). Throws std::runtime_error if LCM
+// cannot start, naming the URL.
+std::unique_ptr<lcm::LCM> openLcm(const std::string& url);
+
+// SIGINT and SIGTERM set a flag that stopRequested() reads.
+void installStopSignalHandlers();
+bool stopRequested();
+
+// Publishes PROCESS_STATUS at most once per period.
+class StatusReporter {
+ public:
+  StatusReporter(lcm::LCM& lcm, std::string process_name, std::int64_t period_us = 1'000'000);
+  // Publishes if a period has passed since the last report (or `force`). Returns true if it published.
+  bool update(std::int64_t now_us, const std::string& state, const ProcessCounters& counters, bool force = false);
+
+ private:
+  lcm::LCM& lcm_;
+  std::string name_;
+  std::int64_t period_us_;
+  std::int64_t last_us_ = 0;
+};
+
+// Lets through at most `burst` messages per `period_us`, and says how many it held back.
+class LogRateLimiter {
+ public:
+  explicit LogRateLimiter(int burst = 5, std::int64_t period_us = 1'000'000) : burst_(burst), period_us_(period_us) {}
+  // True if a message may be logged now; `suppressed` gets how many were held back since the last one.
+  bool allow(std::int64_t now_us, std::int64_t* suppressed);
+
+ private:
+  int burst_;
+  std::int64_t period_us_;
+  std::int64_t window_start_us_ = 0;
+  int in_window_ = 0;
+  std::int64_t suppressed_ = 0;
+};
+
+}  // namespace poleguard

@@ -1,0 +1,78 @@
+#include "poleguard/common/process_shell.hpp"
+
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "poleguard/common/channels.hpp"
+#include "poleguard/process_status_t.hpp"
+
+namespace poleguard {
+
+std::int64_t wallClockMicros() {
+  using namespace std::chrono;
+  return duration_cast<microseconds>(system_clock::now().time_since_epoch()).count();
+}
+
+std::unique_ptr<lcm::LCM> openLcm(const std::string& url) {
+  auto lcm = std::make_unique<lcm::LCM>(url);
+  if (!lcm->good()) {
+    const char* env = std::getenv("LCM_DEFAULT_URL");
+    const std::string shown = !url.empty() ? url : (env ? std::string(env) + " (LCM_DEFAULT_URL)" : "LCM's default URL");
+    throw std::runtime_error("cannot start LCM on " + shown +
+                             "; is there a network interface with multicast (see README, 'private bus')?");
+  }
+  return lcm;
+}
+
+namespace {
+volatile std::sig_atomic_t g_stop_requested = 0;
+extern "C" void onStopSignal(int) { g_stop_requested = 1; }
+}  // namespace
+
+void installStopSignalHandlers() {
+  struct sigaction action {};
+  action.sa_handler = onStopSignal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+bool stopRequested() { return g_stop_requested != 0; }
+
+StatusReporter::StatusReporter(lcm::LCM& lcm, std::string process_name, std::int64_t period_us)
+    : lcm_(lcm), name_(std::move(process_name)), period_us_(period_us) {}
+
+bool StatusReporter::update(std::int64_t now_us, const std::string& state, const ProcessCounters& counters,
+                            bool force) {
+  if (!force && last_us_ != 0 && now_us - last_us_ < period_us_) return false;
+  last_us_ = now_us;
+  process_status_t status;
+  status.utime = now_us;
+  status.name = name_;
+  status.state = state;
+  status.received = counters.received;
+  status.published = counters.published;
+  status.dropped = counters.dropped;
+  status.rejected = counters.rejected;
+  lcm_.publish(channels::kProcessStatus, &status);
+  return true;
+}
+
+bool LogRateLimiter::allow(std::int64_t now_us, std::int64_t* suppressed) {
+  if (now_us - window_start_us_ >= period_us_) {
+    window_start_us_ = now_us;
+    in_window_ = 0;
+  }
+  if (in_window_ < burst_) {
+    ++in_window_;
+    if (suppressed) *suppressed = suppressed_;
+    suppressed_ = 0;
+    return true;
+  }
+  ++suppressed_;
+  return false;
+}
+
+}  // namespace poleguard

@@ -1,0 +1,143 @@
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "poleguard/common/depth_image.hpp"
+#include "poleguard/detector/ground_plane.hpp"
+
+namespace poleguard {
+
+// The bird's-eye grid in the ground frame; cell (ix, iy) has index ix * numY() + iy.
+struct GridGeometry {
+  double cell_size_m = 0.125;
+  double x_min_m = 0.0;
+  double x_max_m = 5.0;
+  double y_min_m = -2.5;
+  double y_max_m = 2.5;
+
+  int numX() const;
+  int numY() const;
+  int numCells() const { return numX() * numY(); }
+  std::optional<int> cellIndex(double x, double y) const;
+  // Centre of a cell, ground frame.
+  Eigen::Vector2d cellCentre(int index) const;
+};
+
+// What one pixel is. Values are stable: they index FrameDetection::counts.
+enum class PixelClass : std::uint8_t {
+  kNoReading = 0,        // invalid depth
+  kNoReadingMasked = 1,  // invalid depth where calibration saw none either: raises no pole
+  kFloor = 2,            // |h| <= tau
+  kObstacle = 3,         // tau < h <= tau_h
+  kPassUnder = 4,        // h > tau_h: the robot passes under it
+  kBelowFloor = 5,       // h < -tau
+  kPoleFloor = 6,        // floor pixel with unmasked invalid depth among its 8 neighbours: an infinite pole
+};
+inline constexpr int kNumPixelClassSlots = 8;
+
+struct DetectorParams {
+  double floor_tolerance_m = 0.05;      // tau
+  double max_obstacle_height_m = 0.5;   // tau_h
+  double min_depth_m = 0.3;             // readings nearer than this are treated as no reading
+  double max_depth_m = 10.0;            // readings farther than this are treated as no reading
+  int min_obstacle_points = 1;          // points a cell needs to count as an obstacle (paper: 1)
+  GridGeometry grid;
+};
+
+// Pixels that had no reading in the clear scene at calibration (floor beyond range or inside the
+// blind spot, the image border), dilated so that their flickering edge is covered too. Invalid
+// depth there raises no pole; it still counts in the validity ratio.
+struct CalibrationMask {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> masked;  // 1 = masked, row-major
+
+  static CalibrationMask none(int width, int height);
+  // Union of the no-reading pixels of `frames`, dilated by `dilation_px` (square neighbourhood).
+  static CalibrationMask fromFrames(const std::vector<DepthImage>& frames, int dilation_px,
+                                    double min_depth_m, double max_depth_m);
+  int maskedCount() const;
+  bool matches(int w, int h) const { return width == w && height == h; }
+};
+
+// The result of one frame: pixel counts per cell and class, and the validity figures.
+struct FrameDetection {
+  GridGeometry grid;
+  int num_cells = 0;
+  // (num_cells + 1) * kNumPixelClassSlots; the extra cell collects pixels outside the grid.
+  std::vector<std::uint32_t> counts;
+  int num_pixels = 0;
+  int num_invalid = 0;           // masked or not
+  int num_invalid_unmasked = 0;
+  int num_masked = 0;            // pixels in the calibration mask
+
+  std::uint32_t count(int cell, PixelClass c) const {
+    return counts[static_cast<std::size_t>(cell) * kNumPixelClassSlots + static_cast<int>(c)];
+  }
+  std::uint32_t countOutsideGrid(PixelClass c) const { return count(num_cells, c); }
+  double invalidRatio() const { return num_pixels ? double(num_invalid) / num_pixels : 1.0; }
+  double invalidRatioUnmasked() const {
+    const int considered = num_pixels - num_masked;
+    return considered > 0 ? double(num_invalid_unmasked) / considered : 1.0;
+  }
+};
+
+enum CellFlag : std::uint8_t {
+  kCellObstacle = 1,
+  kCellPole = 2,
+  kCellFloor = 4,
+  kCellPassUnder = 8,
+  kCellBelowFloor = 16,
+};
+// One byte of CellFlag bits per cell.
+std::vector<std::uint8_t> cellFlags(const FrameDetection& detection, int min_obstacle_points);
+
+// The per-frame detector (paper section IV). Per-row constants are precomputed so that each pixel
+// costs a handful of multiply-adds; pixels are accumulated per (cell, class) in runs, since
+// neighbouring pixels mostly fall into the same cell.
+class ObstacleDetector {
+ public:
+  ObstacleDetector(DetectorParams params, GroundPlane plane, CalibrationMask mask);
+
+  // Fills `out` (reusing its storage). `classes`, if given, receives each pixel's PixelClass.
+  // Throws std::invalid_argument if the frame's size differs from the mask's.
+  void detect(const DepthImage& frame, FrameDetection& out, std::vector<PixelClass>* classes = nullptr);
+
+  const DetectorParams& params() const { return params_; }
+  const GroundPlane& plane() const { return plane_; }
+  const CalibrationMask& mask() const { return mask_; }
+  void setPlane(const GroundPlane& plane);
+
+ private:
+  struct RowCoefficients {
+    float height0, height_du;    // n . ray = height0 + height_du * u
+    float forward0, forward_du;  // forward . ray
+    float left0, left_du;        // left . ray
+  };
+  void prepare(const DepthImage& frame);
+  template <DepthFormat kFormat>
+  void classifyRow(const DepthImage& frame, int v, std::uint8_t* classes, std::uint32_t* keys) const;
+  void markPolesAndCount(const std::uint8_t* above, std::uint8_t* row, const std::uint8_t* below,
+                         std::uint32_t* keys, std::uint32_t* counts);
+
+  DetectorParams params_;
+  GroundPlane plane_;
+  CalibrationMask mask_;
+  // Tables valid for prepared_intrinsics_ and the frame size.
+  std::optional<CameraIntrinsics> prepared_intrinsics_;
+  int prepared_width_ = 0;
+  std::vector<RowCoefficients> rows_;
+  std::vector<float> column_index_;
+  std::vector<std::uint8_t> near_invalid_;
+  std::vector<std::uint8_t> class_ring_;
+  std::vector<std::uint32_t> key_ring_;
+};
+
+// A literal, per-pixel implementation of the paper's eq. 4-7 (with the corrected normalisation), in
+// double precision and without any precomputation: the reference the fast detector is checked and
+// benchmarked against.
+FrameDetection detectObstaclesLiteral(const DepthImage& frame, const DetectorParams& params,
+                                      const GroundPlane& plane, const CalibrationMask& mask);
+
+}  // namespace poleguard
