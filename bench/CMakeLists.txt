@@ -1,0 +1,2 @@
+add_executable(poleguard_detector_bench detector_bench.cpp)
+target_link_libraries(poleguard_detector_bench PRIVATE poleguard::detector_core poleguard::common benchmark::benchmark)

@@ -7,9 +7,12 @@ target_include_directories(poleguard_core_types INTERFACE ${CMAKE_CURRENT_SOURCE
 add_library(poleguard_common
   src/config_reader.cpp
   src/depth_compression.cpp
-  src/depth_file.cpp)
+  src/depth_file.cpp
+  src/real_frames.cpp)
 add_library(poleguard::common ALIAS poleguard_common)
 target_include_directories(poleguard_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set(POLEGUARD_REAL_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/real" CACHE PATH "shared/data/real")
+target_compile_definitions(poleguard_common PRIVATE POLEGUARD_DEFAULT_REAL_DATA_DIR="${POLEGUARD_REAL_DATA_DIR}")
 target_link_libraries(poleguard_common
   PUBLIC yaml-cpp poleguard::core_types
   PRIVATE zstd::libzstd_shared OpenCV::imgcodecs OpenCV::core)

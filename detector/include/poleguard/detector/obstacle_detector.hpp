@@ -108,31 +108,42 @@ class ObstacleDetector {
   const GroundPlane& plane() const { return plane_; }
   const CalibrationMask& mask() const { return mask_; }
   void setPlane(const GroundPlane& plane);
+  // Which instruction set the per-pixel loop uses; every path gives bit-identical results.
+  enum class VectorPath { kBaseline, kAvx2 };
+  static VectorPath bestVectorPath();  // the widest this CPU runs
+  VectorPath vectorPath() const { return vector_path_; }
+  // For tests and benchmarks; a path the CPU lacks must not be chosen.
+  void setVectorPath(VectorPath path) { vector_path_ = path; }
 
- private:
+  struct FramePass;
+  static constexpr int kMaxLanes = 8;
+
+ public:
   struct RowCoefficients {
     float height0, height_du;    // n . ray = height0 + height_du * u
-    float forward0, forward_du;  // forward . ray
-    float left0, left_du;        // left . ray
+    float forward0, forward_du;  // forward . ray / cell size
+    float left0, left_du;        // left . ray / cell size
   };
+
+ private:
   void prepare(const DepthImage& frame);
-  template <DepthFormat kFormat>
-  void classifyRow(const DepthImage& frame, int v, std::uint8_t* classes, std::uint32_t* keys) const;
-  void markPolesAndCount(const std::uint8_t* above, std::uint8_t* row, const std::uint8_t* below,
-                         std::uint32_t* keys, std::uint32_t* counts);
 
   DetectorParams params_;
   GroundPlane plane_;
   CalibrationMask mask_;
+  int masked_count_ = 0;
+  VectorPath vector_path_ = VectorPath::kBaseline;
   // Tables valid for prepared_intrinsics_ and the frame size.
   std::optional<CameraIntrinsics> prepared_intrinsics_;
   int prepared_width_ = 0;
   std::vector<RowCoefficients> rows_;
   std::vector<float> column_index_;
-  std::vector<std::uint8_t> near_invalid_;
-  std::vector<std::uint8_t> class_ring_;
-  std::vector<std::uint32_t> key_ring_;
+  std::vector<std::int32_t> invalid_;
+  std::vector<std::uint8_t> changed_;
+  std::vector<std::int32_t> key_ring_;
 };
+
+const char* toString(ObstacleDetector::VectorPath path);
 
 // A literal, per-pixel implementation of the paper's eq. 4-7 (with the corrected normalisation), in
 // double precision and without any precomputation: the reference the fast detector is checked and

@@ -1,0 +1,111 @@
+// Per-frame detector cost on a real 640x480 Kinect frame, beside (a) the paper's eq. 4-7 applied
+// literally per pixel and (b) one read of the frame (the memory floor). Prints medians and ratios.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <numeric>
+#include <string>
+
+#include "poleguard/common/real_frames.hpp"
+#include "poleguard/detector/obstacle_detector.hpp"
+#include "poleguard/detector/plane_fit.hpp"
+
+namespace {
+using namespace poleguard;
+
+struct Fixture {
+  DepthImage frame;
+  GroundPlane plane;
+  CalibrationMask mask;
+  DetectorParams params;
+};
+
+Fixture& fixture(const std::string& name) {
+  static std::map<std::string, Fixture> cache;
+  auto it = cache.find(name);
+  if (it != cache.end()) return it->second;
+  Fixture f;
+  f.frame = loadRealFrame(realFrame(name));
+  PointList points;
+  for (int v = f.frame.height / 2; v < f.frame.height; v += 2)
+    for (int u = 0; u < f.frame.width; u += 2)
+      if (const double z = f.frame.metresAt(u, v); z > 0) points.push_back(deproject(u, v, z, f.frame.intrinsics));
+  f.plane = fitFloor(points, FloorFitParams{}).plane;
+  f.mask = CalibrationMask::none(f.frame.width, f.frame.height);
+  return cache.emplace(name, std::move(f)).first->second;
+}
+
+void BM_Detector(benchmark::State& state, const std::string& name) {
+  Fixture& f = fixture(name);
+  ObstacleDetector detector(f.params, f.plane, f.mask);
+  FrameDetection out;
+  for (auto _ : state) {
+    detector.detect(f.frame, out);
+    benchmark::DoNotOptimize(out.counts.data());
+  }
+}
+
+void BM_PaperLiteral(benchmark::State& state, const std::string& name) {
+  Fixture& f = fixture(name);
+  for (auto _ : state) {
+    FrameDetection out = detectObstaclesLiteral(f.frame, f.params, f.plane, f.mask);
+    benchmark::DoNotOptimize(out.counts.data());
+  }
+}
+
+void BM_ReadFrameOnce(benchmark::State& state, const std::string& name) {
+  Fixture& f = fixture(name);
+  for (auto _ : state) {
+    std::uint32_t sum = 0;
+    for (std::uint16_t s : f.frame.pixels) sum += s;
+    benchmark::DoNotOptimize(sum);
+  }
+}
+
+// Keeps each benchmark's median so that main() can print ratios.
+class MedianCollector : public benchmark::ConsoleReporter {
+ public:
+  std::map<std::string, double> median_us;
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const auto& run : runs)
+      if (run.aggregate_name == "median") median_us[run.run_name.function_name] = run.GetAdjustedRealTime();
+  }
+};
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> frames = {"nyu_raw_basement", "cape_tunnel"};
+  for (const auto& name : frames) {
+    benchmark::RegisterBenchmark(("detector/" + name).c_str(), BM_Detector, name)->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("paper_literal/" + name).c_str(), BM_PaperLiteral, name)
+        ->Unit(benchmark::kMicrosecond);
+    benchmark::RegisterBenchmark(("read_frame_once/" + name).c_str(), BM_ReadFrameOnce, name)
+        ->Unit(benchmark::kMicrosecond);
+  }
+  std::vector<char*> args(argv, argv + argc);
+  std::string reps = "--benchmark_repetitions=15";
+  std::string only_aggregates = "--benchmark_report_aggregates_only=true";
+  args.insert(args.begin() + 1, {reps.data(), only_aggregates.data()});
+  int n = static_cast<int>(args.size());
+  benchmark::Initialize(&n, args.data());
+  MedianCollector reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+
+  std::printf("\n%-18s %14s %16s %16s %12s %12s\n", "frame", "detector_us", "paper_literal_us", "read_once_us",
+              "literal/det", "det/read");
+  int failures = 0;
+  for (const auto& name : frames) {
+    const double det = reporter.median_us["detector/" + name];
+    const double lit = reporter.median_us["paper_literal/" + name];
+    const double mem = reporter.median_us["read_frame_once/" + name];
+    if (det == 0.0) continue;  // filtered out
+    std::printf("%-18s %14.1f %16.1f %16.1f %12.1f %12.1f   target <= 150 us: %s\n", name.c_str(), det, lit, mem,
+                lit / det, det / mem, det <= 150.0 ? "met" : "MISSED");
+    failures += det > 150.0;
+  }
+  benchmark::Shutdown();
+  return 0;
+}
