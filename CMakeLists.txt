@@ -34,6 +34,7 @@ find_package(Threads REQUIRED)
 add_subdirectory(lcmtypes)
 add_subdirectory(common)
 add_subdirectory(detector)
+add_subdirectory(simulator)
 add_subdirectory(tools)
 
 if(POLEGUARD_BUILD_TESTS)

@@ -22,3 +22,9 @@ add_library(poleguard_process_shell src/process_shell.cpp)
 add_library(poleguard::process_shell ALIAS poleguard_process_shell)
 target_include_directories(poleguard_process_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(poleguard_process_shell PUBLIC PkgConfig::LCM poleguard::lcmtypes)
+
+# DEPTH message <-> DepthImage.
+add_library(poleguard_depth_message src/depth_message.cpp)
+add_library(poleguard::depth_message ALIAS poleguard_depth_message)
+target_include_directories(poleguard_depth_message PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(poleguard_depth_message PUBLIC poleguard::lcmtypes poleguard::core_types PRIVATE poleguard::common)

@@ -55,6 +55,54 @@ CalibrationMask CalibrationMask::fromFrames(const std::vector<DepthImage>& frame
   return mask;
 }
 
+CalibrationMask CalibrationMask::borderFromFrames(const std::vector<DepthImage>& frames, double invalid_share,
+                                                  double min_depth_m, double max_depth_m) {
+  if (frames.empty()) throw std::invalid_argument("a calibration mask needs at least one frame");
+  const int w = frames.front().width, h = frames.front().height;
+  CalibrationMask mask = none(w, h);
+  auto invalid = [&](const DepthImage& f, int u, int v) {
+    const double z = f.metresAt(u, v);
+    return !(z >= min_depth_m && z <= max_depth_m);
+  };
+  auto mostly_invalid = [&](int count, int total) { return count >= invalid_share * total; };
+  // Walk in from each edge while the row or column is mostly invalid in every frame.
+  auto row_invalid = [&](int v) {
+    for (const auto& f : frames) {
+      int n = 0;
+      for (int u = 0; u < w; ++u) n += invalid(f, u, v);
+      if (!mostly_invalid(n, w)) return false;
+    }
+    return true;
+  };
+  auto column_invalid = [&](int u) {
+    for (const auto& f : frames) {
+      int n = 0;
+      for (int v = 0; v < h; ++v) n += invalid(f, u, v);
+      if (!mostly_invalid(n, h)) return false;
+    }
+    return true;
+  };
+  auto mark_row = [&](int v) { std::fill_n(mask.masked.begin() + static_cast<std::ptrdiff_t>(v) * w, w, 1); };
+  auto mark_column = [&](int u) {
+    for (int v = 0; v < h; ++v) mask.masked[static_cast<std::size_t>(v) * w + u] = 1;
+  };
+  for (int v = 0; v < h && row_invalid(v); ++v) mark_row(v);
+  for (int v = h - 1; v >= 0 && row_invalid(v); --v) mark_row(v);
+  for (int u = 0; u < w && column_invalid(u); ++u) mark_column(u);
+  for (int u = w - 1; u >= 0 && column_invalid(u); --u) mark_column(u);
+  // One more pixel inwards: the border's edge flickers.
+  const CalibrationMask border = mask;
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u)
+      if (border.masked[static_cast<std::size_t>(v) * w + u])
+        for (int dv = -1; dv <= 1; ++dv)
+          for (int du = -1; du <= 1; ++du) {
+            const int uu = u + du, vv = v + dv;
+            if (uu >= 0 && uu < w && vv >= 0 && vv < h) mask.masked[static_cast<std::size_t>(vv) * w + uu] = 1;
+          }
+  return mask;
+}
+
 int CalibrationMask::maskedCount() const {
   return static_cast<int>(std::count(masked.begin(), masked.end(), std::uint8_t{1}));
 }

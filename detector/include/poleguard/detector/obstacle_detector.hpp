@@ -57,6 +57,11 @@ struct CalibrationMask {
   // Union of the no-reading pixels of `frames`, dilated by `dilation_px` (square neighbourhood).
   static CalibrationMask fromFrames(const std::vector<DepthImage>& frames, int dilation_px,
                                     double min_depth_m, double max_depth_m);
+  // Only the image border that never sees anything (the registration border of depth mapped to a
+  // colour camera): whole rows and columns in which at least `invalid_share` of the pixels have no
+  // reading in every frame.
+  static CalibrationMask borderFromFrames(const std::vector<DepthImage>& frames, double invalid_share,
+                                          double min_depth_m, double max_depth_m);
   int maskedCount() const;
   bool matches(int w, int h) const { return width == w && height == h; }
 };

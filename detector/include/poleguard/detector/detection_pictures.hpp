@@ -1,0 +1,32 @@
+#pragma once
+// Pictures of what the detector found: the depth image with each pixel's class coloured, and the
+// bird's-eye grid. Shared by the demo and the viewer.
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+#include "poleguard/detector/obstacle_detector.hpp"
+
+namespace poleguard {
+
+// BGR colours of the pictures, so that tests can look for them.
+namespace picture_colours {
+inline const cv::Vec3b kNoReading{0, 0, 0};
+inline const cv::Vec3b kNoReadingMasked{60, 60, 60};
+inline const cv::Vec3b kObstacle{40, 40, 230};
+inline const cv::Vec3b kPole{230, 60, 200};
+inline const cv::Vec3b kPassUnder{40, 200, 230};
+inline const cv::Vec3b kBelowFloor{160, 60, 120};
+inline const cv::Vec3b kFloorCell{90, 170, 90};
+inline const cv::Vec3b kUnknownCell{35, 35, 35};
+}  // namespace picture_colours
+
+// Depth as grey (near bright), floor tinted green, obstacle, pole, pass-under and below-floor pixels in
+// their colours, invalid black.
+cv::Mat classifiedDepthPicture(const DepthImage& frame, const std::vector<PixelClass>& classes);
+
+// The grid seen from above, x (forward) up, y (left) to the left, `pixels_per_cell` on a side.
+// A pole cell shows as pole even if it also holds obstacle points.
+cv::Mat gridPicture(const GridGeometry& grid, const std::vector<std::uint8_t>& cell_flags, int pixels_per_cell);
+
+}  // namespace poleguard

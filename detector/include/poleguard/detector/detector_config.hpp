@@ -1,0 +1,32 @@
+#pragma once
+#include <string>
+
+#include "poleguard/common/config_reader.hpp"
+#include "poleguard/detector/calibration.hpp"
+#include "poleguard/detector/obstacle_detector.hpp"
+
+namespace poleguard {
+
+// detector.yaml
+struct DetectorConfig {
+  DetectorParams detection;
+  std::string plane_file;  // empty: wait for GROUND_PLANE; relative paths are taken from the config's folder
+  std::string lcm_url;     // empty: LCM_DEFAULT_URL
+  double status_period_s = 1.0;
+};
+
+// calibrate.yaml
+struct CalibrateConfig {
+  CalibrationParams calibration;
+  int frames = 30;
+  double timeout_s = 10.0;
+  std::string lcm_url;
+};
+
+// Both throw ConfigError naming the file and the key. Missing keys take the defaults above.
+DetectorConfig loadDetectorConfig(ConfigReader reader);
+CalibrateConfig loadCalibrateConfig(ConfigReader reader);
+DetectorConfig loadDetectorConfigFile(const std::string& path);
+CalibrateConfig loadCalibrateConfigFile(const std::string& path);
+
+}  // namespace poleguard

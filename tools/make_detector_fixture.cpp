@@ -1,0 +1,101 @@
+// Writes the detector's replay fixture: a short drive through a synthetic scene rendered as Kinect raw
+// 11-bit frames (zstd-compressed), with GROUND_PLANE first and two malformed DEPTH messages among the
+// frames, as an lcm-logger file; then the detector's outputs for it, as a second log, to be committed
+// as the expected outputs. Rerun it (and review the change) only when the detector's behaviour is meant
+// to change:  poleguard_make_detector_fixture --output-dir tests/fixtures
+#include <CLI/CLI.hpp>
+#include <lcm/lcm-cpp.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "poleguard/common/channels.hpp"
+#include "poleguard/common/depth_message.hpp"
+#include "poleguard/detector/detector_messages.hpp"
+#include "poleguard/detector/detector_replay.hpp"
+#include "poleguard/simulator/fixture_scene.hpp"
+#include "poleguard/simulator/depth_renderer.hpp"
+
+namespace {
+using namespace poleguard;
+
+template <typename Message>
+void writeEvent(lcm::LogFile& log, std::int64_t timestamp, const char* channel, const Message& msg) {
+  std::vector<std::uint8_t> buffer(msg.getEncodedSize());
+  msg.encode(buffer.data(), 0, static_cast<int>(buffer.size()));
+  lcm::LogEvent event;
+  event.eventnum = 0;
+  event.timestamp = timestamp;
+  event.channel = channel;
+  event.datalen = static_cast<std::int32_t>(buffer.size());
+  event.data = buffer.data();
+  if (log.writeEvent(&event) != 0) throw std::runtime_error("cannot write a log event");
+}
+
+void writeRawEvent(lcm::LogFile& log, std::int64_t timestamp, const char* channel, std::vector<std::uint8_t> bytes) {
+  lcm::LogEvent event;
+  event.eventnum = 0;
+  event.timestamp = timestamp;
+  event.channel = channel;
+  event.datalen = static_cast<std::int32_t>(bytes.size());
+  event.data = bytes.data();
+  if (log.writeEvent(&event) != 0) throw std::runtime_error("cannot write a log event");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Generate the detector replay fixture"};
+  std::string output_dir = "tests/fixtures";
+  app.add_option("--output-dir", output_dir, "where to write the logs");
+  CLI11_PARSE(app, argc, argv);
+  std::filesystem::create_directories(output_dir);
+  const std::string input_path = output_dir + "/" + kFixtureInputLog;
+  const std::string expected_path = output_dir + "/" + kFixtureExpectedLog;
+
+  const Scene scene = fixtureScene();
+  const DepthRenderer renderer{SensorModel{}};
+  {
+    lcm::LogFile log(input_path, "w");
+    if (!log.good()) throw std::runtime_error(input_path + ": cannot create");
+    const std::int64_t start = kFixtureStartUtime;
+    Calibration calibration;
+    calibration.plane = floorInCameraFrame(fixturePose(0));
+    calibration.quality.camera_height_m = calibration.plane.offset;
+    calibration.utime = start;
+    calibration.num_frames = 1;
+    writeEvent(log, start, channels::kGroundPlane, planeToMessage(calibration));
+    for (int i = 0; i < kFixtureFrames; ++i) {
+      const std::int64_t utime = start + (i + 1) * 33333;
+      const DepthImage frame = renderer.render(scene, fixturePose(i), 1000 + i, utime, i);
+      const depth_image_t msg = depthToMessage(frame, depth_image_t::COMPRESSION_ZSTD);
+      writeEvent(log, utime, channels::kDepth, msg);
+      if (i == kFixtureFrames / 3) {
+        // A truncated message (undecodable) and a well-formed one whose pixel data is too short.
+        std::vector<std::uint8_t> bytes(msg.getEncodedSize());
+        msg.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+        bytes.resize(bytes.size() / 2);
+        writeRawEvent(log, utime + 1000, channels::kDepth, bytes);
+        depth_image_t short_frame = depthToMessage(frame, depth_image_t::COMPRESSION_NONE);
+        short_frame.data.resize(1000);
+        short_frame.data_size = 1000;
+        writeEvent(log, utime + 2000, channels::kDepth, short_frame);
+      }
+    }
+  }
+  DetectorNode node(loadDetectorConfig(ConfigReader::fromString("{}")), std::nullopt);
+  const ReplayResult result = replayDetectorLog(input_path, node);
+  {
+    lcm::LogFile log(expected_path, "w");
+    for (const auto& out : result.outputs) {
+      writeEvent(log, out.grid.utime, channels::kObstacleGrid, out.grid);
+      writeEvent(log, out.validity.utime, channels::kDepthValidity, out.validity);
+    }
+  }
+  std::printf("wrote %s (%ju bytes) and %s (%zu frames, %zu problems reported)\n", input_path.c_str(),
+              static_cast<std::uintmax_t>(std::filesystem::file_size(input_path)), expected_path.c_str(),
+              result.outputs.size(), result.problems.size());
+  for (const auto& p : result.problems) std::printf("  %s\n", p.c_str());
+  return 0;
+}
