@@ -1,0 +1,26 @@
+include(GoogleTest)
+
+add_executable(poleguard_unit_tests
+  test_config.cpp
+  test_depth_io.cpp
+  test_messages.cpp
+  test_obstacle_detector.cpp
+  test_plane_fit.cpp
+  test_real_frames.cpp
+  test_replay.cpp)
+target_link_libraries(poleguard_unit_tests PRIVATE
+  poleguard::detector_node poleguard::simulator_core poleguard::common GTest::gtest_main)
+target_compile_definitions(poleguard_unit_tests PRIVATE
+  POLEGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  POLEGUARD_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+gtest_discover_tests(poleguard_unit_tests DISCOVERY_TIMEOUT 60)
+
+# The detector as a real process on a real LCM bus in a private network namespace.
+add_test(NAME system.detector_on_private_bus
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/detector_system_test.sh
+          $<TARGET_FILE:poleguard_detector> $<TARGET_FILE:poleguard_check_detector_log>
+          ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+set_tests_properties(system.detector_on_private_bus PROPERTIES TIMEOUT 120)
+
+add_executable(poleguard_check_detector_log check_detector_log.cpp)
+target_link_libraries(poleguard_check_detector_log PRIVATE poleguard::detector_node)

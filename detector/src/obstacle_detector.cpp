@@ -451,6 +451,19 @@ ObstacleDetector::VectorPath ObstacleDetector::bestVectorPath() {
   return VectorPath::kBaseline;
 }
 
+std::vector<ObstacleDetector::VectorPath> ObstacleDetector::availableVectorPaths() {
+  std::vector<VectorPath> paths{VectorPath::kBaseline};
+  if (bestVectorPath() == VectorPath::kAvx2) paths.push_back(VectorPath::kAvx2);
+  return paths;
+}
+
+void ObstacleDetector::setVectorPath(VectorPath path) {
+  const auto available = availableVectorPaths();
+  if (std::find(available.begin(), available.end(), path) == available.end())
+    throw std::invalid_argument(std::string("this CPU cannot run the ") + toString(path) + " path");
+  vector_path_ = path;
+}
+
 const char* toString(ObstacleDetector::VectorPath path) {
   switch (path) {
     case ObstacleDetector::VectorPath::kBaseline: return "baseline (4 lanes)";

@@ -116,9 +116,10 @@ class ObstacleDetector {
   // Which instruction set the per-pixel loop uses; every path gives bit-identical results.
   enum class VectorPath { kBaseline, kAvx2 };
   static VectorPath bestVectorPath();  // the widest this CPU runs
+  static std::vector<VectorPath> availableVectorPaths();
   VectorPath vectorPath() const { return vector_path_; }
-  // For tests and benchmarks; a path the CPU lacks must not be chosen.
-  void setVectorPath(VectorPath path) { vector_path_ = path; }
+  // For tests and benchmarks. Throws std::invalid_argument for a path this CPU cannot run.
+  void setVectorPath(VectorPath path);
 
   struct FramePass;
   static constexpr int kMaxLanes = 8;

@@ -1,0 +1,15 @@
+# poleguard_detector. Every key is optional; these are the defaults (the paper's parameters).
+floor_tolerance_m: 0.05        # tau: |height| <= tau is floor
+max_obstacle_height_m: 0.5     # tau_h: higher points are passed under
+min_depth_m: 0.3               # nearer readings count as no reading
+max_depth_m: 10.0              # farther readings count as no reading
+min_obstacle_points: 1         # obstacle points a cell needs (the paper: 1)
+grid:                          # ground frame: x forward, y left, origin under the camera
+  cell_size_m: 0.125           # rho
+  x_min_m: 0.0
+  x_max_m: 5.0
+  y_min_m: -2.5
+  y_max_m: 2.5
+plane_file: ground_plane.yaml  # from poleguard_calibrate, relative to this file; "" waits for GROUND_PLANE
+lcm_url: ""                    # "" uses LCM_DEFAULT_URL
+status_period_s: 1.0

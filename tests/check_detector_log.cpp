@@ -1,0 +1,64 @@
+// Checks a bus recording of the detector against the fixture's expected outputs: every expected
+// grid and validity message arrived, identical, and the detector's last PROCESS_STATUS counted the
+// fixture's two malformed frames as rejected.
+#include <lcm/lcm-cpp.hpp>
+
+#include <cstdio>
+#include <map>
+
+#include "poleguard/common/channels.hpp"
+#include "poleguard/detector/detector_replay.hpp"
+#include "poleguard/process_status_t.hpp"
+
+int main(int argc, char** argv) {
+  using namespace poleguard;
+  if (argc != 3) {
+    std::fprintf(stderr, "usage: %s RECORDED.lcmlog EXPECTED.lcmlog\n", argv[0]);
+    return 2;
+  }
+  int passed = 0, failed = 0;
+  auto check = [&](bool ok, const std::string& what) {
+    (ok ? passed : failed)++;
+    if (!ok) std::printf("FAILED: %s\n", what.c_str());
+  };
+  const auto recorded = readDetectorOutputs(argv[1]);
+  const auto expected = readDetectorOutputs(argv[2]);
+  std::map<std::int64_t, const DetectorOutputs*> by_utime;
+  for (const auto& r : recorded) by_utime[r.grid.utime] = &r;
+  check(recorded.size() == expected.size(),
+        "recorded " + std::to_string(recorded.size()) + " frames, expected " + std::to_string(expected.size()));
+  for (const auto& want : expected) {
+    const auto it = by_utime.find(want.grid.utime);
+    if (it == by_utime.end()) {
+      check(false, "no output for frame utime " + std::to_string(want.grid.utime));
+      continue;
+    }
+    const auto& got = *it->second;
+    check(got.grid.cells == want.grid.cells && got.grid.seq == want.grid.seq,
+          "grid of frame " + std::to_string(want.grid.seq) + " differs");
+    check(got.validity.utime == want.validity.utime && got.validity.num_invalid == want.validity.num_invalid,
+          "validity of frame " + std::to_string(want.validity.seq) + " differs");
+  }
+  lcm::LogFile log(argv[1], "r");
+  process_status_t last;
+  bool seen = false;
+  while (const lcm::LogEvent* e = log.readNextEvent()) {
+    if (e->channel != channels::kProcessStatus) continue;
+    process_status_t s;
+    if (s.decode(e->data, 0, e->datalen) >= 0 && s.name == "detector") {
+      last = s;
+      seen = true;
+    }
+  }
+  check(seen, "no PROCESS_STATUS from the detector");
+  if (seen) {
+    std::printf("detector status: %s, received %lld, published %lld, dropped %lld, rejected %lld\n", last.state.c_str(),
+                static_cast<long long>(last.received), static_cast<long long>(last.published),
+                static_cast<long long>(last.dropped), static_cast<long long>(last.rejected));
+    check(last.state == "stopped", "last status is '" + last.state + "', not 'stopped'");
+    check(last.rejected == 2, "detector rejected " + std::to_string(last.rejected) + " messages, expected 2");
+    check(last.published == 2 * static_cast<std::int64_t>(expected.size()), "published count");
+  }
+  std::printf("%d passed, %d failed\n", passed, failed);
+  return failed == 0 ? 0 : 1;
+}

@@ -1,0 +1,89 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "poleguard/detector/detector_config.hpp"
+
+namespace poleguard {
+namespace {
+
+std::string configErrorOf(const std::string& yaml) {
+  try {
+    loadDetectorConfig(ConfigReader::fromString(yaml, "detector.yaml"));
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(DetectorConfig, EmptyConfigGivesThePaperDefaults) {
+  const DetectorConfig c = loadDetectorConfig(ConfigReader::fromString("{}"));
+  EXPECT_EQ(c.detection.floor_tolerance_m, 0.05);
+  EXPECT_EQ(c.detection.max_obstacle_height_m, 0.5);
+  EXPECT_EQ(c.detection.grid.cell_size_m, 0.125);
+  EXPECT_EQ(c.detection.grid.numX(), 40);
+  EXPECT_EQ(c.detection.grid.numY(), 40);
+  EXPECT_TRUE(c.plane_file.empty());
+}
+
+TEST(DetectorConfig, ValuesAreRead) {
+  const DetectorConfig c = loadDetectorConfig(
+      ConfigReader::fromString("floor_tolerance_m: 0.03\ngrid:\n  cell_size_m: 0.25\n  x_max_m: 4.0\n"));
+  EXPECT_EQ(c.detection.floor_tolerance_m, 0.03);
+  EXPECT_EQ(c.detection.grid.numX(), 16);
+  EXPECT_EQ(c.detection.grid.numY(), 20);
+}
+
+TEST(DetectorConfig, UnknownKeysAreErrorsThatNameTheKey) {
+  EXPECT_EQ(configErrorOf("floor_tolerance: 0.05\n"), "detector.yaml: unknown key 'floor_tolerance'");
+  EXPECT_EQ(configErrorOf("grid:\n  cell_size: 0.1\n"), "detector.yaml: unknown key 'grid.cell_size'");
+}
+
+TEST(DetectorConfig, OutOfRangeAndWrongTypesAreErrorsThatNameTheKey) {
+  EXPECT_NE(configErrorOf("grid:\n  cell_size_m: -1\n").find("'grid.cell_size_m' must be in"), std::string::npos);
+  EXPECT_NE(configErrorOf("floor_tolerance_m: 0.6\nmax_obstacle_height_m: 0.5\n").find("'max_obstacle_height_m'"),
+            std::string::npos);
+  EXPECT_NE(configErrorOf("floor_tolerance_m: five\n").find("'floor_tolerance_m' has the wrong type"), std::string::npos);
+  EXPECT_NE(configErrorOf("grid: 3\n").find("'grid' must be a mapping"), std::string::npos);
+  EXPECT_NE(configErrorOf("min_depth_m: 5\nmax_depth_m: 4\n").find("'max_depth_m' must exceed"), std::string::npos);
+  EXPECT_NE(configErrorOf("[1, 2").find("not valid YAML"), std::string::npos);
+}
+
+TEST(CalibrateConfig, UnknownAndBadKeysAreErrors) {
+  EXPECT_THROW(loadCalibrateConfig(ConfigReader::fromString("fit:\n  seeds: 3\n")), ConfigError);
+  EXPECT_THROW(loadCalibrateConfig(ConfigReader::fromString("fit:\n  expected_up: [0, 0]\n")), ConfigError);
+  EXPECT_THROW(loadCalibrateConfig(ConfigReader::fromString("frames: 0\n")), ConfigError);
+}
+
+TEST(ShippedConfigs, EveryShippedConfigLoads) {
+  const std::filesystem::path dir = std::filesystem::path(POLEGUARD_SOURCE_DIR) / "config";
+  int loaded = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(name);
+    if (name.rfind("detector", 0) == 0) {
+      const DetectorConfig c = loadDetectorConfigFile(entry.path().string());
+      EXPECT_EQ(c.detection.grid.numCells(), 1600);
+      ++loaded;
+    } else if (name.rfind("calibrate", 0) == 0) {
+      EXPECT_NO_THROW(loadCalibrateConfigFile(entry.path().string()));
+      ++loaded;
+    } else {
+      ADD_FAILURE() << "no loader knows the shipped config " << name;
+    }
+  }
+  EXPECT_GE(loaded, 2);
+}
+
+TEST(ShippedConfigs, ADetectorConfigWithAMissingFileFailsClearly) {
+  try {
+    loadDetectorConfigFile("/nonexistent/detector.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/detector.yaml: cannot open the configuration file");
+  }
+}
+
+}  // namespace
+}  // namespace poleguard

@@ -1,0 +1,193 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "poleguard/common/depth_message.hpp"
+#include "poleguard/common/real_frames.hpp"
+#include "poleguard/detector/detector_messages.hpp"
+#include "poleguard/detector/detector_node.hpp"
+#include "poleguard/detector/plane_file.hpp"
+#include "poleguard/simulator/fixture_scene.hpp"
+
+namespace poleguard {
+namespace {
+
+template <typename Message>
+std::vector<std::uint8_t> encode(const Message& msg) {
+  std::vector<std::uint8_t> bytes(msg.getEncodedSize());
+  msg.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  return bytes;
+}
+
+TEST(DepthMessage, RoundTripUncompressedAndZstd) {
+  DepthImage frame = loadRealFrame(realFrame("nyu_raw_basement"));
+  frame.utime = 123456789;
+  frame.seq = 42;
+  for (auto compression : {depth_image_t::COMPRESSION_NONE, depth_image_t::COMPRESSION_ZSTD}) {
+    const depth_image_t msg = depthToMessage(frame, compression);
+    depth_image_t decoded;
+    const auto bytes = encode(msg);
+    ASSERT_GT(decoded.decode(bytes.data(), 0, static_cast<int>(bytes.size())), 0);
+    DepthImage back;
+    ASSERT_EQ(depthFromMessage(decoded, back), "");
+    EXPECT_EQ(back.pixels, frame.pixels);
+    EXPECT_EQ(back.utime, frame.utime);
+    EXPECT_EQ(back.seq, frame.seq);
+    EXPECT_EQ(back.encoding.format, DepthFormat::kRaw11Bit);
+    EXPECT_FLOAT_EQ(back.encoding.raw_inverse_depth_slope, frame.encoding.raw_inverse_depth_slope);
+    EXPECT_FLOAT_EQ(static_cast<float>(back.intrinsics.fx), static_cast<float>(frame.intrinsics.fx));
+  }
+}
+
+TEST(DepthMessage, MalformedFramesAreRejectedWithTheReason) {
+  const DepthImage frame = DepthRenderer{SensorModel{}}.render(fixtureScene(), fixturePose(0), 1, 0, 0);
+  DepthImage out;
+  auto reason = [&](auto mutate) {
+    depth_image_t msg = depthToMessage(frame);
+    mutate(msg);
+    return depthFromMessage(msg, out);
+  };
+  EXPECT_NE(reason([](depth_image_t& m) { m.data.resize(100); m.data_size = 100; }).find("needs 614400"), std::string::npos);
+  EXPECT_NE(reason([](depth_image_t& m) { m.format = 7; }).find("unknown depth format 7"), std::string::npos);
+  EXPECT_NE(reason([](depth_image_t& m) { m.compression = 9; }).find("unknown compression 9"), std::string::npos);
+  EXPECT_NE(reason([](depth_image_t& m) { m.width = -3; }).find("out of range"), std::string::npos);
+  EXPECT_NE(reason([](depth_image_t& m) { m.fx = std::numeric_limits<float>::quiet_NaN(); }).find("intrinsics"),
+            std::string::npos);
+  EXPECT_NE(reason([](depth_image_t& m) { m.raw_inverse_depth_slope = 0; }).find("raw-to-depth"), std::string::npos);
+  EXPECT_NE(reason([](depth_image_t& m) { m.compression = depth_image_t::COMPRESSION_ZSTD; }).find("zstd"),
+            std::string::npos);
+}
+
+TEST(GridMessage, CarriesTheFlagsAndTheSourceFrame) {
+  FrameDetection d;
+  d.grid = GridGeometry{};
+  d.num_cells = d.grid.numCells();
+  d.counts.assign((d.num_cells + 1) * kNumPixelClassSlots, 0);
+  d.counts[5 * kNumPixelClassSlots + int(PixelClass::kObstacle)] = 3;
+  d.counts[7 * kNumPixelClassSlots + int(PixelClass::kPoleFloor)] = 1;
+  d.counts[7 * kNumPixelClassSlots + int(PixelClass::kObstacle)] = 1;
+  d.counts[9 * kNumPixelClassSlots + int(PixelClass::kFloor)] = 10;
+  const obstacle_grid_t one = gridToMessage(d, 77, 5, 1);
+  EXPECT_EQ(one.utime, 77);
+  EXPECT_EQ(one.seq, 5);
+  EXPECT_EQ(one.num_x, 40);
+  EXPECT_EQ(one.num_cells, 1600);
+  EXPECT_EQ(one.cells[5], obstacle_grid_t::CELL_OBSTACLE);
+  EXPECT_EQ(one.cells[7], obstacle_grid_t::CELL_OBSTACLE | obstacle_grid_t::CELL_POLE | obstacle_grid_t::CELL_FLOOR);
+  EXPECT_EQ(one.cells[9], obstacle_grid_t::CELL_FLOOR);
+  EXPECT_EQ(one.num_obstacle_cells, 2);
+  EXPECT_EQ(one.num_pole_cells, 1);
+  // With two points needed, the single point of cell 7 is not an obstacle.
+  const obstacle_grid_t two = gridToMessage(d, 77, 5, 2);
+  EXPECT_EQ(two.num_obstacle_cells, 1);
+}
+
+TEST(PlaneMessage, RoundTripAndRejection) {
+  Calibration c;
+  c.plane = GroundPlane{Eigen::Vector3d(0.1, -0.9, -0.3).normalized(), 0.55};
+  const ground_plane_t msg = planeToMessage(c);
+  GroundPlane back;
+  ASSERT_EQ(planeFromMessage(msg, back), "");
+  EXPECT_NEAR((back.normal - c.plane.normal).norm(), 0.0, 1e-6);
+  EXPECT_NEAR(back.offset, 0.55, 1e-6);
+  ground_plane_t bad = msg;
+  bad.normal[0] = std::numeric_limits<float>::infinity();
+  EXPECT_NE(planeFromMessage(bad, back), "");
+  bad = msg;
+  bad.offset_m = -1;
+  EXPECT_NE(planeFromMessage(bad, back), "");
+}
+
+TEST(PlaneFile, RoundTripWithMask) {
+  Calibration c;
+  c.plane = GroundPlane{Eigen::Vector3d(0.02, -0.97, -0.24).normalized(), 0.61};
+  c.quality.rms_residual_m = 0.004;
+  c.quality.inlier_ratio = 0.7;
+  c.num_frames = 30;
+  c.utime = 99;
+  c.mask = CalibrationMask::none(64, 48);
+  c.mask.masked[10] = c.mask.masked[64 * 47 + 63] = 1;
+  const auto dir = std::filesystem::temp_directory_path() / "poleguard_plane_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "plane.yaml").string();
+  writePlaneFile(path, c);
+  EXPECT_TRUE(std::filesystem::exists(dir / "plane_mask.png"));
+  const Calibration back = readPlaneFile(path);
+  EXPECT_NEAR((back.plane.normal - c.plane.normal).norm(), 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(back.plane.offset, 0.61);
+  EXPECT_EQ(back.mask.masked, c.mask.masked);
+  EXPECT_EQ(back.num_frames, 30);
+  EXPECT_EQ(back.utime, 99);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(PlaneFile, BadFilesAreErrorsNamingTheKey) {
+  const auto dir = std::filesystem::temp_directory_path() / "poleguard_plane_bad";
+  std::filesystem::create_directories(dir);
+  auto errorOf = [&](const std::string& text) -> std::string {
+    const std::string path = (dir / "plane.yaml").string();
+    std::ofstream(path) << text;
+    try {
+      readPlaneFile(path);
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string good = "format_version: 1\nnormal: [0, -1, 0]\noffset_m: 0.5\nimage_width: 4\nimage_height: 3\n";
+  EXPECT_EQ(errorOf(good), "");
+  EXPECT_NE(errorOf(good + "colour: red\n").find("unknown key 'colour'"), std::string::npos);
+  EXPECT_NE(errorOf("format_version: 1\nnormal: [0, -2, 0]\noffset_m: 0.5\nimage_width: 4\nimage_height: 3\n")
+                .find("'normal'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("format_version: 1\nnormal: [0, -1, 0]\noffset_m: -0.5\nimage_width: 4\nimage_height: 3\n")
+                .find("'offset_m'"),
+            std::string::npos);
+  EXPECT_NE(errorOf(good + "mask_file: missing.png\n").find("'mask_file'"), std::string::npos);
+  EXPECT_NE(errorOf("format_version: 2\n").find("'format_version'"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(DetectorNode, CountsAndNeverThrowsOnBadInput) {
+  DetectorNode node(loadDetectorConfig(ConfigReader::fromString("{}")), std::nullopt);
+  std::string problem;
+  const DepthImage frame = DepthRenderer{SensorModel{}}.render(fixtureScene(), fixturePose(0), 1, 5, 0);
+  const auto depth_bytes = encode(depthToMessage(frame));
+  // No plane yet: dropped.
+  EXPECT_FALSE(node.onDepth(depth_bytes.data(), static_cast<int>(depth_bytes.size()), &problem));
+  EXPECT_NE(problem.find("no ground plane"), std::string::npos);
+  EXPECT_EQ(node.state(), "waiting_for_plane");
+  // Garbage on both channels: rejected.
+  std::vector<std::uint8_t> garbage(300, 0xab);
+  EXPECT_FALSE(node.onDepth(garbage.data(), static_cast<int>(garbage.size()), &problem));
+  EXPECT_FALSE(node.onGroundPlane(garbage.data(), static_cast<int>(garbage.size()), &problem));
+  EXPECT_FALSE(node.onDepth(nullptr, 0, &problem));
+  Calibration c;
+  c.plane = floorInCameraFrame(fixturePose(0));
+  const auto plane_bytes = encode(planeToMessage(c));
+  ASSERT_TRUE(node.onGroundPlane(plane_bytes.data(), static_cast<int>(plane_bytes.size()), &problem));
+  const auto out = node.onDepth(depth_bytes.data(), static_cast<int>(depth_bytes.size()), &problem);
+  ASSERT_TRUE(out);
+  EXPECT_EQ(node.state(), "running");
+  EXPECT_EQ(out->grid.utime, 5);
+  EXPECT_EQ(out->validity.utime, 5);
+  // A frame of another size than the first one is rejected.
+  DepthImage small = frame;
+  small.width = 320;
+  small.height = 240;
+  small.pixels.resize(320 * 240);
+  const auto small_bytes = encode(depthToMessage(small));
+  EXPECT_FALSE(node.onDepth(small_bytes.data(), static_cast<int>(small_bytes.size()), &problem));
+  EXPECT_NE(problem.find("calibration is for 640x480"), std::string::npos) << problem;
+  const auto& k = node.counters();
+  EXPECT_EQ(k.received, 7);
+  EXPECT_EQ(k.dropped, 1);
+  EXPECT_EQ(k.rejected, 4);
+  EXPECT_EQ(k.published, 2);
+}
+
+}  // namespace
+}  // namespace poleguard

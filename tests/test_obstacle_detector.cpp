@@ -1,0 +1,212 @@
+#include <gtest/gtest.h>
+
+#include "poleguard/common/real_frames.hpp"
+#include "poleguard/detector/calibration.hpp"
+#include "poleguard/detector/obstacle_detector.hpp"
+#include "poleguard/simulator/fixture_scene.hpp"
+
+namespace poleguard {
+namespace {
+
+// A 4 x 3 image from a level camera 1 m above the floor, fx = fy = 2, cx = 1.5, cy = 0, millimetres.
+// Camera frame y points down, so height h = 1 - p_y = 1 - v z / 2, and the ground frame has
+// x = z, y = -p_x = -(u - 1.5) z / 2. Every class, cell and pole below is worked out by hand.
+DepthImage handMadeFrame() {
+  DepthImage f;
+  f.width = 4;
+  f.height = 3;
+  f.intrinsics = {2.0, 2.0, 1.5, 0.0};
+  f.encoding = DepthEncoding::millimetres();
+  f.pixels = {
+      0,    0,    3000, 3000,  // row 0: h = 1 for any depth: pass-under (> 0.5); two without reading
+      2000, 1600, 2500, 1950,  // row 1: h = 1 - z/2 = 0, 0.2, -0.25, 0.025
+      1000, 0,    1040, 900,   // row 2: h = 1 - z = 0, -, -0.04, 0.1
+  };
+  return f;
+}
+
+GroundPlane levelCameraOneMetreUp() { return GroundPlane{{0.0, -1.0, 0.0}, 1.0}; }
+
+// Cell of ground point (x, y) in the default 40 x 40 grid: ix = floor(x / 0.125), iy = floor((y + 2.5) / 0.125).
+int cell(int ix, int iy) { return ix * 40 + iy; }
+
+TEST(GridGeometry, DefaultIsFiveMetresAheadAndTwoAndAHalfEachSide) {
+  const GridGeometry g;
+  EXPECT_EQ(g.numX(), 40);
+  EXPECT_EQ(g.numY(), 40);
+  EXPECT_EQ(g.cellIndex(0.0, -2.5), 0);
+  EXPECT_EQ(g.cellIndex(0.124, -2.376), 0);
+  EXPECT_EQ(g.cellIndex(0.125, -2.5), 40);
+  EXPECT_EQ(g.cellIndex(4.99, 2.49), 40 * 40 - 1);
+  EXPECT_FALSE(g.cellIndex(5.0, 0.0));
+  EXPECT_FALSE(g.cellIndex(-0.01, 0.0));
+  EXPECT_FALSE(g.cellIndex(1.0, 2.5));
+  EXPECT_NEAR(g.cellCentre(cell(8, 20)).x(), 1.0625, 1e-12);
+  EXPECT_NEAR(g.cellCentre(cell(8, 20)).y(), 0.0625, 1e-12);
+}
+
+class HandMadeImage : public ::testing::TestWithParam<ObstacleDetector::VectorPath> {};
+
+TEST_P(HandMadeImage, ClassesCellsPolesAndValidityAreTheHandWorkedOnes) {
+  const DepthImage frame = handMadeFrame();
+  ObstacleDetector detector(DetectorParams{}, levelCameraOneMetreUp(), CalibrationMask::none(4, 3));
+  detector.setVectorPath(GetParam());
+  FrameDetection d;
+  std::vector<PixelClass> classes;
+  detector.detect(frame, d, &classes);
+
+  using C = PixelClass;
+  // Poles: floor pixels with an invalid neighbour. (0,1) touches (0,0); (0,2) and (2,2) touch (1,2).
+  // (3,1) has no invalid neighbour and stays floor.
+  const std::vector<C> expected = {
+      C::kNoReading, C::kNoReading,  C::kPassUnder,  C::kPassUnder,
+      C::kPoleFloor, C::kObstacle,   C::kBelowFloor, C::kFloor,
+      C::kPoleFloor, C::kNoReading,  C::kPoleFloor,  C::kObstacle,
+  };
+  EXPECT_EQ(classes, expected);
+
+  EXPECT_EQ(d.num_pixels, 12);
+  EXPECT_EQ(d.num_invalid, 3);
+  EXPECT_DOUBLE_EQ(d.invalidRatio(), 0.25);
+
+  // (1,1): z 1.6, y = 0.5 * 1.6 / 2 = 0.4 -> cell (12, 23). (3,2): z 0.9, y = -0.675 -> (7, 14).
+  EXPECT_EQ(d.count(cell(12, 23), C::kObstacle), 1u);
+  EXPECT_EQ(d.count(cell(7, 14), C::kObstacle), 1u);
+  // Poles: (0,1) z 2, y 1.5 -> (16, 32); (0,2) z 1, y 0.75 -> (8, 26); (2,2) z 1.04, y -0.26 -> (8, 17).
+  EXPECT_EQ(d.count(cell(16, 32), C::kPoleFloor), 1u);
+  EXPECT_EQ(d.count(cell(8, 26), C::kPoleFloor), 1u);
+  EXPECT_EQ(d.count(cell(8, 17), C::kPoleFloor), 1u);
+  // Floor (3,1): z 1.95, y -1.4625 -> (15, 8). Below floor (2,1): z 2.5, y -0.625 -> (20, 15).
+  EXPECT_EQ(d.count(cell(15, 8), C::kFloor), 1u);
+  EXPECT_EQ(d.count(cell(20, 15), C::kBelowFloor), 1u);
+  // Pass-under (2,0): z 3, y -0.75 -> (24, 14); (3,0): y -2.25 -> (24, 2).
+  EXPECT_EQ(d.count(cell(24, 14), C::kPassUnder), 1u);
+  EXPECT_EQ(d.count(cell(24, 2), C::kPassUnder), 1u);
+
+  const auto flags = cellFlags(d, 1);
+  EXPECT_EQ(flags[cell(12, 23)], kCellObstacle);
+  EXPECT_EQ(flags[cell(8, 17)], kCellPole | kCellFloor);
+  EXPECT_EQ(flags[cell(15, 8)], kCellFloor);
+  EXPECT_EQ(flags[cell(24, 2)], kCellPassUnder);
+  int occupied = 0;
+  for (auto f : flags) occupied += (f & (kCellObstacle | kCellPole)) != 0;
+  EXPECT_EQ(occupied, 5);
+}
+
+INSTANTIATE_TEST_SUITE_P(VectorPaths, HandMadeImage, ::testing::ValuesIn(ObstacleDetector::availableVectorPaths()));
+
+TEST(ObstacleDetector, MaskedInvalidPixelsRaiseNoPolesButStillCountAsInvalid) {
+  const DepthImage frame = handMadeFrame();
+  CalibrationMask mask = CalibrationMask::none(4, 3);
+  mask.masked[2 * 4 + 1] = 1;  // pixel (1,2)
+  ObstacleDetector detector(DetectorParams{}, levelCameraOneMetreUp(), mask);
+  FrameDetection d;
+  std::vector<PixelClass> classes;
+  detector.detect(frame, d, &classes);
+  EXPECT_EQ(classes[2 * 4 + 1], PixelClass::kNoReadingMasked);
+  EXPECT_EQ(classes[1 * 4 + 0], PixelClass::kPoleFloor);  // still touches (0,0)
+  EXPECT_EQ(classes[2 * 4 + 0], PixelClass::kFloor);
+  EXPECT_EQ(classes[2 * 4 + 2], PixelClass::kFloor);
+  EXPECT_EQ(d.num_invalid, 3);
+  EXPECT_EQ(d.num_invalid_unmasked, 2);
+  EXPECT_DOUBLE_EQ(d.invalidRatio(), 0.25);
+  EXPECT_DOUBLE_EQ(d.invalidRatioUnmasked(), 2.0 / 11.0);
+}
+
+TEST(ObstacleDetector, RawElevenBitFramesUseTheirConversion) {
+  // Raw value r with 1/z = -0.0030711016 r + 3.3309495161: r = 759 gives z = 1.0000 m (row 2 floor).
+  DepthImage frame = handMadeFrame();
+  frame.encoding = DepthEncoding::kinectRaw();
+  for (auto& s : frame.pixels) s = DepthEncoding::kRawNoReading;
+  frame.pixels[2 * 4 + 0] = 759;
+  ASSERT_NEAR(frame.metresAt(0, 2), 1.0, 0.003);
+  ObstacleDetector detector(DetectorParams{}, levelCameraOneMetreUp(), CalibrationMask::none(4, 3));
+  FrameDetection d;
+  std::vector<PixelClass> classes;
+  detector.detect(frame, d, &classes);
+  EXPECT_EQ(classes[2 * 4 + 0], PixelClass::kPoleFloor);  // floor, next to no-reading pixels
+  EXPECT_EQ(d.num_invalid, 11);
+}
+
+TEST(ObstacleDetector, ReadingsOutsideTheDepthRangeCountAsNoReading) {
+  DepthImage frame = handMadeFrame();
+  frame.pixels[1 * 4 + 3] = 200;  // 0.2 m: nearer than min_depth_m 0.3
+  ObstacleDetector detector(DetectorParams{}, levelCameraOneMetreUp(), CalibrationMask::none(4, 3));
+  FrameDetection d;
+  std::vector<PixelClass> classes;
+  detector.detect(frame, d, &classes);
+  EXPECT_EQ(classes[1 * 4 + 3], PixelClass::kNoReading);
+  EXPECT_EQ(d.num_invalid, 4);
+}
+
+TEST(ObstacleDetector, RejectsAFrameOfAnotherSize) {
+  ObstacleDetector detector(DetectorParams{}, levelCameraOneMetreUp(), CalibrationMask::none(8, 3));
+  FrameDetection d;
+  EXPECT_THROW(detector.detect(handMadeFrame(), d), std::invalid_argument);
+}
+
+// The fast detector against the literal eq. 4-7 on full frames. Float against double changes the
+// cell of a pixel lying within about 1e-6 of a cell edge, so a handful of pixels may move; cell flags
+// must agree almost everywhere, and the validity figures exactly.
+void expectAgreesWithLiteral(const DepthImage& frame, const GroundPlane& plane, const CalibrationMask& mask) {
+  for (auto path : {ObstacleDetector::VectorPath::kBaseline, ObstacleDetector::bestVectorPath()}) {
+    ObstacleDetector detector(DetectorParams{}, plane, mask);
+    detector.setVectorPath(path);
+    FrameDetection fast;
+    detector.detect(frame, fast);
+    const FrameDetection literal = detectObstaclesLiteral(frame, DetectorParams{}, plane, mask);
+    EXPECT_EQ(fast.num_invalid, literal.num_invalid);
+    EXPECT_EQ(fast.num_invalid_unmasked, literal.num_invalid_unmasked);
+    long differing_pixels = 0;
+    for (std::size_t i = 0; i < fast.counts.size(); ++i)
+      differing_pixels += std::abs(static_cast<long>(fast.counts[i]) - static_cast<long>(literal.counts[i]));
+    EXPECT_LT(differing_pixels, 40) << "pixels counted in other (cell, class) slots";
+    const auto a = cellFlags(fast, 1), b = cellFlags(literal, 1);
+    int differing_cells = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) differing_cells += a[i] != b[i];
+    EXPECT_LE(differing_cells, 4);
+  }
+}
+
+TEST(ObstacleDetector, AgreesWithTheLiteralPaperEquationsOnASyntheticFrame) {
+  const DepthImage frame = DepthRenderer{SensorModel{}}.render(fixtureScene(), fixturePose(0), 1000, 0, 0);
+  expectAgreesWithLiteral(frame, floorInCameraFrame(fixturePose(0)), CalibrationMask::none(640, 480));
+}
+
+TEST(ObstacleDetector, AgreesWithTheLiteralPaperEquationsOnRealFrames) {
+  for (const char* name : {"nyu_raw_basement", "cape_tunnel", "nyu_dining_1"}) {
+    SCOPED_TRACE(name);
+    const DepthImage frame = loadRealFrame(realFrame(name));
+    const CalibrationResult c = calibrate({frame}, CalibrationParams{});
+    ASSERT_TRUE(c.fit.acceptable());
+    expectAgreesWithLiteral(frame, c.calibration.plane,
+                            CalibrationMask::borderFromFrames({frame}, 0.95, 0.3, 10.0));
+  }
+}
+
+TEST(ObstacleDetector, VectorPathsGiveBitIdenticalResults) {
+  const DepthImage frame = loadRealFrame(realFrame("nyu_raw_basement"));
+  const CalibrationResult c = calibrate({frame}, CalibrationParams{});
+  ObstacleDetector baseline(DetectorParams{}, c.calibration.plane, CalibrationMask::none(640, 480));
+  baseline.setVectorPath(ObstacleDetector::VectorPath::kBaseline);
+  ObstacleDetector best(DetectorParams{}, c.calibration.plane, CalibrationMask::none(640, 480));
+  FrameDetection a, b;
+  baseline.detect(frame, a);
+  best.detect(frame, b);
+  EXPECT_EQ(a.counts, b.counts);
+}
+
+TEST(CalibrationMask, UnionOfNoReadingPixelsDilatedByOne) {
+  DepthImage f = handMadeFrame();
+  const CalibrationMask mask = CalibrationMask::fromFrames({f}, 1, 0.3, 10.0);
+  // (0,0), (1,0), (1,2) have no reading; dilation by one covers columns 0-2 of rows 0-2 except... all
+  // of them: every pixel of columns 0..2 is within one of an invalid pixel; column 3 is not.
+  for (int v = 0; v < 3; ++v) {
+    for (int u = 0; u < 3; ++u) EXPECT_EQ(mask.masked[v * 4 + u], 1) << u << "," << v;
+    EXPECT_EQ(mask.masked[v * 4 + 3], 0) << v;
+  }
+  EXPECT_EQ(mask.maskedCount(), 9);
+}
+
+}  // namespace
+}  // namespace poleguard

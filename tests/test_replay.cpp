@@ -1,0 +1,71 @@
+// The replay fixture (tools/make_detector_fixture.cpp) through the detector by the same code path as
+// live, against the recorded expected outputs; and what those outputs say about the scene.
+#include <gtest/gtest.h>
+
+#include "poleguard/detector/detector_replay.hpp"
+#include "poleguard/simulator/fixture_scene.hpp"
+
+namespace poleguard {
+namespace {
+
+const std::string kInput = std::string(POLEGUARD_FIXTURE_DIR) + "/" + kFixtureInputLog;
+const std::string kExpected = std::string(POLEGUARD_FIXTURE_DIR) + "/" + kFixtureExpectedLog;
+
+ReplayResult replayFixture() {
+  DetectorNode node(loadDetectorConfig(ConfigReader::fromString("{}")), std::nullopt);
+  return replayDetectorLog(kInput, node);
+}
+
+TEST(DetectorReplay, OutputsMatchTheRecordedExpectedOutputs) {
+  const ReplayResult result = replayFixture();
+  const auto expected = readDetectorOutputs(kExpected);
+  ASSERT_EQ(result.outputs.size(), static_cast<std::size_t>(kFixtureFrames));
+  ASSERT_EQ(expected.size(), result.outputs.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    SCOPED_TRACE(i);
+    const auto& got = result.outputs[i];
+    const auto& want = expected[i];
+    EXPECT_EQ(got.grid.utime, want.grid.utime);
+    EXPECT_EQ(got.grid.seq, want.grid.seq);
+    EXPECT_EQ(got.grid.cells, want.grid.cells);
+    EXPECT_EQ(got.grid.num_obstacle_cells, want.grid.num_obstacle_cells);
+    EXPECT_EQ(got.grid.num_pole_cells, want.grid.num_pole_cells);
+    EXPECT_EQ(got.validity.utime, want.validity.utime);
+    EXPECT_EQ(got.validity.num_invalid, want.validity.num_invalid);
+    EXPECT_FLOAT_EQ(got.validity.invalid_ratio, want.validity.invalid_ratio);
+  }
+  // The two malformed DEPTH messages in the log were refused, with reasons.
+  ASSERT_EQ(result.problems.size(), 2u);
+  EXPECT_NE(result.problems[0].find("does not decode"), std::string::npos);
+  EXPECT_NE(result.problems[1].find("needs 614400"), std::string::npos);
+}
+
+// Independently of the recording: the scene's objects land where they are.
+TEST(DetectorReplay, TheSceneObjectsAreWhereTheyAre) {
+  const ReplayResult result = replayFixture();
+  ASSERT_FALSE(result.outputs.empty());
+  const auto& grid = result.outputs.front().grid;  // frame 0: the robot at the world origin
+  GridGeometry g;
+  auto flagsAt = [&](double x, double y) { return grid.cells[*g.cellIndex(x, y)]; };
+  // The box (x 2.5-2.8, y -0.3-0.1, 0.3 m high): obstacle on its near face.
+  EXPECT_TRUE(flagsAt(2.55, -0.1) & obstacle_grid_t::CELL_OBSTACLE);
+  // The specular leg (x 2.0-2.05, y 0.6-0.65): no reading, so a pole where it meets the floor.
+  bool pole_at_leg = false;
+  for (double x = 1.9; x <= 2.1; x += 0.05)
+    for (double y = 0.5; y <= 0.75; y += 0.05) pole_at_leg |= (flagsAt(x, y) & obstacle_grid_t::CELL_POLE) != 0;
+  EXPECT_TRUE(pole_at_leg);
+  // The high bridge (0.7 m up) is passed under: no obstacle in its cells beside the box's shadow.
+  EXPECT_FALSE(flagsAt(3.6, 1.2) & obstacle_grid_t::CELL_OBSTACLE);
+  // The low bridge (0.3-0.4 m up, y -1.5 to -0.5 at x 4.2): an obstacle.
+  EXPECT_TRUE(flagsAt(4.25, -1.0) & obstacle_grid_t::CELL_OBSTACLE);
+  // Open floor between the robot and the box.
+  EXPECT_EQ(flagsAt(1.5, -0.5), obstacle_grid_t::CELL_FLOOR);
+  // The validity ratio: the leg and the far wall's top are the only pixels without a reading.
+  for (const auto& out : result.outputs) {
+    EXPECT_GT(out.validity.invalid_ratio, 0.0f);
+    EXPECT_LT(out.validity.invalid_ratio, 0.05f);
+  }
+}
+
+}  // namespace
+}  // namespace poleguard
