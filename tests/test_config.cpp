@@ -41,7 +41,7 @@ TEST(DetectorConfig, UnknownKeysAreErrorsThatNameTheKey) {
 
 TEST(DetectorConfig, OutOfRangeAndWrongTypesAreErrorsThatNameTheKey) {
   EXPECT_NE(configErrorOf("grid:\n  cell_size_m: -1\n").find("'grid.cell_size_m' must be in"), std::string::npos);
-  EXPECT_NE(configErrorOf("floor_tolerance_m: 0.6\nmax_obstacle_height_m: 0.5\n").find("'max_obstacle_height_m'"),
+  EXPECT_NE(configErrorOf("floor_tolerance_m: 0.4\nmax_obstacle_height_m: 0.3\n").find("'max_obstacle_height_m'"),
             std::string::npos);
   EXPECT_NE(configErrorOf("floor_tolerance_m: five\n").find("'floor_tolerance_m' has the wrong type"), std::string::npos);
   EXPECT_NE(configErrorOf("grid: 3\n").find("'grid' must be a mapping"), std::string::npos);

@@ -18,7 +18,7 @@ DepthImage handMadeFrame() {
   f.intrinsics = {2.0, 2.0, 1.5, 0.0};
   f.encoding = DepthEncoding::millimetres();
   f.pixels = {
-      0,    0,    3000, 3000,  // row 0: h = 1 for any depth: pass-under (> 0.5); two without reading
+      0,    0,    3000, 2800,  // row 0: h = 1 for any depth: pass-under (> 0.5); two without reading
       2000, 1600, 2500, 1950,  // row 1: h = 1 - z/2 = 0, 0.2, -0.25, 0.025
       1000, 0,    1040, 900,   // row 2: h = 1 - z = 0, -, -0.04, 0.1
   };
@@ -79,15 +79,15 @@ TEST_P(HandMadeImage, ClassesCellsPolesAndValidityAreTheHandWorkedOnes) {
   // Floor (3,1): z 1.95, y -1.4625 -> (15, 8). Below floor (2,1): z 2.5, y -0.625 -> (20, 15).
   EXPECT_EQ(d.count(cell(15, 8), C::kFloor), 1u);
   EXPECT_EQ(d.count(cell(20, 15), C::kBelowFloor), 1u);
-  // Pass-under (2,0): z 3, y -0.75 -> (24, 14); (3,0): y -2.25 -> (24, 2).
+  // Pass-under (2,0): z 3, y -0.75 -> (24, 14); (3,0): z 2.8, y -2.1 -> (22, 3).
   EXPECT_EQ(d.count(cell(24, 14), C::kPassUnder), 1u);
-  EXPECT_EQ(d.count(cell(24, 2), C::kPassUnder), 1u);
+  EXPECT_EQ(d.count(cell(22, 3), C::kPassUnder), 1u);
 
   const auto flags = cellFlags(d, 1);
   EXPECT_EQ(flags[cell(12, 23)], kCellObstacle);
   EXPECT_EQ(flags[cell(8, 17)], kCellPole | kCellFloor);
   EXPECT_EQ(flags[cell(15, 8)], kCellFloor);
-  EXPECT_EQ(flags[cell(24, 2)], kCellPassUnder);
+  EXPECT_EQ(flags[cell(22, 3)], kCellPassUnder);
   int occupied = 0;
   for (auto f : flags) occupied += (f & (kCellObstacle | kCellPole)) != 0;
   EXPECT_EQ(occupied, 5);

@@ -20,7 +20,7 @@ struct FloorSample {
 FloorSample noisyFloor(double height, double pitch, double roll, double noise_m, int count, std::uint32_t seed) {
   // Up in the camera frame: start from a level camera (up = -y), pitch about x, roll about z.
   const Eigen::Vector3d level_up(0.0, -1.0, 0.0);
-  const Eigen::Matrix3d pitch_rotation = Eigen::AngleAxisd(-pitch, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d pitch_rotation = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()).toRotationMatrix();
   const Eigen::Matrix3d roll_rotation = Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d up = (roll_rotation * pitch_rotation * level_up).normalized();
   FloorSample s{GroundPlane{up, height}, {}};

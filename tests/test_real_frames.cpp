@@ -49,8 +49,10 @@ TEST(RealFrameReaders, FakenectRawDumpIsLittleEndianElevenBit) {
     lo = std::min(lo, s);
     hi = std::max(hi, s);
   }
+  // PROVENANCE.txt gives 839..2046 but also 1.39..6.69 m, which is 839..1040: the samples say 1040.
   EXPECT_EQ(lo, 839);
-  EXPECT_EQ(hi, 2046);
+  EXPECT_EQ(hi, 1040);
+  EXPECT_NEAR(f.encoding.toMetres(1040), 6.69, 0.01);
   EXPECT_NEAR(double(no_reading) / f.pixelCount(), 0.072, 0.001);
   // NYU toolbox: 351.3 / (1092.5 - raw): 1.39 m at 839.
   EXPECT_NEAR(f.encoding.toMetres(839), 351.3 / (1092.5 - 839), 1e-4);

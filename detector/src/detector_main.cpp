@@ -83,7 +83,8 @@ int main(int argc, char** argv) {
 
     installStopSignalHandlers();
     while (!stopRequested()) {
-      if (lcm->handleTimeout(100) < 0) throw std::runtime_error("LCM receive failed");
+      // A stop signal interrupts the wait and makes it return -1: that is no error.
+      if (lcm->handleTimeout(100) < 0 && !stopRequested()) throw std::runtime_error("LCM receive failed");
       status.update(wallClockMicros(), node.state(), toProcessCounters(node.counters()));
     }
     status.update(wallClockMicros(), "stopped", toProcessCounters(node.counters()), true);

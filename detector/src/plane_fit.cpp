@@ -1,6 +1,6 @@
 #include "poleguard/detector/plane_fit.hpp"
 
-#include <Eigen/Cholesky>
+#include <Eigen/QR>
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -31,8 +31,10 @@ std::optional<GroundPlane> fitPlaneExplicitLeastSquares(const PointList& points,
     ata += row * row.transpose();
     atb += row * (-p[dependent_axis]);
   }
-  const Eigen::LDLT<Eigen::Matrix3d> solver(ata);
-  if (solver.info() != Eigen::Success || solver.rcond() < 1e-12) return std::nullopt;
+  // Rank-deficient when the floor contains the dependent axis' direction (a level camera and axis z).
+  Eigen::ColPivHouseholderQR<Eigen::Matrix3d> solver(ata);
+  solver.setThreshold(1e-9);
+  if (solver.rank() < 3) return std::nullopt;
   const Eigen::Vector3d abd = solver.solve(atb);
   // a p_i + b p_j + p_k + d = 0; the distance divides by sqrt(a^2 + b^2 + 1), not sqrt(a^2 + b^2).
   Eigen::Vector3d normal;

@@ -31,8 +31,8 @@ sleep 0.3
 lcm-logplayer "$fixtures/detector_replay_input.lcmlog"
 sleep 0.5
 kill -TERM "$detector_pid"
-wait "$detector_pid"
-detector_status=$?
+detector_status=0
+wait "$detector_pid" || detector_status=$?
 sleep 0.3
 kill -INT "$logger_pid"
 wait "$logger_pid" || true
