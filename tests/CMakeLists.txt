@@ -22,5 +22,11 @@ add_test(NAME system.detector_on_private_bus
           ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 set_tests_properties(system.detector_on_private_bus PROPERTIES TIMEOUT 120)
 
+add_test(NAME system.calibrate_then_detect_on_private_bus
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/calibrate_system_test.sh
+          $<TARGET_FILE:poleguard_calibrate> $<TARGET_FILE:poleguard_detector>
+          $<TARGET_FILE:poleguard_check_detector_log> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${POLEGUARD_REAL_DATA_DIR})
+set_tests_properties(system.calibrate_then_detect_on_private_bus PROPERTIES TIMEOUT 120)
+
 add_executable(poleguard_check_detector_log check_detector_log.cpp)
 target_link_libraries(poleguard_check_detector_log PRIVATE poleguard::detector_node)

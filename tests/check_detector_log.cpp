@@ -1,6 +1,8 @@
-// Checks a bus recording of the detector against the fixture's expected outputs: every expected
-// grid and validity message arrived, identical, and the detector's last PROCESS_STATUS counted the
-// fixture's two malformed frames as rejected.
+// Checks a bus recording of the detector made while the replay fixture played:
+//   check_detector_log RECORDED --expected EXPECTED.lcmlog   every expected output arrived, identical
+//   check_detector_log RECORDED --frames N                   an output for each of N frames arrived
+// and in both cases the detector's last PROCESS_STATUS says "stopped" and counted the fixture's two
+// malformed frames as rejected.
 #include <lcm/lcm-cpp.hpp>
 
 #include <cstdio>
@@ -12,21 +14,23 @@
 
 int main(int argc, char** argv) {
   using namespace poleguard;
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: %s RECORDED.lcmlog EXPECTED.lcmlog\n", argv[0]);
+  if (argc != 4 || (std::string(argv[2]) != "--expected" && std::string(argv[2]) != "--frames")) {
+    std::fprintf(stderr, "usage: %s RECORDED.lcmlog (--expected EXPECTED.lcmlog | --frames N)\n", argv[0]);
     return 2;
   }
+  const bool compare = std::string(argv[2]) == "--expected";
   int passed = 0, failed = 0;
   auto check = [&](bool ok, const std::string& what) {
     (ok ? passed : failed)++;
     if (!ok) std::printf("FAILED: %s\n", what.c_str());
   };
   const auto recorded = readDetectorOutputs(argv[1]);
-  const auto expected = readDetectorOutputs(argv[2]);
+  const auto expected = compare ? readDetectorOutputs(argv[3]) : std::vector<DetectorOutputs>{};
+  const std::size_t frames = compare ? expected.size() : std::stoul(argv[3]);
   std::map<std::int64_t, const DetectorOutputs*> by_utime;
   for (const auto& r : recorded) by_utime[r.grid.utime] = &r;
-  check(recorded.size() == expected.size(),
-        "recorded " + std::to_string(recorded.size()) + " frames, expected " + std::to_string(expected.size()));
+  check(recorded.size() == frames,
+        "recorded " + std::to_string(recorded.size()) + " frames, expected " + std::to_string(frames));
   for (const auto& want : expected) {
     const auto it = by_utime.find(want.grid.utime);
     if (it == by_utime.end()) {
@@ -57,7 +61,7 @@ int main(int argc, char** argv) {
                 static_cast<long long>(last.dropped), static_cast<long long>(last.rejected));
     check(last.state == "stopped", "last status is '" + last.state + "', not 'stopped'");
     check(last.rejected == 2, "detector rejected " + std::to_string(last.rejected) + " messages, expected 2");
-    check(last.published == 2 * static_cast<std::int64_t>(expected.size()), "published count");
+    check(last.published == 2 * static_cast<std::int64_t>(frames), "published count");
   }
   std::printf("%d passed, %d failed\n", passed, failed);
   return failed == 0 ? 0 : 1;

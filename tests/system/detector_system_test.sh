@@ -40,4 +40,4 @@ wait "$logger_pid" || true
 echo "--- detector output"
 cat "$work/detector.log"
 [ "$detector_status" -eq 0 ] || { echo "detector exited with $detector_status"; exit 1; }
-"$checker" "$work/recorded.lcmlog" "$fixtures/detector_replay_expected.lcmlog"
+"$checker" "$work/recorded.lcmlog" --expected "$fixtures/detector_replay_expected.lcmlog"

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# Calibration end to end on a private LCM bus: poleguard_calibrate captures live DEPTH frames (the
+# replay fixture played by lcm-logplayer), fits and writes the plane file; poleguard_detector loads
+# it and processes every frame. Then the refusals: an implausible fit and no sensor at all.
+set -euo pipefail
+calibrate=$1
+detector=$2
+checker=$3
+fixtures=$4
+real_data=$5
+here=$(cd "$(dirname "$0")" && pwd)
+source "$here/../../scripts/private_bus.sh" "$@"
+
+work=$(mktemp -d)
+cleanup() {
+  kill $(jobs -p) 2>/dev/null || true
+  wait 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+fail() { echo "FAILED: $*"; exit 1; }
+
+echo "--- live capture"
+"$calibrate" -o "$work/plane.yaml" --frames 10 >"$work/calibrate.log" 2>&1 &
+calibrate_pid=$!
+sleep 0.5
+lcm-logplayer "$fixtures/detector_replay_input.lcmlog" >/dev/null
+status=0
+wait "$calibrate_pid" || status=$?
+cat "$work/calibrate.log"
+[ "$status" -eq 0 ] || fail "calibration exited with $status"
+[ -f "$work/plane_mask.png" ] || fail "no mask beside the plane file"
+# The fixture's camera is 0.55 m up, pitched 12 degrees down.
+height=$(awk '/^camera_height_m:/ {print $2}' "$work/plane.yaml")
+pitch=$(awk '/^pitch_deg:/ {print $2}' "$work/plane.yaml")
+awk -v h="$height" -v p="$pitch" 'BEGIN { exit !((h - 0.55)^2 < 0.005^2 && (p - 12)^2 < 0.3^2) }' ||
+  fail "plane file says height $height m, pitch $pitch deg; expected 0.55 m, 12 deg"
+echo "plane file: height $height m, pitch $pitch deg"
+
+echo "--- the detector loads it"
+lcm-logger -q -f "$work/recorded.lcmlog" &
+logger_pid=$!
+"$detector" --plane "$work/plane.yaml" >"$work/detector.log" 2>&1 &
+detector_pid=$!
+sleep 0.8
+lcm-logplayer "$fixtures/detector_replay_input.lcmlog" >/dev/null
+sleep 0.5
+kill -TERM "$detector_pid"
+status=0
+wait "$detector_pid" || status=$?
+sleep 0.3
+kill -INT "$logger_pid"
+wait "$logger_pid" || true
+cat "$work/detector.log"
+[ "$status" -eq 0 ] || fail "detector exited with $status"
+grep -q "plane $work/plane.yaml: camera height 0.55" "$work/detector.log" || fail "detector did not load the plane"
+"$checker" "$work/recorded.lcmlog" --frames 24
+
+echo "--- an implausible fit is refused"
+printf 'fit:\n  max_camera_height_m: 1.0\n' >"$work/strict.yaml"
+status=0
+"$calibrate" -o "$work/refused.yaml" -c "$work/strict.yaml" --from-file "$real_data/cape_tunnel/Data/seq_example/depth_0.png" \
+  --file-format mm --intrinsics 575.93 576.41 315.15 230.59 >"$work/refused.log" 2>&1 || status=$?
+cat "$work/refused.log"
+[ "$status" -eq 3 ] || fail "expected exit 3, got $status"
+grep -q "refused: camera height 1.3" "$work/refused.log" || fail "no reason given"
+[ ! -e "$work/refused.yaml" ] || fail "a refused fit wrote a plane file"
+
+echo "--- no sensor"
+printf 'timeout_s: 0.5\n' >"$work/quick.yaml"
+status=0
+"$calibrate" -o "$work/none.yaml" -c "$work/quick.yaml" >"$work/none.log" 2>&1 || status=$?
+cat "$work/none.log"
+[ "$status" -eq 3 ] || fail "expected exit 3, got $status"
+grep -q "no usable DEPTH frame" "$work/none.log" || fail "no clear message"
+echo "calibrate system test: 4 passed, 0 failed"
