@@ -160,7 +160,7 @@ void ObstacleDetector::prepare(const DepthImage& frame) {
   column_index_.resize(frame.width);
   for (int u = 0; u < frame.width; ++u) column_index_[u] = static_cast<float>(u);
   invalid_.assign(frame.width + 2 * kMaxLanes, 0);
-  changed_.assign(frame.width + 8, 0);
+  changed_.assign(frame.width + 64, 0);
   // Three rows in use and a fourth of valid, outside-the-grid pixels for the image's edges.
   key_ring_.assign(4 * static_cast<std::size_t>(frame.width),
                    params_.grid.numCells() * kNumPixelClassSlots + static_cast<std::int32_t>(PixelClass::kFloor));
@@ -355,20 +355,26 @@ inline __attribute__((always_inline)) void flagChanges(const std::int32_t* keys,
 }
 
 // Adds each run of equal keys to its counter. Runs are long (neighbouring pixels mostly share a cell
-// and a class), so `changed` is scanned eight bytes at a time; it must be readable in whole words
-// past the row.
-inline void countRuns(const std::int32_t* keys, const std::uint8_t* changed, int width, std::uint32_t* counts) {
+// and a class): the change flags are packed into one bit a pixel, 64 pixels a word, so that the scan
+// takes one branch per change and one per 64 pixels. `changed` must be readable in whole 8-byte
+// words past the row.
+inline __attribute__((always_inline)) void countRuns(const std::int32_t* keys, const std::uint8_t* changed, int width, std::uint32_t* counts) {
   std::int32_t run_key = keys[0];
   int run_start = 0;
-  for (int word_start = 0; word_start < width; word_start += 8) {
-    std::uint64_t word;
-    std::memcpy(&word, changed + word_start, sizeof word);
-    word &= 0x0101010101010101ULL;
-    while (word != 0) {
-      const int u = word_start + __builtin_ctzll(word) / 8;
-      word &= word - 1;
-      if (u >= width) break;
-      if (u == 0) continue;
+  for (int block = 0; block < width; block += 64) {
+    std::uint64_t bits = 0;
+    for (int byte = 0; byte < 64 && block + byte < width; byte += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, changed + block + byte, sizeof word);
+      // One bit per byte: byte i's low bit lands in bit 56 + i, then shifts down to bit i.
+      const std::uint64_t packed = ((word & 0x0101010101010101ULL) * 0x0102040810204080ULL) >> 56;
+      bits |= packed << byte;
+    }
+    if (block + 64 > width) bits &= (std::uint64_t{1} << (width - block)) - 1;
+    if (block == 0) bits &= ~std::uint64_t{1};
+    while (bits != 0) {
+      const int u = block + __builtin_ctzll(bits);
+      bits &= bits - 1;
       counts[run_key] += static_cast<std::uint32_t>(u - run_start);
       run_key = keys[u];
       run_start = u;
@@ -386,7 +392,7 @@ struct ObstacleDetector::FramePass {
   const std::vector<RowCoefficients>* rows;
   std::int32_t* key_ring;        // 3 rows in use + 1 row of valid outside-grid pixels
   std::int32_t* invalid;         // width + 2 * kMaxLanes
-  std::uint8_t* changed;         // width + 8
+  std::uint8_t* changed;         // width + 64
   std::uint32_t* counts;
   PixelClass* classes;           // or nullptr
   bool raw;
@@ -398,9 +404,9 @@ template <int N>
 inline __attribute__((always_inline)) void runFramePass(const ObstacleDetector::FramePass& pass) {
   const int width = pass.in.width, height = pass.frame->height;
   RowInputs in = pass.in;
-  auto key_row = [&](int v) { return pass.key_ring + static_cast<std::size_t>(v % 3) * width; };
+  auto key_row = [&](int v) __attribute__((always_inline)) { return pass.key_ring + static_cast<std::size_t>(v % 3) * width; };
   const std::int32_t* outside_row = pass.key_ring + 3 * static_cast<std::size_t>(width);
-  auto classify = [&](int v) {
+  auto classify = [&](int v) __attribute__((always_inline)) {
     const std::size_t offset = static_cast<std::size_t>(v) * width;
     in.samples = pass.frame->pixels.data() + offset;
     in.masked = pass.in.masked + offset;
@@ -414,7 +420,7 @@ inline __attribute__((always_inline)) void runFramePass(const ObstacleDetector::
     if (pass.raw) classifyRow<N, true>(in, key_row(v));
     else classifyRow<N, false>(in, key_row(v));
   };
-  auto finish = [&](int v) {
+  auto finish = [&](int v) __attribute__((always_inline)) {
     std::int32_t* keys = key_row(v);
     markPoles<N>(v > 0 ? key_row(v - 1) : outside_row, keys, v + 1 < height ? key_row(v + 1) : outside_row, width,
                  pass.invalid + (ObstacleDetector::kMaxLanes - N));
