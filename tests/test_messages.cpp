@@ -80,6 +80,7 @@ TEST(GridMessage, CarriesTheFlagsAndTheSourceFrame) {
   EXPECT_EQ(one.cells[9], obstacle_grid_t::CELL_FLOOR);
   EXPECT_EQ(one.num_obstacle_cells, 2);
   EXPECT_EQ(one.num_pole_cells, 1);
+  EXPECT_EQ(one.num_pass_under_pixels, 0);
   // With two points needed, the single point of cell 7 is not an obstacle.
   const obstacle_grid_t two = gridToMessage(d, 77, 5, 2);
   EXPECT_EQ(two.num_obstacle_cells, 1);

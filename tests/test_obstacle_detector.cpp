@@ -10,7 +10,8 @@ namespace {
 
 // A 4 x 3 image from a level camera 1 m above the floor, fx = fy = 2, cx = 1.5, cy = 0, millimetres.
 // Camera frame y points down, so height h = 1 - p_y = 1 - v z / 2, and the ground frame has
-// x = z, y = -p_x = -(u - 1.5) z / 2. Every class, cell and pole below is worked out by hand.
+// x = z, y = -p_x = -(u - 1.5) z / 2. A pixel's ray meets the floor at z = 2 / v (row 1: 2 m, row 2:
+// 1 m), which is where floor and pole pixels go. Every class, cell and pole below is worked out by hand.
 DepthImage handMadeFrame() {
   DepthImage f;
   f.width = 4;
@@ -69,28 +70,32 @@ TEST_P(HandMadeImage, ClassesCellsPolesAndValidityAreTheHandWorkedOnes) {
   EXPECT_EQ(d.num_invalid, 3);
   EXPECT_DOUBLE_EQ(d.invalidRatio(), 0.25);
 
-  // (1,1): z 1.6, y = 0.5 * 1.6 / 2 = 0.4 -> cell (12, 23). (3,2): z 0.9, y = -0.675 -> (7, 14).
+  // Obstacles are projected along the normal: (1,1): z 1.6, y = 0.5 * 1.6 / 2 = 0.4 -> cell (12, 23);
+  // (3,2): z 0.9, y = -0.675 -> (7, 14).
   EXPECT_EQ(d.count(cell(12, 23), C::kObstacle), 1u);
   EXPECT_EQ(d.count(cell(7, 14), C::kObstacle), 1u);
-  // Poles: (0,1) z 2, y 1.5 -> (16, 32); (0,2) z 1, y 0.75 -> (8, 26); (2,2) z 1.04, y -0.26 -> (8, 17).
+  // Poles where their rays meet the floor: (0,1) z 2, y 1.5 -> (16, 32); (0,2) z 1, y 0.75 -> (8, 26);
+  // (2,2) z 1 (measured 1.04), y -0.25 -> (8, 18).
   EXPECT_EQ(d.count(cell(16, 32), C::kPoleFloor), 1u);
   EXPECT_EQ(d.count(cell(8, 26), C::kPoleFloor), 1u);
-  EXPECT_EQ(d.count(cell(8, 17), C::kPoleFloor), 1u);
-  // Floor (3,1): z 1.95, y -1.4625 -> (15, 8). Below floor (2,1): z 2.5, y -0.625 -> (20, 15).
-  EXPECT_EQ(d.count(cell(15, 8), C::kFloor), 1u);
-  EXPECT_EQ(d.count(cell(20, 15), C::kBelowFloor), 1u);
-  // Pass-under (2,0): z 3, y -0.75 -> (24, 14); (3,0): z 2.8, y -2.1 -> (22, 3).
-  EXPECT_EQ(d.count(cell(24, 14), C::kPassUnder), 1u);
-  EXPECT_EQ(d.count(cell(22, 3), C::kPassUnder), 1u);
+  EXPECT_EQ(d.count(cell(8, 18), C::kPoleFloor), 1u);
+  // Floor (3,1): z 2 (measured 1.95), y -1.5 -> (16, 8).
+  EXPECT_EQ(d.count(cell(16, 8), C::kFloor), 1u);
+  // Below-floor and pass-under pixels are counted, not gridded.
+  EXPECT_EQ(d.countOutsideGrid(C::kBelowFloor), 1u);
+  EXPECT_EQ(d.countOutsideGrid(C::kPassUnder), 2u);
 
   const auto flags = cellFlags(d, 1);
   EXPECT_EQ(flags[cell(12, 23)], kCellObstacle);
-  EXPECT_EQ(flags[cell(8, 17)], kCellPole | kCellFloor);
-  EXPECT_EQ(flags[cell(15, 8)], kCellFloor);
-  EXPECT_EQ(flags[cell(22, 3)], kCellPassUnder);
-  int occupied = 0;
-  for (auto f : flags) occupied += (f & (kCellObstacle | kCellPole)) != 0;
+  EXPECT_EQ(flags[cell(8, 18)], kCellPole | kCellFloor);
+  EXPECT_EQ(flags[cell(16, 8)], kCellFloor);
+  int occupied = 0, floor = 0;
+  for (auto f : flags) {
+    occupied += (f & (kCellObstacle | kCellPole)) != 0;
+    floor += (f & kCellFloor) != 0;
+  }
   EXPECT_EQ(occupied, 5);
+  EXPECT_EQ(floor, 4);
 }
 
 INSTANTIATE_TEST_SUITE_P(VectorPaths, HandMadeImage, ::testing::ValuesIn(ObstacleDetector::availableVectorPaths()));
@@ -145,16 +150,18 @@ TEST(ObstacleDetector, RejectsAFrameOfAnotherSize) {
   EXPECT_THROW(detector.detect(handMadeFrame(), d), std::invalid_argument);
 }
 
-// The fast detector against the literal eq. 4-7 on full frames. Float against double changes the
-// cell of a pixel lying within about 1e-6 of a cell edge, so a handful of pixels may move; cell flags
-// must agree almost everywhere, and the validity figures exactly.
+// The fast detector against the literal eq. 4-7 on full frames, with floor pixels placed by the same
+// rule. Float against double changes the cell of a pixel lying within about 1e-6 of a cell edge, so a
+// handful of pixels may move; cell flags must agree almost everywhere, and the validity figures
+// exactly.
 void expectAgreesWithLiteral(const DepthImage& frame, const GroundPlane& plane, const CalibrationMask& mask) {
   for (auto path : {ObstacleDetector::VectorPath::kBaseline, ObstacleDetector::bestVectorPath()}) {
     ObstacleDetector detector(DetectorParams{}, plane, mask);
     detector.setVectorPath(path);
     FrameDetection fast;
     detector.detect(frame, fast);
-    const FrameDetection literal = detectObstaclesLiteral(frame, DetectorParams{}, plane, mask);
+    const FrameDetection literal =
+        detectObstaclesLiteral(frame, DetectorParams{}, plane, mask, FloorCellRule::kRayFloorIntersection);
     EXPECT_EQ(fast.num_invalid, literal.num_invalid);
     EXPECT_EQ(fast.num_invalid_unmasked, literal.num_invalid_unmasked);
     long differing_pixels = 0;
@@ -181,6 +188,40 @@ TEST(ObstacleDetector, AgreesWithTheLiteralPaperEquationsOnRealFrames) {
     ASSERT_TRUE(c.fit.acceptable());
     expectAgreesWithLiteral(frame, c.calibration.plane,
                             CalibrationMask::borderFromFrames({frame}, 0.95, 0.3, 10.0));
+  }
+}
+
+// The two rules for where a pole goes differ by the floor pixel's height error times distance over
+// camera height: on real frames nearly every pole cell of one rule has one of the other within a cell.
+TEST(ObstacleDetector, PoleCellsOfBothFloorRulesAgreeWithinACell) {
+  for (const char* name : {"nyu_raw_basement", "cape_tunnel", "nyu_dining_1"}) {
+    SCOPED_TRACE(name);
+    const DepthImage frame = loadRealFrame(realFrame(name));
+    const CalibrationResult c = calibrate({frame}, CalibrationParams{});
+    const CalibrationMask mask = CalibrationMask::borderFromFrames({frame}, 0.95, 0.3, 10.0);
+    const auto paper = cellFlags(
+        detectObstaclesLiteral(frame, DetectorParams{}, c.calibration.plane, mask, FloorCellRule::kProjectMeasuredPoint), 1);
+    const auto ours = cellFlags(
+        detectObstaclesLiteral(frame, DetectorParams{}, c.calibration.plane, mask, FloorCellRule::kRayFloorIntersection), 1);
+    const GridGeometry g;
+    auto matched_share = [&](const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+      int poles = 0, matched = 0;
+      for (int ix = 0; ix < g.numX(); ++ix)
+        for (int iy = 0; iy < g.numY(); ++iy) {
+          if (!(a[ix * g.numY() + iy] & kCellPole)) continue;
+          ++poles;
+          bool near = false;
+          for (int dx = -1; dx <= 1; ++dx)
+            for (int dy = -1; dy <= 1; ++dy) {
+              const int jx = ix + dx, jy = iy + dy;
+              if (jx >= 0 && jx < g.numX() && jy >= 0 && jy < g.numY()) near |= (b[jx * g.numY() + jy] & kCellPole) != 0;
+            }
+          matched += near;
+        }
+      return poles ? double(matched) / poles : 1.0;
+    };
+    EXPECT_GT(matched_share(paper, ours), 0.85);
+    EXPECT_GT(matched_share(ours, paper), 0.85);
   }
 }
 

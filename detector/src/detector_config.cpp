@@ -33,7 +33,7 @@ DetectorConfig loadDetectorConfig(ConfigReader r) {
     grid.y_max_m = g.getInRange("y_max_m", grid.y_max_m, -20.0, 20.0);
     if (grid.numX() < 1) g.fail("x_max_m", "must exceed x_min_m by at least one cell");
     if (grid.numY() < 1) g.fail("y_max_m", "must exceed y_min_m by at least one cell");
-    if (grid.numX() > 1000 || grid.numY() > 1000) g.fail("cell_size_m", "gives more than 1000 cells along a side");
+    if (grid.numCells() >= 65535) g.fail("cell_size_m", "gives " + std::to_string(grid.numCells()) + " cells; the most is 65534");
     g.finish();
   }
   c.plane_file = r.get<std::string>("plane_file", "");

@@ -23,8 +23,9 @@ obstacle_grid_t gridToMessage(const FrameDetection& d, std::int64_t utime, std::
     msg.num_pole_cells += (f & kCellPole) != 0;
   }
   static_assert(kCellObstacle == obstacle_grid_t::CELL_OBSTACLE && kCellPole == obstacle_grid_t::CELL_POLE &&
-                kCellFloor == obstacle_grid_t::CELL_FLOOR && kCellPassUnder == obstacle_grid_t::CELL_PASS_UNDER &&
-                kCellBelowFloor == obstacle_grid_t::CELL_BELOW_FLOOR);
+                kCellFloor == obstacle_grid_t::CELL_FLOOR);
+  msg.num_pass_under_pixels = static_cast<std::int32_t>(d.countOutsideGrid(PixelClass::kPassUnder));
+  msg.num_below_floor_pixels = static_cast<std::int32_t>(d.countOutsideGrid(PixelClass::kBelowFloor));
   return msg;
 }
 

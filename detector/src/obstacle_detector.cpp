@@ -6,6 +6,10 @@
 #include <stdexcept>
 #include <string>
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 namespace poleguard {
 
 int GridGeometry::numX() const { return static_cast<int>(std::lround((x_max_m - x_min_m) / cell_size_m)); }
@@ -115,8 +119,6 @@ std::vector<std::uint8_t> cellFlags(const FrameDetection& d, int min_obstacle_po
     if (d.count(cell, PixelClass::kObstacle) >= threshold) f |= kCellObstacle;
     if (d.count(cell, PixelClass::kPoleFloor) > 0) f |= kCellPole;
     if (d.count(cell, PixelClass::kFloor) + d.count(cell, PixelClass::kPoleFloor) > 0) f |= kCellFloor;
-    if (d.count(cell, PixelClass::kPassUnder) > 0) f |= kCellPassUnder;
-    if (d.count(cell, PixelClass::kBelowFloor) > 0) f |= kCellBelowFloor;
     flags[cell] = f;
   }
   return flags;
@@ -126,6 +128,8 @@ ObstacleDetector::ObstacleDetector(DetectorParams params, GroundPlane plane, Cal
     : params_(params), plane_(plane.normalised()), mask_(std::move(mask)), masked_count_(mask_.maskedCount()),
       vector_path_(bestVectorPath()) {
   if (params_.grid.numCells() <= 0) throw std::invalid_argument("the grid has no cells");
+  // The per-pixel floor-cell table holds 16-bit cell indices, with numCells() meaning "outside".
+  if (params_.grid.numCells() >= 65535) throw std::invalid_argument("the grid has 65535 cells or more");
 }
 
 void ObstacleDetector::setPlane(const GroundPlane& plane) {
@@ -159,296 +163,135 @@ void ObstacleDetector::prepare(const DepthImage& frame) {
   }
   column_index_.resize(frame.width);
   for (int u = 0; u < frame.width; ++u) column_index_[u] = static_cast<float>(u);
-  invalid_.assign(frame.width + 2 * kMaxLanes, 0);
-  changed_.assign(frame.width + 64, 0);
-  // Three rows in use and a fourth of valid, outside-the-grid pixels for the image's edges.
-  key_ring_.assign(4 * static_cast<std::size_t>(frame.width),
-                   params_.grid.numCells() * kNumPixelClassSlots + static_cast<std::int32_t>(PixelClass::kFloor));
+
+  // Floor and pole pixels go to the cell where their ray meets the floor plane: such a pixel lies on
+  // the floor within tau, and the ray's intersection is its position without the depth noise, which
+  // along a grazing ray moves the measured point by noise * distance / height.
+  const auto& g = params_.grid;
+  floor_cells_.assign(static_cast<std::size_t>(frame.width) * frame.height, static_cast<std::uint16_t>(g.numCells()));
+  for (int v = 0; v < frame.height; ++v)
+    for (int u = 0; u < frame.width; ++u) {
+      const Eigen::Vector3d ray((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
+      const double toward_floor = plane_.normal.dot(ray);
+      if (toward_floor >= 0.0) continue;  // the ray never reaches the floor
+      const Eigen::Vector3d on_floor = ray * (-plane_.offset / toward_floor);
+      const Eigen::Vector3d q = ground.fromCamera(on_floor);
+      if (const auto cell = g.cellIndex(q.x(), q.y()))
+        floor_cells_[static_cast<std::size_t>(v) * frame.width + u] = static_cast<std::uint16_t>(*cell);
+    }
+
+  // The mask as one bit a pixel, rows padded to whole 8-byte words.
+  mask_stride_ = (frame.width + 63) / 64 * 8 + 8;
+  mask_bits_.assign(static_cast<std::size_t>(mask_stride_) * frame.height, 0);
+  for (int v = 0; v < frame.height; ++v)
+    for (int u = 0; u < frame.width; ++u)
+      if (mask_.masked[static_cast<std::size_t>(v) * frame.width + u])
+        mask_bits_[static_cast<std::size_t>(v) * mask_stride_ + u / 8] |= static_cast<std::uint8_t>(1u << (u % 8));
+
+  // Work rows: three of keys and of classes (the pole test looks one row up and down), plus a row of
+  // floor classes standing in above the first and below the last row.
+  class_stride_ = frame.width + 2 * kMaxLanes + 32;
+  keys_.assign(3 * static_cast<std::size_t>(frame.width) + kMaxLanes, 0);
+  class_rows_.assign(4 * static_cast<std::size_t>(class_stride_), static_cast<std::uint8_t>(PixelClass::kFloor));
+  poles_.assign(frame.width + 32, 0);
+  invalid_.assign(frame.width + 64, 0);
   prepared_intrinsics_ = k;
   prepared_width_ = frame.width;
 }
 
-namespace {
+// The per-pixel passes live in detector_kernels.inl, compiled twice: for baseline x86-64 (SSE2, 4
+// lanes) and, under a target pragma, for AVX2 (8 lanes), chosen at run time. Other CPUs get the
+// generic 4-lane copy. Neither copy enables FMA and the build does not contract a * b + c, so the
+// copies give bit-identical results.
+namespace detector_kernels {
 
-// The per-pixel work is written once with GCC/Clang vector extensions (the auto-vectoriser gives up
-// on it easily) for a lane count N, and compiled twice: N = 4 for any x86-64 (SSE2) or ARM64 (NEON)
-// CPU, and N = 8 for CPUs with AVX2, chosen at run time. No FMA is enabled in either and the build
-// does not contract a * b + c, so both give bit-identical results.
-template <int N>
-struct VectorTypes;
-// GCC ignores vector_size on a type that depends on a template parameter, so each width is spelt out.
-template <>
-struct VectorTypes<4> {
-  using f32 = float __attribute__((vector_size(16)));
-  using i32 = std::int32_t __attribute__((vector_size(16)));
-  using u16 = std::uint16_t __attribute__((vector_size(8)));
-  using u8 = std::uint8_t __attribute__((vector_size(4)));
-  using i16 = std::int16_t __attribute__((vector_size(8)));
-  using i8 = std::int8_t __attribute__((vector_size(4)));
-};
-template <>
-struct VectorTypes<8> {
-  using f32 = float __attribute__((vector_size(32)));
-  using i32 = std::int32_t __attribute__((vector_size(32)));
-  using u16 = std::uint16_t __attribute__((vector_size(16)));
-  using u8 = std::uint8_t __attribute__((vector_size(8)));
-  using i16 = std::int16_t __attribute__((vector_size(16)));
-  using i8 = std::int8_t __attribute__((vector_size(8)));
-};
-
-template <int N>
-struct Lanes : VectorTypes<N> {
-  using f32 = typename VectorTypes<N>::f32;
-  using i32 = typename VectorTypes<N>::i32;
-
-  template <typename V, typename T>
-  static inline __attribute__((always_inline)) V load(const T* p) {
-    V v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-  }
-  static inline __attribute__((always_inline)) i32 select(i32 mask, i32 a, i32 b) { return (mask & a) | (~mask & b); }
-  static inline __attribute__((always_inline)) f32 select(i32 mask, f32 a, f32 b) { return (f32)select(mask, (i32)a, (i32)b); }
-  static inline __attribute__((always_inline)) f32 splat(float x) { return f32{} + x; }
-  static inline __attribute__((always_inline)) i32 splat(std::int32_t x) { return i32{} + x; }
-};
-
-struct RowInputs {
+// What the passes over a frame need, in plain pointers and floats.
+struct FramePass {
+  int width, height;
   const std::uint16_t* samples;
-  const std::uint8_t* masked;
-  const float* column;
-  int width;
-  // h = z * (height0 + height_du * u) + offset; likewise for the ground coordinates, in cells.
-  float height0, height_du, forward0, forward_du, left0, left_du, offset;
-  float tau, tau_h, min_depth, max_depth;
-  float slope, inverse_offset;  // raw 11-bit only
-  float x_min, y_min, num_x, num_y;  // grid edges and size in cells
-  float row_key_stride;  // num_y * kNumPixelClassSlots: the key step from one grid row (ix) to the next
-  std::int32_t outside_key;
-};
-
-constexpr auto kClassMask = std::int32_t{kNumPixelClassSlots - 1};
-
-// Zero-extends N mask bytes to N 32-bit lanes. Going through 16 bits keeps GCC 12 from turning the
-// conversion into one insert per lane.
-template <int N>
-inline __attribute__((always_inline)) typename Lanes<N>::i32 widenBytes(const std::uint8_t* p) {
-  using L = Lanes<N>;
-  return __builtin_convertvector(
-      __builtin_convertvector(L::template load<typename L::u8>(p), typename L::u16), typename L::i32);
-}
-
-// Keys of N pixels starting at column u: cell * kNumPixelClassSlots + class, where the extra cell
-// num_cells collects invalid pixels and pixels outside the grid.
-template <int N, bool kRaw>
-inline __attribute__((always_inline)) typename Lanes<N>::i32 classifyLanes(const RowInputs& in,
-                                                                            const std::uint16_t* samples,
-                                                                            const std::uint8_t* masked,
-                                                                            const float* column) {
-  using L = Lanes<N>;
-  using f32 = typename L::f32;
-  using i32 = typename L::i32;
-  const f32 sample = __builtin_convertvector(L::template load<typename L::u16>(samples), f32);
-  const f32 u_f = L::template load<f32>(column);
-
-  f32 z;
-  i32 valid;
-  if constexpr (kRaw) {
-    const f32 inverse_depth = sample * in.slope + in.inverse_offset;
-    const i32 has_depth = (sample < float(DepthEncoding::kRawNoReading)) & (inverse_depth > 0.0f);
-    // Pixels without depth divide by 1 instead: their lanes are discarded below.
-    z = L::splat(1.0f) / L::select(has_depth, inverse_depth, L::splat(1.0f));
-    valid = has_depth & (z >= in.min_depth) & (z <= in.max_depth);
-  } else {
-    z = sample * 0.001f;
-    valid = (z >= in.min_depth) & (z <= in.max_depth);
-  }
-  const f32 h = z * (in.height0 + in.height_du * u_f) + in.offset;
-  // Grid coordinates in cells: the row coefficients already include 1 / cell size.
-  const f32 x_cells = z * (in.forward0 + in.forward_du * u_f) - in.x_min;
-  const f32 y_cells = z * (in.left0 + in.left_du * u_f) - in.y_min;
-  const i32 in_grid = valid & (x_cells >= 0.0f) & (x_cells < in.num_x) & (y_cells >= 0.0f) & (y_cells < in.num_y);
-  // Lanes outside the grid are zeroed (all bits clear is 0.0f) so that every conversion is in range.
-  const f32 ix = __builtin_convertvector(__builtin_convertvector((f32)((i32)x_cells & in_grid), i32), f32);
-  const i32 iy = __builtin_convertvector((f32)((i32)y_cells & in_grid), i32);
-  const i32 cell_key = __builtin_convertvector(ix * in.row_key_stride, i32) + iy * kNumPixelClassSlots;
-
-  // With masks of -1: below floor 5, floor 5 - 3 = 2, obstacle 2 + 1 = 3, pass-under 3 + 1 = 4.
-  static_assert(int(PixelClass::kBelowFloor) == 5 && int(PixelClass::kFloor) == 2 &&
-                int(PixelClass::kObstacle) == 3 && int(PixelClass::kPassUnder) == 4);
-  const i32 valid_class = 5 + ((h >= -in.tau) & -3) - (h > in.tau) - (h > in.tau_h);
-  // The mask holds 0 or 1, which are kNoReading and kNoReadingMasked.
-  static_assert(int(PixelClass::kNoReading) == 0 && int(PixelClass::kNoReadingMasked) == 1);
-  const i32 invalid_class = widenBytes<N>(masked);
-  return (((cell_key - in.outside_key) & in_grid) + in.outside_key) + L::select(valid, valid_class, invalid_class);
-}
-
-template <int N, bool kRaw>
-inline __attribute__((always_inline)) void classifyRow(const RowInputs& in, std::int32_t* keys) {
-  int u = 0;
-  for (; u + N <= in.width; u += N) {
-    const auto k = classifyLanes<N, kRaw>(in, in.samples + u, in.masked + u, in.column + u);
-    std::memcpy(keys + u, &k, sizeof k);
-  }
-  if (u == in.width) return;
-  // The last partial group goes through the same code on padded copies.
-  const int rest = in.width - u;
-  std::uint16_t samples[N] = {};
-  std::uint8_t masked[N] = {};
-  float column[N] = {};
-  std::memcpy(samples, in.samples + u, rest * sizeof(std::uint16_t));
-  std::memcpy(masked, in.masked + u, rest);
-  std::memcpy(column, in.column + u, rest * sizeof(float));
-  const auto k = classifyLanes<N, kRaw>(in, samples, masked, column);
-  std::memcpy(keys + u, &k, rest * sizeof(std::int32_t));
-}
-
-// Turns floor pixels with an unmasked invalid pixel among their 8 neighbours into pole pixels.
-// `invalid` has room for width + 2 * N entries; entries outside [N, N + width) stay 0.
-template <int N>
-inline __attribute__((always_inline)) void markPoles(const std::int32_t* above, std::int32_t* row,
-                                                    const std::int32_t* below, int width, std::int32_t* invalid) {
-  using L = Lanes<N>;
-  using i32 = typename L::i32;
-  constexpr auto kNoReading = std::int32_t(PixelClass::kNoReading);
-  constexpr auto kToPole = std::int32_t(PixelClass::kPoleFloor) - std::int32_t(PixelClass::kFloor);
-  std::int32_t* column_invalid = invalid + N;
-  const int whole = width - width % N;
-  for (int u = 0; u < whole; u += N) {
-    const i32 a = L::template load<i32>(above + u), r = L::template load<i32>(row + u),
-              b = L::template load<i32>(below + u);
-    const i32 any = ((a & kClassMask) == kNoReading) | ((r & kClassMask) == kNoReading) |
-                    ((b & kClassMask) == kNoReading);
-    std::memcpy(column_invalid + u, &any, sizeof any);
-  }
-  for (int u = whole; u < width; ++u)
-    column_invalid[u] = -static_cast<std::int32_t>(((above[u] & kClassMask) == kNoReading) |
-                                                   ((row[u] & kClassMask) == kNoReading) |
-                                                   ((below[u] & kClassMask) == kNoReading));
-  for (int u = 0; u < whole; u += N) {
-    const i32 near = L::template load<i32>(column_invalid + u - 1) | L::template load<i32>(column_invalid + u) |
-                     L::template load<i32>(column_invalid + u + 1);
-    i32 r = L::template load<i32>(row + u);
-    r += near & ((r & kClassMask) == std::int32_t(PixelClass::kFloor)) & kToPole;
-    std::memcpy(row + u, &r, sizeof r);
-  }
-  for (int u = whole; u < width; ++u) {
-    const bool near = column_invalid[u - 1] | column_invalid[u] | column_invalid[u + 1];
-    if (near && (row[u] & kClassMask) == std::int32_t(PixelClass::kFloor)) row[u] += kToPole;
-  }
-}
-
-// Flags (nonzero byte) where a key differs from its left neighbour; changed[0] is set. The
-// narrowing goes through 16 bits, which GCC 12 turns into packs instead of one extract per lane.
-template <int N>
-inline __attribute__((always_inline)) void flagChanges(const std::int32_t* keys, int width, std::uint8_t* changed) {
-  using L = Lanes<N>;
-  using i32 = typename L::i32;
-  changed[0] = 1;
-  int u = 1;
-  for (; u + N <= width; u += N) {
-    const i32 differs = L::template load<i32>(keys + u) != L::template load<i32>(keys + u - 1);
-    const auto bytes = __builtin_convertvector(__builtin_convertvector(differs, typename L::i16), typename L::i8);
-    std::memcpy(changed + u, &bytes, sizeof bytes);
-  }
-  for (; u < width; ++u) changed[u] = keys[u] != keys[u - 1];
-}
-
-// Adds each run of equal keys to its counter. Runs are long (neighbouring pixels mostly share a cell
-// and a class): the change flags are packed into one bit a pixel, 64 pixels a word, so that the scan
-// takes one branch per change and one per 64 pixels. `changed` must be readable in whole 8-byte
-// words past the row.
-inline __attribute__((always_inline)) void countRuns(const std::int32_t* keys, const std::uint8_t* changed, int width, std::uint32_t* counts) {
-  std::int32_t run_key = keys[0];
-  int run_start = 0;
-  for (int block = 0; block < width; block += 64) {
-    std::uint64_t bits = 0;
-    for (int byte = 0; byte < 64 && block + byte < width; byte += 8) {
-      std::uint64_t word;
-      std::memcpy(&word, changed + block + byte, sizeof word);
-      // One bit per byte: byte i's low bit lands in bit 56 + i, then shifts down to bit i.
-      const std::uint64_t packed = ((word & 0x0101010101010101ULL) * 0x0102040810204080ULL) >> 56;
-      bits |= packed << byte;
-    }
-    if (block + 64 > width) bits &= (std::uint64_t{1} << (width - block)) - 1;
-    if (block == 0) bits &= ~std::uint64_t{1};
-    while (bits != 0) {
-      const int u = block + __builtin_ctzll(bits);
-      bits &= bits - 1;
-      counts[run_key] += static_cast<std::uint32_t>(u - run_start);
-      run_key = keys[u];
-      run_start = u;
-    }
-  }
-  counts[run_key] += static_cast<std::uint32_t>(width - run_start);
-}
-
-}  // namespace
-
-// All that the row loop needs, gathered so that one function per instruction set can run it.
-struct ObstacleDetector::FramePass {
-  RowInputs in;
-  const DepthImage* frame;
-  const std::vector<RowCoefficients>* rows;
-  std::int32_t* key_ring;        // 3 rows in use + 1 row of valid outside-grid pixels
-  std::int32_t* invalid;         // width + 2 * kMaxLanes
-  std::uint8_t* changed;         // width + 64
-  std::uint32_t* counts;
-  PixelClass* classes;           // or nullptr
   bool raw;
+  float slope, inverse_offset;  // raw 11-bit: 1/z = slope * raw + inverse_offset
+  float min_depth, max_depth, offset, tau, tau_h;
+  const ObstacleDetector::RowCoefficients* rows;
+  const float* column;              // u as a float, u = 0 .. width - 1
+  const std::uint16_t* floor_cells; // per pixel: the cell where its ray meets the floor, or outside_cell
+  const std::uint8_t* mask_bits;    // one bit a pixel, mask_stride bytes a row
+  int mask_stride;
+  float x_min, y_min, num_x, num_y, num_y_cells;  // grid in cells
+  std::int32_t outside_cell;
+  std::int32_t* keys;       // 3 rows of width (+ padding): cell * kNumPixelClassSlots + class
+  std::uint8_t* classes;    // 4 rows of class_stride; row 3 is all floor (the image's edges)
+  int class_stride;
+  std::uint8_t* poles;      // width + padding
+  std::uint8_t* invalid;    // width + padding
+  std::uint32_t* counts;
+  std::uint8_t* classes_out;  // or nullptr
 };
 
-namespace {
-
-template <int N>
-inline __attribute__((always_inline)) void runFramePass(const ObstacleDetector::FramePass& pass) {
-  const int width = pass.in.width, height = pass.frame->height;
-  RowInputs in = pass.in;
-  auto key_row = [&](int v) __attribute__((always_inline)) { return pass.key_ring + static_cast<std::size_t>(v % 3) * width; };
-  const std::int32_t* outside_row = pass.key_ring + 3 * static_cast<std::size_t>(width);
-  auto classify = [&](int v) __attribute__((always_inline)) {
-    const std::size_t offset = static_cast<std::size_t>(v) * width;
-    in.samples = pass.frame->pixels.data() + offset;
-    in.masked = pass.in.masked + offset;
-    const auto& r = (*pass.rows)[v];
-    in.height0 = r.height0;
-    in.height_du = r.height_du;
-    in.forward0 = r.forward0;
-    in.forward_du = r.forward_du;
-    in.left0 = r.left0;
-    in.left_du = r.left_du;
-    if (pass.raw) classifyRow<N, true>(in, key_row(v));
-    else classifyRow<N, false>(in, key_row(v));
-  };
-  auto finish = [&](int v) __attribute__((always_inline)) {
-    std::int32_t* keys = key_row(v);
-    markPoles<N>(v > 0 ? key_row(v - 1) : outside_row, keys, v + 1 < height ? key_row(v + 1) : outside_row, width,
-                 pass.invalid + (ObstacleDetector::kMaxLanes - N));
-    flagChanges<N>(keys, width, pass.changed);
-    countRuns(keys, pass.changed, width, pass.counts);
-    if (pass.classes) {
-      PixelClass* dst = pass.classes + static_cast<std::size_t>(v) * width;
-      for (int u = 0; u < width; ++u) dst[u] = static_cast<PixelClass>(keys[u] & kClassMask);
-    }
-  };
-  // Row v is final once row v + 1 is classified (poles look one row up and down).
-  for (int v = 0; v < height; ++v) {
-    classify(v);
-    if (v > 0) finish(v - 1);
-  }
-  finish(height - 1);
+namespace baseline {
+constexpr int N = 4;
+using f32 = float __attribute__((vector_size(16)));
+using i32 = std::int32_t __attribute__((vector_size(16)));
+using u8x16 = std::uint8_t __attribute__((vector_size(16)));
+using i16 = std::int16_t __attribute__((vector_size(8)));
+using i8 = std::int8_t __attribute__((vector_size(4)));
+#if defined(__x86_64__)
+inline i32 widenU16(const std::uint16_t* p) {
+  const __m128i words = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p));
+  return (i32)_mm_unpacklo_epi16(words, _mm_setzero_si128());
 }
-
-void runFramePassBaseline(const ObstacleDetector::FramePass& pass) { runFramePass<4>(pass); }
+inline i32 widenU8(const std::uint8_t* p) {
+  std::int32_t word;
+  std::memcpy(&word, p, sizeof word);
+  const __m128i zero = _mm_setzero_si128();
+  return (i32)_mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(word), zero), zero);
+}
+inline unsigned signBits(i32 mask) { return static_cast<unsigned>(_mm_movemask_ps((__m128)mask)); }
+#else
+inline i32 widenU16(const std::uint16_t* p) {
+  using u16x4 = std::uint16_t __attribute__((vector_size(8)));
+  u16x4 v;
+  std::memcpy(&v, p, sizeof v);
+  return __builtin_convertvector(v, i32);
+}
+inline i32 widenU8(const std::uint8_t* p) {
+  using u8x4 = std::uint8_t __attribute__((vector_size(4)));
+  u8x4 v;
+  std::memcpy(&v, p, sizeof v);
+  return __builtin_convertvector(v, i32);
+}
+inline unsigned signBits(i32 mask) {
+  unsigned bits = 0;
+  for (int i = 0; i < N; ++i) bits |= (mask[i] < 0 ? 1u : 0u) << i;
+  return bits;
+}
+#endif
+#include "detector_kernels.inl"
+}  // namespace baseline
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define POLEGUARD_HAVE_AVX2_PATH 1
-__attribute__((target("avx2"))) void runFramePassAvx2(const ObstacleDetector::FramePass& pass) {
-  runFramePass<8>(pass);
+#pragma GCC push_options
+#pragma GCC target("avx2")
+namespace avx2 {
+constexpr int N = 8;
+using f32 = float __attribute__((vector_size(32)));
+using i32 = std::int32_t __attribute__((vector_size(32)));
+using u8x16 = std::uint8_t __attribute__((vector_size(32)));
+using i16 = std::int16_t __attribute__((vector_size(16)));
+using i8 = std::int8_t __attribute__((vector_size(8)));
+inline i32 widenU16(const std::uint16_t* p) {
+  return (i32)_mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
 }
+inline i32 widenU8(const std::uint8_t* p) {
+  return (i32)_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)));
+}
+inline unsigned signBits(i32 mask) { return static_cast<unsigned>(_mm256_movemask_ps((__m256)mask)); }
+#include "detector_kernels.inl"
+}  // namespace avx2
+#pragma GCC pop_options
 #endif
-
-}  // namespace
+}  // namespace detector_kernels
 
 ObstacleDetector::VectorPath ObstacleDetector::bestVectorPath() {
 #ifdef POLEGUARD_HAVE_AVX2_PATH
@@ -492,39 +335,42 @@ void ObstacleDetector::detect(const DepthImage& frame, FrameDetection& out, std:
   out.num_pixels = frame.width * frame.height;
   if (classes) classes->resize(frame.pixelCount());
 
-  FramePass pass{};
-  RowInputs& in = pass.in;
-  in.masked = mask_.masked.data();
-  in.column = column_index_.data();
-  in.width = frame.width;
-  in.offset = static_cast<float>(plane_.offset);
-  in.tau = static_cast<float>(params_.floor_tolerance_m);
-  in.tau_h = static_cast<float>(params_.max_obstacle_height_m);
-  in.min_depth = static_cast<float>(params_.min_depth_m);
-  in.max_depth = static_cast<float>(params_.max_depth_m);
-  in.slope = frame.encoding.raw_inverse_depth_slope;
-  in.inverse_offset = frame.encoding.raw_inverse_depth_offset;
-  in.x_min = static_cast<float>(g.x_min_m / g.cell_size_m);
-  in.y_min = static_cast<float>(g.y_min_m / g.cell_size_m);
-  in.num_x = static_cast<float>(g.numX());
-  in.num_y = static_cast<float>(g.numY());
-  in.row_key_stride = static_cast<float>(g.numY() * kNumPixelClassSlots);
-  in.outside_key = out.num_cells * kNumPixelClassSlots;
-  pass.frame = &frame;
-  pass.rows = &rows_;
-  pass.key_ring = key_ring_.data();
-  pass.invalid = invalid_.data();
-  pass.changed = changed_.data();
-  pass.counts = out.counts.data();
-  pass.classes = classes ? classes->data() : nullptr;
+  detector_kernels::FramePass pass{};
+  pass.width = frame.width;
+  pass.height = frame.height;
+  pass.samples = frame.pixels.data();
   pass.raw = frame.encoding.format == DepthFormat::kRaw11Bit;
+  pass.slope = frame.encoding.raw_inverse_depth_slope;
+  pass.inverse_offset = frame.encoding.raw_inverse_depth_offset;
+  pass.min_depth = static_cast<float>(params_.min_depth_m);
+  pass.max_depth = static_cast<float>(params_.max_depth_m);
+  pass.offset = static_cast<float>(plane_.offset);
+  pass.tau = static_cast<float>(params_.floor_tolerance_m);
+  pass.tau_h = static_cast<float>(params_.max_obstacle_height_m);
+  pass.rows = rows_.data();
+  pass.column = column_index_.data();
+  pass.floor_cells = floor_cells_.data();
+  pass.mask_bits = mask_bits_.data();
+  pass.mask_stride = mask_stride_;
+  pass.x_min = static_cast<float>(g.x_min_m / g.cell_size_m);
+  pass.y_min = static_cast<float>(g.y_min_m / g.cell_size_m);
+  pass.num_x = static_cast<float>(g.numX());
+  pass.num_y = static_cast<float>(g.numY());
+  pass.num_y_cells = static_cast<float>(g.numY());
+  pass.outside_cell = out.num_cells;
+  pass.keys = keys_.data();
+  pass.classes = class_rows_.data();
+  pass.class_stride = class_stride_;
+  pass.poles = poles_.data();
+  pass.invalid = invalid_.data();
+  pass.counts = out.counts.data();
+  pass.classes_out = classes ? reinterpret_cast<std::uint8_t*>(classes->data()) : nullptr;
+  static_assert(sizeof(PixelClass) == 1);
 #ifdef POLEGUARD_HAVE_AVX2_PATH
-  switch (vector_path_) {
-    case VectorPath::kAvx2: runFramePassAvx2(pass); break;
-    case VectorPath::kBaseline: runFramePassBaseline(pass); break;
-  }
+  if (vector_path_ == VectorPath::kAvx2) detector_kernels::avx2::runFramePass(pass);
+  else detector_kernels::baseline::runFramePass(pass);
 #else
-  runFramePassBaseline(pass);
+  detector_kernels::baseline::runFramePass(pass);
 #endif
 
   out.num_invalid_unmasked = static_cast<int>(out.countOutsideGrid(PixelClass::kNoReading));
@@ -533,7 +379,8 @@ void ObstacleDetector::detect(const DepthImage& frame, FrameDetection& out, std:
 }
 
 FrameDetection detectObstaclesLiteral(const DepthImage& frame, const DetectorParams& params,
-                                      const GroundPlane& plane, const CalibrationMask& mask) {
+                                      const GroundPlane& plane, const CalibrationMask& mask,
+                                      FloorCellRule floor_rule) {
   const int w = frame.width, h = frame.height;
   const auto& g = params.grid;
   FrameDetection out;
@@ -585,7 +432,17 @@ FrameDetection detectObstaclesLiteral(const DepthImage& frame, const DetectorPar
   for (std::size_t i = 0; i < final_classes.size(); ++i) {
     const PixelClass c = final_classes[i];
     int cell = out.num_cells;
-    if (c != PixelClass::kNoReading && c != PixelClass::kNoReadingMasked) {
+    const bool floor_like = c == PixelClass::kFloor || c == PixelClass::kPoleFloor;
+    if (floor_like && floor_rule == FloorCellRule::kRayFloorIntersection) {
+      const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
+      const Eigen::Vector3d ray = deproject(u, v, 1.0, frame.intrinsics);
+      const Eigen::Vector3d unit_normal = n / n.norm();
+      const double toward_floor = unit_normal.dot(ray);
+      if (toward_floor < 0.0) {
+        const Eigen::Vector3d q = ground.fromCamera(ray * (-(d / n.norm()) / toward_floor));
+        cell = g.cellIndex(q.x(), q.y()).value_or(out.num_cells);
+      }
+    } else if (floor_like || c == PixelClass::kObstacle) {
       const Eigen::Vector3d q = ground.fromCamera(projected[i]);
       cell = g.cellIndex(q.x(), q.y()).value_or(out.num_cells);
     }

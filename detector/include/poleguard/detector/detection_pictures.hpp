@@ -15,14 +15,13 @@ inline const cv::Vec3b kNoReading{0, 0, 0};
 inline const cv::Vec3b kNoReadingMasked{60, 60, 60};
 inline const cv::Vec3b kObstacle{40, 40, 230};
 inline const cv::Vec3b kPole{230, 60, 200};
-inline const cv::Vec3b kPassUnder{40, 200, 230};
 inline const cv::Vec3b kBelowFloor{160, 60, 120};
 inline const cv::Vec3b kFloorCell{90, 170, 90};
 inline const cv::Vec3b kUnknownCell{35, 35, 35};
 }  // namespace picture_colours
 
-// Depth as grey (near bright), floor tinted green, obstacle, pole, pass-under and below-floor pixels in
-// their colours, invalid black.
+// Depth as grey (near bright; pass-under pixels stay grey), floor tinted green, obstacle, pole and
+// below-floor pixels in their colours, invalid black.
 cv::Mat classifiedDepthPicture(const DepthImage& frame, const std::vector<PixelClass>& classes);
 
 // The grid seen from above, x (forward) up, y (left) to the left, `pixels_per_cell` on a side.

@@ -92,8 +92,6 @@ enum CellFlag : std::uint8_t {
   kCellObstacle = 1,
   kCellPole = 2,
   kCellFloor = 4,
-  kCellPassUnder = 8,
-  kCellBelowFloor = 16,
 };
 // One byte of CellFlag bits per cell.
 std::vector<std::uint8_t> cellFlags(const FrameDetection& detection, int min_obstacle_points);
@@ -121,7 +119,6 @@ class ObstacleDetector {
   // For tests and benchmarks. Throws std::invalid_argument for a path this CPU cannot run.
   void setVectorPath(VectorPath path);
 
-  struct FramePass;
   static constexpr int kMaxLanes = 8;
 
  public:
@@ -144,17 +141,29 @@ class ObstacleDetector {
   int prepared_width_ = 0;
   std::vector<RowCoefficients> rows_;
   std::vector<float> column_index_;
-  std::vector<std::int32_t> invalid_;
-  std::vector<std::uint8_t> changed_;
-  std::vector<std::int32_t> key_ring_;
+  std::vector<std::uint16_t> floor_cells_;  // per pixel: the cell where its ray meets the floor
+  std::vector<std::uint8_t> mask_bits_;
+  int mask_stride_ = 0;
+  std::vector<std::int32_t> keys_;
+  std::vector<std::uint8_t> class_rows_;
+  int class_stride_ = 0;
+  std::vector<std::uint8_t> poles_;
+  std::vector<std::uint8_t> invalid_;
 };
 
 const char* toString(ObstacleDetector::VectorPath path);
 
+// Where a floor (or pole) pixel goes in the grid.
+enum class FloorCellRule {
+  kProjectMeasuredPoint,  // the paper: the measured point, projected along the normal (eq. 5-7)
+  kRayFloorIntersection,  // the fast detector: where the pixel's ray meets the floor plane
+};
+
 // A literal, per-pixel implementation of the paper's eq. 4-7 (with the corrected normalisation), in
 // double precision and without any precomputation: the reference the fast detector is checked and
-// benchmarked against.
+// benchmarked against. Pass-under and below-floor pixels are, as in the fast detector, not gridded.
 FrameDetection detectObstaclesLiteral(const DepthImage& frame, const DetectorParams& params,
-                                      const GroundPlane& plane, const CalibrationMask& mask);
+                                      const GroundPlane& plane, const CalibrationMask& mask,
+                                      FloorCellRule floor_rule = FloorCellRule::kProjectMeasuredPoint);
 
 }  // namespace poleguard
