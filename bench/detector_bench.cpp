@@ -33,7 +33,8 @@ Fixture& fixture(const std::string& name) {
     for (int u = 0; u < f.frame.width; u += 2)
       if (const double z = f.frame.metresAt(u, v); z > 0) points.push_back(deproject(u, v, z, f.frame.intrinsics));
   f.plane = fitFloor(points, FloorFitParams{}).plane;
-  f.mask = CalibrationMask::none(f.frame.width, f.frame.height);
+  // As after calibration: the frame's never-valid border masked.
+  f.mask = CalibrationMask::borderFromFrames({f.frame}, 0.95, 0.3, 10.0);
   return cache.emplace(name, std::move(f)).first->second;
 }
 

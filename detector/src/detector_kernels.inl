@@ -23,7 +23,6 @@ template <bool kRaw>
 inline void classifyRow(const FramePass& p, int v, std::int32_t* keys, std::uint8_t* classes) {
   const std::uint16_t* samples = p.samples + static_cast<std::size_t>(v) * p.width;
   const std::uint16_t* floor_cells = p.floor_cells + static_cast<std::size_t>(v) * p.width;
-  const std::uint8_t* mask_bits = p.mask_bits + static_cast<std::size_t>(v) * p.mask_stride;
   // Everything the loop reads goes into locals first: the byte stores below may alias anything, and
   // would otherwise make the compiler reload each parameter for every group.
   const auto r = p.rows[v];
@@ -31,6 +30,7 @@ inline void classifyRow(const FramePass& p, int v, std::int32_t* keys, std::uint
   const float* column_table = p.column;
   const f32 slope = splat(p.slope), inverse_offset = splat(p.inverse_offset);
   const f32 min_depth = splat(p.min_depth), max_depth = splat(p.max_depth);
+  const f32 min_inverse_depth = splat(1.0f / p.max_depth), max_inverse_depth = splat(1.0f / p.min_depth);
   const f32 height0 = splat(r.height0), height_du = splat(r.height_du), offset = splat(p.offset);
   const f32 tau = splat(p.tau), minus_tau = splat(-p.tau), tau_h = splat(p.tau_h);
   const f32 forward0 = splat(r.forward0), forward_du = splat(r.forward_du);
@@ -38,35 +38,39 @@ inline void classifyRow(const FramePass& p, int v, std::int32_t* keys, std::uint
   const f32 x_min = splat(p.x_min), y_min = splat(p.y_min), num_x = splat(p.num_x), num_y = splat(p.num_y);
   const f32 num_y_cells = splat(p.num_y_cells);
   const i32 outside = splat(p.outside_cell);
-  // Lane i of a group tests mask bit i (of the group's N bits).
-  i32 lane_bit;
-  for (int i = 0; i < N; ++i) lane_bit[i] = 1 << i;
 
   auto group = [=](const std::uint16_t* s_ptr, const std::uint16_t* cell_ptr, const float* column,
-                   unsigned mask_group, std::int32_t* key_out, std::uint8_t* class_out) __attribute__((always_inline)) {
+                   std::int32_t* key_out, std::uint8_t* class_out) __attribute__((always_inline)) {
     const f32 sample = __builtin_convertvector(widenU16(s_ptr), f32);
     const f32 u_f = load<f32>(column);
-    f32 z;
-    i32 valid;
+    const f32 height_coefficient = height0 + height_du * u_f;  // n . ray
+    f32 z, inverse_depth;
+    i32 valid, valid_class;
+    // With masks of -1: below floor 5, floor 5 - 3 = 2, obstacle 2 + 1 = 3, pass-under 3 + 1 = 4.
     if constexpr (kRaw) {
-      const f32 inverse_depth = sample * slope + inverse_offset;
-      const i32 has_depth = (sample < float(DepthEncoding::kRawNoReading)) & (inverse_depth > 0.0f);
-      // Pixels without depth divide by 1 instead: their lanes are discarded.
-      z = splat(1.0f) / select(has_depth, inverse_depth, splat(1.0f));
-      valid = has_depth & (z >= min_depth) & (z <= max_depth);
+      // Raw disparity is linear in 1/z. Rather than divide for every pixel, compare h / z = n . ray +
+      // d / z with the thresholds times 1/z (1/z > 0); only obstacle pixels need z itself, below.
+      inverse_depth = sample * slope + inverse_offset;
+      valid = (sample < float(DepthEncoding::kRawNoReading)) & (inverse_depth >= min_inverse_depth) &
+              (inverse_depth <= max_inverse_depth);
+      const f32 h_over_z = height_coefficient + offset * inverse_depth;
+      valid_class = 5 + ((h_over_z >= minus_tau * inverse_depth) & -3) - (h_over_z > tau * inverse_depth) -
+                    (h_over_z > tau_h * inverse_depth);
     } else {
       z = sample * 0.001f;
       valid = (z >= min_depth) & (z <= max_depth);
+      const f32 h = z * height_coefficient + offset;
+      valid_class = 5 + ((h >= minus_tau) & -3) - (h > tau) - (h > tau_h);
     }
-    const f32 h = z * (height0 + height_du * u_f) + offset;
-    // With masks of -1: below floor 5, floor 5 - 3 = 2, obstacle 2 + 1 = 3, pass-under 3 + 1 = 4.
-    const i32 valid_class = 5 + ((h >= minus_tau) & -3) - (h > tau) - (h > tau_h);
-    // Invalid pixels: 1 (kNoReadingMasked) where the mask bit is set, else 0 (kNoReading).
-    const i32 masked = ((splat(static_cast<std::int32_t>(mask_group)) & lane_bit) != 0) & 1;
-    const i32 cls = select(valid, valid_class, masked);
+    // Invalid pixels are kNoReading (0) here; maskRow() marks the masked ones.
+    const i32 cls = valid & valid_class;
     i32 cell = select(cls == int(PixelClass::kFloor), widenU16(cell_ptr), outside);
     const i32 obstacle = cls == int(PixelClass::kObstacle);
     if (signBits(obstacle) != 0) {
+      if constexpr (kRaw) {
+        // Lanes without depth divide by 1 instead; they are not obstacles.
+        z = splat(1.0f) / select(valid, inverse_depth, splat(1.0f));
+      }
       // Grid coordinates in cells: the row coefficients already include 1 / cell size.
       const f32 x_cells = z * (forward0 + forward_du * u_f) - x_min;
       const f32 y_cells = z * (left0 + left_du * u_f) - y_min;
@@ -86,8 +90,7 @@ inline void classifyRow(const FramePass& p, int v, std::int32_t* keys, std::uint
 
   int u = 0;
   for (; u + N <= width; u += N) {
-    const unsigned mask_group = (mask_bits[u / 8] >> (u % 8)) & ((1u << N) - 1);
-    group(samples + u, floor_cells + u, column_table + u, mask_group, keys + u, classes + u);
+    group(samples + u, floor_cells + u, column_table + u, keys + u, classes + u);
   }
   if (u < width) {
     // The last partial group goes through the same code on padded copies.
@@ -99,12 +102,24 @@ inline void classifyRow(const FramePass& p, int v, std::int32_t* keys, std::uint
     std::memcpy(s_pad, samples + u, rest * sizeof(std::uint16_t));
     std::memcpy(c_pad, floor_cells + u, rest * sizeof(std::uint16_t));
     std::memcpy(col_pad, column_table + u, rest * sizeof(float));
-    unsigned mask_group = 0;
-    for (int i = 0; i < rest; ++i) mask_group |= ((mask_bits[(u + i) / 8] >> ((u + i) % 8)) & 1u) << i;
-    group(s_pad, c_pad, col_pad, mask_group, key_pad, cls_pad);
+    group(s_pad, c_pad, col_pad, key_pad, cls_pad);
     std::memcpy(keys + u, key_pad, rest * sizeof(std::int32_t));
     std::memcpy(classes + u, cls_pad, rest);
   }
+}
+
+// Pass 1b, row v: invalid pixels inside the calibration mask become kNoReadingMasked (their keys
+// stay those of kNoReading; runFramePass moves their count at the end). Returns how many there were.
+inline int maskRow(const FramePass& p, int v, std::uint8_t* classes) {
+  const std::uint8_t* mask = p.mask + static_cast<std::size_t>(v) * p.mask_stride;
+  int masked_invalid = 0;
+  for (int u = 0; u < p.width; u += sizeof(u8x16)) {
+    const u8x16 now_masked = load<u8x16>(mask + u) & (load<u8x16>(classes + u) == 0);
+    const u8x16 updated = load<u8x16>(classes + u) | now_masked;
+    std::memcpy(classes + u, &updated, sizeof updated);
+    masked_invalid += __builtin_popcountll(byteSignBits(now_masked != 0));
+  }
+  return masked_invalid;
 }
 
 // Pass 2, row v (once rows v - 1 and v + 1 are classified): floor pixels with an unmasked invalid
@@ -188,10 +203,12 @@ inline void runFramePass(const FramePass& p) {
     return p.classes + static_cast<std::size_t>(v % 3) * p.class_stride;
   };
   const std::uint8_t* edge_row = p.classes + 3 * static_cast<std::size_t>(p.class_stride);
+  std::int64_t masked_invalid = 0;
   for (int v = 0; v <= height; ++v) {
     if (v < height) {
       if (p.raw) classifyRow<true>(p, v, key_row(v), class_row(v));
       else classifyRow<false>(p, v, key_row(v), class_row(v));
+      if (p.any_masked) masked_invalid += maskRow(p, v, class_row(v));
     }
     if (v == 0) continue;
     const int done = v - 1;  // row done is final now that the row below it is classified
@@ -200,4 +217,7 @@ inline void runFramePass(const FramePass& p) {
               key_row(done));
     if (p.classes_out) std::memcpy(p.classes_out + static_cast<std::size_t>(done) * width, row, width);
   }
+  const std::size_t outside = static_cast<std::size_t>(p.outside_cell) * kSlots;
+  p.counts[outside + int(PixelClass::kNoReading)] -= static_cast<std::uint32_t>(masked_invalid);
+  p.counts[outside + int(PixelClass::kNoReadingMasked)] += static_cast<std::uint32_t>(masked_invalid);
 }

@@ -180,21 +180,21 @@ void ObstacleDetector::prepare(const DepthImage& frame) {
         floor_cells_[static_cast<std::size_t>(v) * frame.width + u] = static_cast<std::uint16_t>(*cell);
     }
 
-  // The mask as one bit a pixel, rows padded to whole 8-byte words.
-  mask_stride_ = (frame.width + 63) / 64 * 8 + 8;
-  mask_bits_.assign(static_cast<std::size_t>(mask_stride_) * frame.height, 0);
+  // The mask (0 or 1 a pixel) with rows padded for whole-vector reads.
+  mask_stride_ = frame.width + kRowPadding;
+  mask_rows_.assign(static_cast<std::size_t>(mask_stride_) * frame.height, 0);
   for (int v = 0; v < frame.height; ++v)
-    for (int u = 0; u < frame.width; ++u)
-      if (mask_.masked[static_cast<std::size_t>(v) * frame.width + u])
-        mask_bits_[static_cast<std::size_t>(v) * mask_stride_ + u / 8] |= static_cast<std::uint8_t>(1u << (u % 8));
+    std::memcpy(mask_rows_.data() + static_cast<std::size_t>(v) * mask_stride_,
+                mask_.masked.data() + static_cast<std::size_t>(v) * frame.width, frame.width);
 
   // Work rows: three of keys and of classes (the pole test looks one row up and down), plus a row of
   // floor classes standing in above the first and below the last row.
-  class_stride_ = frame.width + 2 * kMaxLanes + 32;
+  // Byte passes read and write whole vectors (up to 64 bytes) past the width: pad by kRowPadding.
+  class_stride_ = frame.width + kRowPadding;
   keys_.assign(3 * static_cast<std::size_t>(frame.width) + kMaxLanes, 0);
   class_rows_.assign(4 * static_cast<std::size_t>(class_stride_), static_cast<std::uint8_t>(PixelClass::kFloor));
-  poles_.assign(frame.width + 32, 0);
-  invalid_.assign(frame.width + 64, 0);
+  poles_.assign(frame.width + kRowPadding, 0);
+  invalid_.assign(frame.width + kRowPadding, 0);
   prepared_intrinsics_ = k;
   prepared_width_ = frame.width;
 }
@@ -203,6 +203,8 @@ void ObstacleDetector::prepare(const DepthImage& frame) {
 // lanes) and, under a target pragma, for AVX2 (8 lanes), chosen at run time. Other CPUs get the
 // generic 4-lane copy. Neither copy enables FMA and the build does not contract a * b + c, so the
 // copies give bit-identical results.
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "depth samples are little-endian");
+
 namespace detector_kernels {
 
 // What the passes over a frame need, in plain pointers and floats.
@@ -215,8 +217,9 @@ struct FramePass {
   const ObstacleDetector::RowCoefficients* rows;
   const float* column;              // u as a float, u = 0 .. width - 1
   const std::uint16_t* floor_cells; // per pixel: the cell where its ray meets the floor, or outside_cell
-  const std::uint8_t* mask_bits;    // one bit a pixel, mask_stride bytes a row
+  const std::uint8_t* mask;         // 1 = masked, mask_stride bytes a row
   int mask_stride;
+  bool any_masked;
   float x_min, y_min, num_x, num_y, num_y_cells;  // grid in cells
   std::int32_t outside_cell;
   std::int32_t* keys;       // 3 rows of width (+ padding): cell * kNumPixelClassSlots + class
@@ -247,6 +250,7 @@ inline i32 widenU8(const std::uint8_t* p) {
   return (i32)_mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(word), zero), zero);
 }
 inline unsigned signBits(i32 mask) { return static_cast<unsigned>(_mm_movemask_ps((__m128)mask)); }
+inline std::uint64_t byteSignBits(u8x16 mask) { return static_cast<unsigned>(_mm_movemask_epi8((__m128i)mask)); }
 #else
 inline i32 widenU16(const std::uint16_t* p) {
   using u16x4 = std::uint16_t __attribute__((vector_size(8)));
@@ -263,6 +267,11 @@ inline i32 widenU8(const std::uint8_t* p) {
 inline unsigned signBits(i32 mask) {
   unsigned bits = 0;
   for (int i = 0; i < N; ++i) bits |= (mask[i] < 0 ? 1u : 0u) << i;
+  return bits;
+}
+inline std::uint64_t byteSignBits(u8x16 mask) {
+  std::uint64_t bits = 0;
+  for (int i = 0; i < 16; ++i) bits |= std::uint64_t(mask[i] >> 7) << i;
   return bits;
 }
 #endif
@@ -287,14 +296,45 @@ inline i32 widenU8(const std::uint8_t* p) {
   return (i32)_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)));
 }
 inline unsigned signBits(i32 mask) { return static_cast<unsigned>(_mm256_movemask_ps((__m256)mask)); }
+inline std::uint64_t byteSignBits(u8x16 mask) {
+  return static_cast<std::uint32_t>(_mm256_movemask_epi8((__m256i)mask));
+}
 #include "detector_kernels.inl"
 }  // namespace avx2
+#pragma GCC pop_options
+
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512bw,avx512dq,avx512vl")
+// GCC 12's own AVX-512 headers trip this warning (PR 105593).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+namespace avx512 {
+constexpr int N = 16;
+using f32 = float __attribute__((vector_size(64)));
+using i32 = std::int32_t __attribute__((vector_size(64)));
+using u8x16 = std::uint8_t __attribute__((vector_size(64)));
+using i16 = std::int16_t __attribute__((vector_size(32)));
+using i8 = std::int8_t __attribute__((vector_size(16)));
+inline i32 widenU16(const std::uint16_t* p) {
+  return (i32)_mm512_cvtepu16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
+}
+inline i32 widenU8(const std::uint8_t* p) {
+  return (i32)_mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+}
+inline unsigned signBits(i32 mask) { return static_cast<unsigned>(_mm512_movepi32_mask((__m512i)mask)); }
+inline std::uint64_t byteSignBits(u8x16 mask) { return _mm512_movepi8_mask((__m512i)mask); }
+#include "detector_kernels.inl"
+}  // namespace avx512
+#pragma GCC diagnostic pop
 #pragma GCC pop_options
 #endif
 }  // namespace detector_kernels
 
 ObstacleDetector::VectorPath ObstacleDetector::bestVectorPath() {
 #ifdef POLEGUARD_HAVE_AVX2_PATH
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+      __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl"))
+    return VectorPath::kAvx512;
   if (__builtin_cpu_supports("avx2")) return VectorPath::kAvx2;
 #endif
   return VectorPath::kBaseline;
@@ -302,7 +342,9 @@ ObstacleDetector::VectorPath ObstacleDetector::bestVectorPath() {
 
 std::vector<ObstacleDetector::VectorPath> ObstacleDetector::availableVectorPaths() {
   std::vector<VectorPath> paths{VectorPath::kBaseline};
-  if (bestVectorPath() == VectorPath::kAvx2) paths.push_back(VectorPath::kAvx2);
+  const VectorPath best = bestVectorPath();
+  if (best == VectorPath::kAvx2 || best == VectorPath::kAvx512) paths.push_back(VectorPath::kAvx2);
+  if (best == VectorPath::kAvx512) paths.push_back(VectorPath::kAvx512);
   return paths;
 }
 
@@ -317,6 +359,7 @@ const char* toString(ObstacleDetector::VectorPath path) {
   switch (path) {
     case ObstacleDetector::VectorPath::kBaseline: return "baseline (4 lanes)";
     case ObstacleDetector::VectorPath::kAvx2: return "avx2 (8 lanes)";
+    case ObstacleDetector::VectorPath::kAvx512: return "avx512 (16 lanes)";
   }
   return "unknown";
 }
@@ -350,8 +393,9 @@ void ObstacleDetector::detect(const DepthImage& frame, FrameDetection& out, std:
   pass.rows = rows_.data();
   pass.column = column_index_.data();
   pass.floor_cells = floor_cells_.data();
-  pass.mask_bits = mask_bits_.data();
+  pass.mask = mask_rows_.data();
   pass.mask_stride = mask_stride_;
+  pass.any_masked = masked_count_ > 0;
   pass.x_min = static_cast<float>(g.x_min_m / g.cell_size_m);
   pass.y_min = static_cast<float>(g.y_min_m / g.cell_size_m);
   pass.num_x = static_cast<float>(g.numX());
@@ -367,8 +411,11 @@ void ObstacleDetector::detect(const DepthImage& frame, FrameDetection& out, std:
   pass.classes_out = classes ? reinterpret_cast<std::uint8_t*>(classes->data()) : nullptr;
   static_assert(sizeof(PixelClass) == 1);
 #ifdef POLEGUARD_HAVE_AVX2_PATH
-  if (vector_path_ == VectorPath::kAvx2) detector_kernels::avx2::runFramePass(pass);
-  else detector_kernels::baseline::runFramePass(pass);
+  switch (vector_path_) {
+    case VectorPath::kAvx512: detector_kernels::avx512::runFramePass(pass); break;
+    case VectorPath::kAvx2: detector_kernels::avx2::runFramePass(pass); break;
+    case VectorPath::kBaseline: detector_kernels::baseline::runFramePass(pass); break;
+  }
 #else
   detector_kernels::baseline::runFramePass(pass);
 #endif

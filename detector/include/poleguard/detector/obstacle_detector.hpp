@@ -112,14 +112,15 @@ class ObstacleDetector {
   const CalibrationMask& mask() const { return mask_; }
   void setPlane(const GroundPlane& plane);
   // Which instruction set the per-pixel loop uses; every path gives bit-identical results.
-  enum class VectorPath { kBaseline, kAvx2 };
+  enum class VectorPath { kBaseline, kAvx2, kAvx512 };
   static VectorPath bestVectorPath();  // the widest this CPU runs
   static std::vector<VectorPath> availableVectorPaths();
   VectorPath vectorPath() const { return vector_path_; }
   // For tests and benchmarks. Throws std::invalid_argument for a path this CPU cannot run.
   void setVectorPath(VectorPath path);
 
-  static constexpr int kMaxLanes = 8;
+  static constexpr int kMaxLanes = 16;
+  static constexpr int kRowPadding = 128;
 
  public:
   struct RowCoefficients {
@@ -142,7 +143,7 @@ class ObstacleDetector {
   std::vector<RowCoefficients> rows_;
   std::vector<float> column_index_;
   std::vector<std::uint16_t> floor_cells_;  // per pixel: the cell where its ray meets the floor
-  std::vector<std::uint8_t> mask_bits_;
+  std::vector<std::uint8_t> mask_rows_;
   int mask_stride_ = 0;
   std::vector<std::int32_t> keys_;
   std::vector<std::uint8_t> class_rows_;
