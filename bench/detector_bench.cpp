@@ -38,9 +38,10 @@ Fixture& fixture(const std::string& name) {
   return cache.emplace(name, std::move(f)).first->second;
 }
 
-void BM_Detector(benchmark::State& state, const std::string& name) {
+void BM_Detector(benchmark::State& state, const std::string& name, ObstacleDetector::VectorPath path) {
   Fixture& f = fixture(name);
   ObstacleDetector detector(f.params, f.plane, f.mask);
+  detector.setVectorPath(path);
   FrameDetection out;
   for (auto _ : state) {
     detector.detect(f.frame, out);
@@ -79,8 +80,23 @@ class MedianCollector : public benchmark::ConsoleReporter {
 
 int main(int argc, char** argv) {
   const std::vector<std::string> frames = {"nyu_raw_basement", "cape_tunnel"};
+  const auto paths = ObstacleDetector::availableVectorPaths();
+  auto path_name = [](ObstacleDetector::VectorPath p) {
+    switch (p) {
+      case ObstacleDetector::VectorPath::kBaseline: return std::string("baseline");
+      case ObstacleDetector::VectorPath::kAvx2: return std::string("avx2");
+      case ObstacleDetector::VectorPath::kAvx512: return std::string("avx512");
+    }
+    return std::string("?");
+  };
   for (const auto& name : frames) {
-    benchmark::RegisterBenchmark(("detector/" + name).c_str(), BM_Detector, name)->Unit(benchmark::kMicrosecond);
+    // "detector/" is the path the detector picks on this CPU; the others are for comparison.
+    benchmark::RegisterBenchmark(("detector/" + name).c_str(), BM_Detector, name, ObstacleDetector::bestVectorPath())
+        ->Unit(benchmark::kMicrosecond);
+    for (auto path : paths)
+      if (path != ObstacleDetector::bestVectorPath())
+        benchmark::RegisterBenchmark(("detector_" + path_name(path) + "/" + name).c_str(), BM_Detector, name, path)
+            ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("paper_literal/" + name).c_str(), BM_PaperLiteral, name)
         ->Unit(benchmark::kMicrosecond);
     benchmark::RegisterBenchmark(("read_frame_once/" + name).c_str(), BM_ReadFrameOnce, name)
@@ -95,7 +111,8 @@ int main(int argc, char** argv) {
   MedianCollector reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
 
-  std::printf("\n%-18s %14s %16s %16s %12s %12s\n", "frame", "detector_us", "paper_literal_us", "read_once_us",
+  std::printf("\ndetector vector path on this CPU: %s\n", toString(ObstacleDetector::bestVectorPath()));
+  std::printf("%-18s %14s %16s %16s %12s %12s\n", "frame", "detector_us", "paper_literal_us", "read_once_us",
               "literal/det", "det/read");
   int failures = 0;
   for (const auto& name : frames) {
@@ -106,6 +123,10 @@ int main(int argc, char** argv) {
     std::printf("%-18s %14.1f %16.1f %16.1f %12.1f %12.1f   target <= 150 us: %s\n", name.c_str(), det, lit, mem,
                 lit / det, det / mem, det <= 150.0 ? "met" : "MISSED");
     failures += det > 150.0;
+    for (auto path : paths)
+      if (path != ObstacleDetector::bestVectorPath())
+        if (const double other = reporter.median_us["detector_" + path_name(path) + "/" + name]; other > 0)
+          std::printf("%-18s %14.1f   (the %s path)\n", "", other, toString(path));
   }
   benchmark::Shutdown();
   return 0;
