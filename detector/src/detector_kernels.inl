@@ -4,7 +4,7 @@
 
 inline f32 splat(float x) { return f32{} + x; }
 inline i32 splat(std::int32_t x) { return i32{} + x; }
-inline i32 select(i32 mask, i32 a, i32 b) { return (mask & a) | (~mask & b); }
+inline i32 select(i32 mask, i32 a, i32 b) { return mask ? a : b; }  // element-wise: a where mask is set
 inline f32 select(i32 mask, f32 a, f32 b) { return (f32)select(mask, (i32)a, (i32)b); }
 template <typename V, typename T>
 inline V load(const T* p) {
