@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "poleguard/common/depth_message.hpp"
+#include "poleguard/common/message_bytes.hpp"
 #include "poleguard/common/real_frames.hpp"
 #include "poleguard/detector/detector_messages.hpp"
 #include "poleguard/detector/detector_node.hpp"
@@ -17,9 +18,7 @@ namespace {
 
 template <typename Message>
 std::vector<std::uint8_t> encode(const Message& msg) {
-  std::vector<std::uint8_t> bytes(msg.getEncodedSize());
-  msg.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  return bytes;
+  return encodeMessage(msg);
 }
 
 TEST(DepthMessage, RoundTripUncompressedAndZstd) {

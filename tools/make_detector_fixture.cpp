@@ -12,6 +12,7 @@
 
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/depth_message.hpp"
+#include "poleguard/common/message_bytes.hpp"
 #include "poleguard/detector/detector_messages.hpp"
 #include "poleguard/detector/detector_replay.hpp"
 #include "poleguard/simulator/fixture_scene.hpp"
@@ -19,19 +20,6 @@
 
 namespace {
 using namespace poleguard;
-
-template <typename Message>
-void writeEvent(lcm::LogFile& log, std::int64_t timestamp, const char* channel, const Message& msg) {
-  std::vector<std::uint8_t> buffer(msg.getEncodedSize());
-  msg.encode(buffer.data(), 0, static_cast<int>(buffer.size()));
-  lcm::LogEvent event;
-  event.eventnum = 0;
-  event.timestamp = timestamp;
-  event.channel = channel;
-  event.datalen = static_cast<std::int32_t>(buffer.size());
-  event.data = buffer.data();
-  if (log.writeEvent(&event) != 0) throw std::runtime_error("cannot write a log event");
-}
 
 void writeRawEvent(lcm::LogFile& log, std::int64_t timestamp, const char* channel, std::vector<std::uint8_t> bytes) {
   lcm::LogEvent event;
@@ -41,6 +29,11 @@ void writeRawEvent(lcm::LogFile& log, std::int64_t timestamp, const char* channe
   event.datalen = static_cast<std::int32_t>(bytes.size());
   event.data = bytes.data();
   if (log.writeEvent(&event) != 0) throw std::runtime_error("cannot write a log event");
+}
+
+template <typename Message>
+void writeEvent(lcm::LogFile& log, std::int64_t timestamp, const char* channel, const Message& msg) {
+  writeRawEvent(log, timestamp, channel, encodeMessage(msg));
 }
 
 }  // namespace
@@ -73,8 +66,7 @@ int main(int argc, char** argv) {
       writeEvent(log, utime, channels::kDepth, msg);
       if (i == kFixtureFrames / 3) {
         // A truncated message (undecodable) and a well-formed one whose pixel data is too short.
-        std::vector<std::uint8_t> bytes(msg.getEncodedSize());
-        msg.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+        std::vector<std::uint8_t> bytes = encodeMessage(msg);
         bytes.resize(bytes.size() / 2);
         writeRawEvent(log, utime + 1000, channels::kDepth, bytes);
         depth_image_t short_frame = depthToMessage(frame, depth_image_t::COMPRESSION_NONE);

@@ -10,15 +10,7 @@ fixtures=$4
 real_data=$5
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/../../scripts/private_bus.sh" "$@"
-
-work=$(mktemp -d)
-cleanup() {
-  kill $(jobs -p) 2>/dev/null || true
-  wait 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
-fail() { echo "FAILED: $*"; exit 1; }
+source "$here/lib.sh"
 
 echo "--- live capture"
 "$calibrate" -o "$work/plane.yaml" --frames 10 >"$work/calibrate.log" 2>&1 &

@@ -8,14 +8,7 @@ checker=$2
 fixtures=$3
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/../../scripts/private_bus.sh" "$@"
-
-work=$(mktemp -d)
-cleanup() {
-  kill $(jobs -p) 2>/dev/null || true
-  wait 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
+source "$here/lib.sh"
 
 lcm-logger -q -f "$work/recorded.lcmlog" &
 logger_pid=$!
@@ -39,5 +32,5 @@ wait "$logger_pid" || true
 
 echo "--- detector output"
 cat "$work/detector.log"
-[ "$detector_status" -eq 0 ] || { echo "detector exited with $detector_status"; exit 1; }
+[ "$detector_status" -eq 0 ] || fail "detector exited with $detector_status"
 "$checker" "$work/recorded.lcmlog" --expected "$fixtures/detector_replay_expected.lcmlog"
