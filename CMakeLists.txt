@@ -35,6 +35,7 @@ add_subdirectory(lcmtypes)
 add_subdirectory(common)
 add_subdirectory(detector)
 add_subdirectory(simulator)
+add_subdirectory(base_driver)
 add_subdirectory(tools)
 
 if(POLEGUARD_BUILD_TESTS)
