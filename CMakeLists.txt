@@ -36,6 +36,7 @@ add_subdirectory(common)
 add_subdirectory(detector)
 add_subdirectory(simulator)
 add_subdirectory(base_driver)
+add_subdirectory(controller)
 add_subdirectory(tools)
 
 if(POLEGUARD_BUILD_TESTS)

@@ -2,6 +2,7 @@ include(GoogleTest)
 
 add_executable(poleguard_unit_tests
   test_config.cpp
+  test_control_law.cpp
   test_depth_io.cpp
   test_messages.cpp
   test_obstacle_detector.cpp
@@ -10,7 +11,7 @@ add_executable(poleguard_unit_tests
   test_real_frames.cpp
   test_replay.cpp)
 target_link_libraries(poleguard_unit_tests PRIVATE
-  poleguard::detector_node poleguard::simulator_core poleguard::common poleguard::p2os GTest::gtest_main)
+  poleguard::detector_node poleguard::simulator_core poleguard::common poleguard::p2os poleguard::controller_core GTest::gtest_main)
 target_compile_definitions(poleguard_unit_tests PRIVATE
   POLEGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   POLEGUARD_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")

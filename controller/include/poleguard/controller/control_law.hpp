@@ -1,0 +1,106 @@
+#pragma once
+// The controller's core (paper section IV-D): from the obstacle grid and the validity ratio of one
+// depth frame to a velocity command. No LCM, no clock: time comes in as an argument.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace poleguard {
+
+// The grid as the controller needs it (OBSTACLE_GRID's fields).
+struct GridView {
+  double cell_size_m = 0.125;
+  double x_min_m = 0.0;
+  double y_min_m = -2.5;
+  int num_x = 0;
+  int num_y = 0;
+  std::vector<std::uint8_t> cells;  // flags, index ix * num_y + iy
+  std::int64_t utime = 0;           // source frame
+  std::int64_t seq = 0;
+};
+
+struct ValidityView {
+  double invalid_ratio = 0.0;
+  std::int64_t utime = 0;  // source frame
+  std::int64_t seq = 0;
+};
+
+enum class CommandReason : std::int8_t {
+  kCruise = 0,     // box clear
+  kAvoid = 1,      // obstacle in the box: slow down and turn away
+  kBlindStop = 2,  // too much invalid depth: stopping
+  kBlindTurn = 3,  // too much invalid depth: turning in place
+  kStale = 4,      // inputs missing, old or from different frames
+  kStop = 5,       // stopped on request or at shutdown
+};
+const char* toString(CommandReason reason);
+
+struct VelocityCommand {
+  double linear_mps = 0.0;
+  double angular_radps = 0.0;  // positive turns left
+  CommandReason reason = CommandReason::kStop;
+  std::int64_t utime = 0;  // source frame (0 when there is none)
+  std::int64_t seq = 0;
+  std::string detail;
+};
+
+struct ControllerParams {
+  // The box looked at, ground frame (x forward, y left), metres.
+  double box_x_min_m = 0.0, box_x_max_m = 1.0, box_y_min_m = -0.25, box_y_max_m = 0.25;
+  double max_linear_mps = 0.2;       // the paper's normal speed (high-speed test: 0.8)
+  double max_angular_radps = 2.8;    // (high-speed test: 5.6)
+  double linear_gain_per_s = 0.2;    // c1: v = c1 * distance to the nearest occupied cell
+  double angular_gain_per_s = 6.0;   // c2: |w| = c2 * |angle of the occupied cells' centroid|
+  double min_avoid_angular_radps = 0.5;  // an obstacle dead ahead still turns the robot
+  double linear_accel_mps2 = 0.6;    // rate limits on the command
+  double angular_accel_radps2 = 6.0;
+  double blind_invalid_ratio = 0.4;  // tau_v
+  double blind_stop_s = 0.3;         // stand still this long before turning blind
+  double blind_turn_radps = 1.0;
+  double stale_after_s = 0.2;
+  double frame_period_s = 1.0 / 30.0;  // the step the rate limits allow before any earlier command
+};
+
+// Occupied cells (obstacle or pole) whose centre lies in the box.
+struct BoxOccupancy {
+  int occupied_cells = 0;
+  double nearest_m = 0.0;        // from the origin to the nearest point of the nearest occupied cell
+  double centroid_angle_rad = 0.0;  // of the occupied cells' centres, positive to the left
+};
+BoxOccupancy occupancyInBox(const GridView& grid, const ControllerParams& params);
+
+class Controller {
+ public:
+  explicit Controller(ControllerParams params) : params_(params) {}
+
+  void onGrid(GridView grid, std::int64_t now_us);
+  void onValidity(ValidityView validity, std::int64_t now_us);
+  // The command for now: the control law when a grid and a validity ratio of the same frame are fresh
+  // (newer than stale_after_s), otherwise a zero command with reason kStale.
+  VelocityCommand update(std::int64_t now_us);
+  // True when inputs of a new frame have come in since the last update() (one command per frame).
+  bool newFrameReady() const;
+
+  bool turning() const { return turn_direction_ != 0; }
+  int turnDirection() const { return turn_direction_; }
+  const ControllerParams& params() const { return params_; }
+
+ private:
+  VelocityCommand lawFor(const GridView& grid, const ValidityView& validity, std::int64_t now_us);
+  VelocityCommand rateLimited(VelocityCommand wanted, std::int64_t now_us);
+
+  ControllerParams params_;
+  std::optional<GridView> grid_;
+  std::optional<ValidityView> validity_;
+  std::int64_t grid_received_us_ = 0, validity_received_us_ = 0;
+  std::int64_t last_commanded_seq_ = -1;
+  // One bit of turning state: 0 none, +1 left, -1 right; kept until the box is clear.
+  int turn_direction_ = 0;
+  // Blind-spot handling: when the ratio first went above tau_v.
+  std::optional<std::int64_t> blind_since_us_;
+  double last_linear_ = 0.0, last_angular_ = 0.0;
+  std::optional<std::int64_t> last_update_us_;
+};
+
+}  // namespace poleguard

@@ -1,0 +1,151 @@
+#include "poleguard/controller/control_law.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace poleguard {
+
+namespace {
+constexpr std::uint8_t kOccupiedFlags = 1 | 2;  // CELL_OBSTACLE | CELL_POLE
+}
+
+const char* toString(CommandReason reason) {
+  switch (reason) {
+    case CommandReason::kCruise: return "cruise";
+    case CommandReason::kAvoid: return "avoid";
+    case CommandReason::kBlindStop: return "blind stop";
+    case CommandReason::kBlindTurn: return "blind turn";
+    case CommandReason::kStale: return "stale input stop";
+    case CommandReason::kStop: return "stop";
+  }
+  return "unknown";
+}
+
+BoxOccupancy occupancyInBox(const GridView& grid, const ControllerParams& p) {
+  BoxOccupancy box;
+  double sum_x = 0.0, sum_y = 0.0;
+  double nearest = std::numeric_limits<double>::infinity();
+  const double half = grid.cell_size_m / 2.0;
+  for (int ix = 0; ix < grid.num_x; ++ix)
+    for (int iy = 0; iy < grid.num_y; ++iy) {
+      if (!(grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy] & kOccupiedFlags)) continue;
+      const double x = grid.x_min_m + (ix + 0.5) * grid.cell_size_m;
+      const double y = grid.y_min_m + (iy + 0.5) * grid.cell_size_m;
+      if (x < p.box_x_min_m || x > p.box_x_max_m || y < p.box_y_min_m || y > p.box_y_max_m) continue;
+      ++box.occupied_cells;
+      sum_x += x;
+      sum_y += y;
+      // Nearest point of the cell to the origin.
+      const double dx = std::max(0.0, std::abs(x) - half), dy = std::max(0.0, std::abs(y) - half);
+      nearest = std::min(nearest, std::hypot(dx, dy));
+    }
+  if (box.occupied_cells > 0) {
+    box.nearest_m = nearest;
+    box.centroid_angle_rad = std::atan2(sum_y / box.occupied_cells, sum_x / box.occupied_cells);
+  }
+  return box;
+}
+
+void Controller::onGrid(GridView grid, std::int64_t now_us) {
+  grid_ = std::move(grid);
+  grid_received_us_ = now_us;
+}
+
+void Controller::onValidity(ValidityView validity, std::int64_t now_us) {
+  validity_ = validity;
+  validity_received_us_ = now_us;
+}
+
+bool Controller::newFrameReady() const {
+  return grid_ && validity_ && grid_->seq == validity_->seq && grid_->seq != last_commanded_seq_;
+}
+
+VelocityCommand Controller::update(std::int64_t now_us) {
+  const auto stale_us = static_cast<std::int64_t>(params_.stale_after_s * 1e6);
+  VelocityCommand stale;
+  stale.reason = CommandReason::kStale;
+  if (!grid_ || !validity_) stale.detail = "no grid or no validity yet";
+  else if (now_us - grid_received_us_ > stale_us) stale.detail = "no grid for over " + std::to_string(stale_us / 1000) + " ms";
+  else if (now_us - validity_received_us_ > stale_us)
+    stale.detail = "no validity for over " + std::to_string(stale_us / 1000) + " ms";
+  else if (grid_->seq != validity_->seq || grid_->utime != validity_->utime)
+    stale.detail = "grid and validity come from different frames";
+  if (!stale.detail.empty()) {
+    // Never drive on old data: zero at once, not ramped down (the base brakes at its own limit).
+    last_linear_ = last_angular_ = 0.0;
+    last_update_us_ = now_us;
+    blind_since_us_.reset();
+    if (grid_) {
+      stale.utime = grid_->utime;
+      stale.seq = grid_->seq;
+    }
+    return stale;
+  }
+  last_commanded_seq_ = grid_->seq;
+  return lawFor(*grid_, *validity_, now_us);
+}
+
+VelocityCommand Controller::lawFor(const GridView& grid, const ValidityView& validity, std::int64_t now_us) {
+  VelocityCommand wanted;
+  wanted.utime = grid.utime;
+  wanted.seq = grid.seq;
+
+  if (validity.invalid_ratio > params_.blind_invalid_ratio) {
+    // Something inside the blind spot: stop, then turn in place until the ratio falls back.
+    if (!blind_since_us_) blind_since_us_ = now_us;
+    char detail[80];
+    std::snprintf(detail, sizeof detail, "%.0f %% of the image invalid", validity.invalid_ratio * 100);
+    wanted.detail = detail;
+    if (now_us - *blind_since_us_ < static_cast<std::int64_t>(params_.blind_stop_s * 1e6)) {
+      wanted.reason = CommandReason::kBlindStop;
+      last_linear_ = last_angular_ = 0.0;  // stop at once
+      last_update_us_ = now_us;
+      return wanted;
+    }
+    if (turn_direction_ == 0) turn_direction_ = +1;
+    wanted.reason = CommandReason::kBlindTurn;
+    wanted.angular_radps = turn_direction_ * params_.blind_turn_radps;
+    return rateLimited(wanted, now_us);
+  }
+  blind_since_us_.reset();
+
+  const BoxOccupancy box = occupancyInBox(grid, params_);
+  if (box.occupied_cells == 0) {
+    turn_direction_ = 0;
+    wanted.reason = CommandReason::kCruise;
+    wanted.linear_mps = params_.max_linear_mps;
+    return rateLimited(wanted, now_us);
+  }
+  // Turn away from the centroid; once turning, keep the direction until the box is clear.
+  if (turn_direction_ == 0) turn_direction_ = box.centroid_angle_rad > 0.0 ? -1 : +1;
+  wanted.reason = CommandReason::kAvoid;
+  wanted.linear_mps = std::clamp(params_.linear_gain_per_s * box.nearest_m, 0.0, params_.max_linear_mps);
+  const double turn = std::clamp(params_.angular_gain_per_s * std::abs(box.centroid_angle_rad),
+                                 params_.min_avoid_angular_radps, params_.max_angular_radps);
+  wanted.angular_radps = turn_direction_ * turn;
+  char detail[120];
+  std::snprintf(detail, sizeof detail, "%d cells in the box, nearest %.2f m, centroid %.0f deg", box.occupied_cells,
+                box.nearest_m, box.centroid_angle_rad * 180.0 / M_PI);
+  wanted.detail = detail;
+  return rateLimited(wanted, now_us);
+}
+
+VelocityCommand Controller::rateLimited(VelocityCommand wanted, std::int64_t now_us) {
+  // From rest, the first command may change as much as one frame period allows.
+  const double dt = last_update_us_ ? std::max(0.0, (now_us - *last_update_us_) * 1e-6) : params_.frame_period_s;
+  auto approach = [](double from, double to, double max_step) {
+    return from + std::clamp(to - from, -max_step, max_step);
+  };
+  wanted.linear_mps = approach(last_linear_, std::clamp(wanted.linear_mps, -params_.max_linear_mps, params_.max_linear_mps),
+                               params_.linear_accel_mps2 * dt);
+  wanted.angular_radps = approach(last_angular_,
+                                  std::clamp(wanted.angular_radps, -params_.max_angular_radps, params_.max_angular_radps),
+                                  params_.angular_accel_radps2 * dt);
+  last_linear_ = wanted.linear_mps;
+  last_angular_ = wanted.angular_radps;
+  last_update_us_ = now_us;
+  return wanted;
+}
+
+}  // namespace poleguard

@@ -1,0 +1,198 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "poleguard/controller/control_law.hpp"
+
+namespace poleguard {
+namespace {
+
+constexpr std::int64_t kFrame = 33'333;  // us
+
+// The detector's default grid: 40 x 40 cells of 0.125 m, x from 0, y from -2.5.
+GridView emptyGrid(std::int64_t seq) {
+  GridView g;
+  g.num_x = g.num_y = 40;
+  g.cells.assign(1600, 0);
+  g.seq = seq;
+  g.utime = 1000 + seq * kFrame;
+  return g;
+}
+
+void occupy(GridView& g, double x, double y, std::uint8_t flag = 1) {
+  const int ix = static_cast<int>(std::floor((x - g.x_min_m) / g.cell_size_m));
+  const int iy = static_cast<int>(std::floor((y - g.y_min_m) / g.cell_size_m));
+  g.cells[ix * g.num_y + iy] |= flag;
+}
+
+ValidityView validity(const GridView& g, double ratio) { return {ratio, g.utime, g.seq}; }
+
+// Without rate limits, so that one update shows the law itself.
+ControllerParams unlimited() {
+  ControllerParams p;
+  p.linear_accel_mps2 = 1e6;
+  p.angular_accel_radps2 = 1e6;
+  return p;
+}
+
+struct Step {
+  Controller& controller;
+  std::int64_t seq = 0;
+  VelocityCommand operator()(const GridView& grid, double ratio = 0.1) {
+    const std::int64_t now = grid.utime + 5000;
+    controller.onGrid(grid, now);
+    controller.onValidity(validity(grid, ratio), now);
+    return controller.update(now);
+  }
+};
+
+TEST(ControlLaw, ClearBoxCruisesAtFullSpeedWithTheSourceFrame) {
+  Controller c(unlimited());
+  Step step{c};
+  const auto cmd = step(emptyGrid(7));
+  EXPECT_EQ(cmd.reason, CommandReason::kCruise);
+  EXPECT_DOUBLE_EQ(cmd.linear_mps, 0.2);
+  EXPECT_DOUBLE_EQ(cmd.angular_radps, 0.0);
+  EXPECT_EQ(cmd.seq, 7);
+  EXPECT_EQ(cmd.utime, 1000 + 7 * kFrame);
+}
+
+TEST(ControlLaw, SpeedIsTheGainTimesTheDistanceToTheNearestOccupiedCell) {
+  Controller c(unlimited());
+  Step step{c};
+  GridView g = emptyGrid(1);
+  occupy(g, 0.55, 0.01);  // cell x [0.5, 0.625), y [0, 0.125): nearest point 0.5 m ahead
+  occupy(g, 0.80, 0.01);
+  const auto cmd = step(g);
+  EXPECT_EQ(cmd.reason, CommandReason::kAvoid);
+  EXPECT_NEAR(cmd.linear_mps, 0.2 * 0.5, 1e-12);
+  const BoxOccupancy box = occupancyInBox(g, c.params());
+  EXPECT_EQ(box.occupied_cells, 2);
+  EXPECT_NEAR(box.nearest_m, 0.5, 1e-12);
+  // Centroid of the centres (0.5625, 0.0625) and (0.8125, 0.0625): atan2(0.0625, 0.6875).
+  EXPECT_NEAR(box.centroid_angle_rad, std::atan2(0.0625, 0.6875), 1e-12);
+  // |w| = c2 * angle = 6 * 0.0906 = 0.544, above the 0.5 minimum; turning right, away from it.
+  EXPECT_NEAR(cmd.angular_radps, -6.0 * std::atan2(0.0625, 0.6875), 1e-12);
+}
+
+TEST(ControlLaw, TurnsAwayFromTheObstacleSide) {
+  {
+    Controller c(unlimited());
+    GridView g = emptyGrid(1);
+    occupy(g, 0.6, 0.2);  // left
+    EXPECT_LT(Step{c}(g).angular_radps, 0.0);
+    EXPECT_EQ(c.turnDirection(), -1);
+  }
+  {
+    Controller c(unlimited());
+    GridView g = emptyGrid(1);
+    occupy(g, 0.6, -0.2);  // right
+    EXPECT_GT(Step{c}(g).angular_radps, 0.0);
+  }
+  {
+    // Dead ahead: still turns, at the minimum rate.
+    Controller c(unlimited());
+    GridView g = emptyGrid(1);
+    occupy(g, 0.6, -0.0625);
+    occupy(g, 0.6, 0.0625);
+    EXPECT_NEAR(std::abs(Step{c}(g).angular_radps), 0.5, 1e-12);
+  }
+  {
+    // Poles count like obstacles; cells outside the box do not count.
+    Controller c(unlimited());
+    GridView g = emptyGrid(1);
+    occupy(g, 0.6, 0.1, /*pole*/ 2);
+    occupy(g, 0.6, -0.4);  // beyond y = -0.25
+    occupy(g, 1.3, 0.0);   // beyond x = 1.0
+    const auto cmd = Step{c}(g);
+    EXPECT_EQ(cmd.reason, CommandReason::kAvoid);
+    EXPECT_EQ(occupancyInBox(g, c.params()).occupied_cells, 1);
+    EXPECT_LT(cmd.angular_radps, 0.0);
+  }
+}
+
+TEST(ControlLaw, TheTurningBitHoldsItsDirectionUntilTheBoxIsClear) {
+  Controller c(unlimited());
+  Step step{c};
+  GridView left = emptyGrid(1);
+  occupy(left, 0.6, 0.2);
+  EXPECT_LT(step(left).angular_radps, 0.0);  // starts turning right
+  GridView right = emptyGrid(2);
+  occupy(right, 0.6, -0.2);
+  EXPECT_LT(step(right).angular_radps, 0.0);  // keeps turning right, though the obstacle is now right
+  EXPECT_EQ(step(emptyGrid(3)).reason, CommandReason::kCruise);
+  EXPECT_FALSE(c.turning());
+  GridView right_again = emptyGrid(4);
+  occupy(right_again, 0.6, -0.2);
+  EXPECT_GT(step(right_again).angular_radps, 0.0);  // a fresh decision: turn left
+}
+
+TEST(ControlLaw, BlindSpotStopsThenTurnsInPlaceUntilTheRatioFallsBack) {
+  Controller c(unlimited());
+  Step step{c};
+  step(emptyGrid(0));
+  // Over 40 % invalid: stop at once.
+  auto cmd = step(emptyGrid(1), 0.55);
+  EXPECT_EQ(cmd.reason, CommandReason::kBlindStop);
+  EXPECT_EQ(cmd.linear_mps, 0.0);
+  EXPECT_EQ(cmd.angular_radps, 0.0);
+  // Still stopped within the 0.3 s stop (frames 1..9 are 0.27 s), then turning in place.
+  for (int seq = 2; seq <= 9; ++seq) EXPECT_EQ(step(emptyGrid(seq), 0.55).reason, CommandReason::kBlindStop) << seq;
+  cmd = step(emptyGrid(11), 0.55);
+  EXPECT_EQ(cmd.reason, CommandReason::kBlindTurn);
+  EXPECT_EQ(cmd.linear_mps, 0.0);
+  EXPECT_DOUBLE_EQ(cmd.angular_radps, 1.0);
+  // Exactly 40 % is not over the threshold: drive again.
+  cmd = step(emptyGrid(12), 0.40);
+  EXPECT_EQ(cmd.reason, CommandReason::kCruise);
+  EXPECT_DOUBLE_EQ(cmd.linear_mps, 0.2);
+}
+
+TEST(ControlLaw, StaleOrMismatchedInputGivesAZeroCommand) {
+  Controller c(unlimited());
+  EXPECT_EQ(c.update(0).reason, CommandReason::kStale);  // nothing yet
+  Step step{c};
+  const GridView g = emptyGrid(5);
+  EXPECT_EQ(step(g).reason, CommandReason::kCruise);
+  // 250 ms later with nothing new: stale, zero at once.
+  auto cmd = c.update(g.utime + 5000 + 250'000);
+  EXPECT_EQ(cmd.reason, CommandReason::kStale);
+  EXPECT_EQ(cmd.linear_mps, 0.0);
+  EXPECT_EQ(cmd.angular_radps, 0.0);
+  EXPECT_NE(cmd.detail.find("200 ms"), std::string::npos) << cmd.detail;
+  // A grid of frame 6 with the validity of frame 5: different frames.
+  const GridView next = emptyGrid(6);
+  const std::int64_t now = next.utime + 5000;
+  c.onGrid(next, now);
+  c.onValidity(validity(g, 0.1), now);
+  cmd = c.update(now);
+  EXPECT_EQ(cmd.reason, CommandReason::kStale);
+  EXPECT_NE(cmd.detail.find("different frames"), std::string::npos);
+}
+
+TEST(ControlLaw, RateLimitsBoundTheChangeOfTheCommand) {
+  ControllerParams p;  // 0.6 m/s^2, 6 rad/s^2
+  Controller c(p);
+  Step step{c};
+  // From rest, the first command moves by one frame period's worth of acceleration.
+  EXPECT_NEAR(step(emptyGrid(0)).linear_mps, 0.6 / 30.0, 1e-12);
+  const auto one = step(emptyGrid(1));
+  EXPECT_NEAR(one.linear_mps, 0.6 / 30.0 + 0.6 * kFrame * 1e-6, 1e-9);
+  double v = one.linear_mps;
+  for (int seq = 2; seq < 20; ++seq) v = step(emptyGrid(seq)).linear_mps;
+  EXPECT_DOUBLE_EQ(v, 0.2);
+  // The high-speed profile's limits clamp the law's output.
+  ControllerParams fast = unlimited();
+  fast.max_linear_mps = 0.8;
+  fast.max_angular_radps = 5.6;
+  fast.linear_gain_per_s = 0.8;
+  Controller f(fast);
+  GridView g = emptyGrid(1);
+  occupy(g, 0.1, 0.2);  // centre (0.0625, 0.1875): 71 deg to the left, so 6 * 1.25 rad saturates
+  const auto cmd = Step{f}(g);
+  EXPECT_NEAR(cmd.angular_radps, -5.6, 1e-12);
+  EXPECT_NEAR(cmd.linear_mps, 0.8 * 0.125, 1e-12);  // the cell's nearest point is 0.125 m to the left
+}
+
+}  // namespace
+}  // namespace poleguard
