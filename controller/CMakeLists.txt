@@ -2,3 +2,14 @@
 add_library(poleguard_controller_core src/control_law.cpp)
 add_library(poleguard::controller_core ALIAS poleguard_controller_core)
 target_include_directories(poleguard_controller_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+# Config, message translation and the node between them.
+add_library(poleguard_controller_node
+  src/controller_config.cpp
+  src/controller_messages.cpp
+  src/controller_node.cpp)
+add_library(poleguard::controller_node ALIAS poleguard_controller_node)
+target_link_libraries(poleguard_controller_node PUBLIC poleguard::controller_core poleguard::common poleguard::lcmtypes)
+
+add_executable(poleguard_controller src/controller_main.cpp)
+target_link_libraries(poleguard_controller PRIVATE poleguard::controller_node poleguard::process_shell CLI11::CLI11 spdlog::spdlog)

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "poleguard/controller/controller_config.hpp"
 #include "poleguard/detector/detector_config.hpp"
 
 namespace poleguard {
@@ -55,6 +56,31 @@ TEST(CalibrateConfig, UnknownAndBadKeysAreErrors) {
   EXPECT_THROW(loadCalibrateConfig(ConfigReader::fromString("frames: 0\n")), ConfigError);
 }
 
+TEST(ControllerConfig, ProfilesGiveThePaperSpeedsAndKeysOverrideThem) {
+  const ControllerConfig normal = loadControllerConfig(ConfigReader::fromString("{}"));
+  EXPECT_EQ(normal.law.max_linear_mps, 0.2);
+  EXPECT_EQ(normal.law.max_angular_radps, 2.8);
+  const ControllerConfig fast = loadControllerConfig(ConfigReader::fromString("profile: high_speed\n"));
+  EXPECT_EQ(fast.law.max_linear_mps, 0.8);
+  EXPECT_EQ(fast.law.max_angular_radps, 5.6);
+  const ControllerConfig tuned =
+      loadControllerConfig(ConfigReader::fromString("profile: high_speed\nmax_linear_mps: 0.5\n"));
+  EXPECT_EQ(tuned.law.max_linear_mps, 0.5);
+  EXPECT_EQ(tuned.law.max_angular_radps, 5.6);
+  auto errorOf = [](const std::string& yaml) -> std::string {
+    try {
+      loadControllerConfig(ConfigReader::fromString(yaml, "controller.yaml"));
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(errorOf("profile: warp\n").find("'profile'"), std::string::npos);
+  EXPECT_NE(errorOf("box:\n  x_max_m: -1\n").find("'box.x_max_m' must exceed"), std::string::npos);
+  EXPECT_NE(errorOf("max_linear_mps: 3\n").find("'max_linear_mps' must be in"), std::string::npos);
+  EXPECT_EQ(errorOf("speed: 1\n"), "controller.yaml: unknown key 'speed'");
+}
+
 TEST(ShippedConfigs, EveryShippedConfigLoads) {
   const std::filesystem::path dir = std::filesystem::path(POLEGUARD_SOURCE_DIR) / "config";
   int loaded = 0;
@@ -69,11 +95,15 @@ TEST(ShippedConfigs, EveryShippedConfigLoads) {
     } else if (name.rfind("calibrate", 0) == 0) {
       EXPECT_NO_THROW(loadCalibrateConfigFile(entry.path().string()));
       ++loaded;
+    } else if (name.rfind("controller", 0) == 0) {
+      const ControllerConfig c = loadControllerConfigFile(entry.path().string());
+      EXPECT_EQ(c.law.box_x_max_m, 1.0);
+      ++loaded;
     } else {
       ADD_FAILURE() << "no loader knows the shipped config " << name;
     }
   }
-  EXPECT_GE(loaded, 2);
+  EXPECT_GE(loaded, 3);
 }
 
 TEST(ShippedConfigs, ADetectorConfigWithAMissingFileFailsClearly) {

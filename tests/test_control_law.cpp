@@ -160,14 +160,21 @@ TEST(ControlLaw, StaleOrMismatchedInputGivesAZeroCommand) {
   EXPECT_EQ(cmd.linear_mps, 0.0);
   EXPECT_EQ(cmd.angular_radps, 0.0);
   EXPECT_NE(cmd.detail.find("200 ms"), std::string::npos) << cmd.detail;
-  // A grid of frame 6 with the validity of frame 5: different frames.
+  // Frame 6's grid, but validity ratios only of frame 5: waiting for the partner is no fault at first
+  // (no new command), and stale once 200 ms have passed without a matching pair.
+  Controller m(unlimited());
+  Step{m}(emptyGrid(5));
   const GridView next = emptyGrid(6);
   const std::int64_t now = next.utime + 5000;
-  c.onGrid(next, now);
-  c.onValidity(validity(g, 0.1), now);
-  cmd = c.update(now);
+  m.onGrid(next, now);
+  m.onValidity(validity(g, 0.1), now);
+  EXPECT_FALSE(m.newFrameReady());
+  EXPECT_EQ(m.staleness(now), "");
+  m.onGrid(next, now + 150'000);
+  m.onValidity(validity(g, 0.1), now + 150'000);
+  cmd = m.update(now + 210'000);
   EXPECT_EQ(cmd.reason, CommandReason::kStale);
-  EXPECT_NE(cmd.detail.find("different frames"), std::string::npos);
+  EXPECT_NE(cmd.detail.find("different frames"), std::string::npos) << cmd.detail;
 }
 
 TEST(ControlLaw, RateLimitsBoundTheChangeOfTheCommand) {

@@ -2,6 +2,10 @@
 // live, against the recorded expected outputs; and what those outputs say about the scene.
 #include <gtest/gtest.h>
 
+#include <lcm/lcm-cpp.hpp>
+
+#include "poleguard/common/channels.hpp"
+#include "poleguard/controller/controller_node.hpp"
 #include "poleguard/detector/detector_replay.hpp"
 #include "poleguard/simulator/fixture_scene.hpp"
 
@@ -65,6 +69,52 @@ TEST(DetectorReplay, TheSceneObjectsAreWhereTheyAre) {
     EXPECT_GT(out.validity.invalid_ratio, 0.0f);
     EXPECT_LT(out.validity.invalid_ratio, 0.05f);
   }
+}
+
+}  // namespace
+}  // namespace poleguard
+
+namespace poleguard {
+namespace {
+
+std::vector<velocity_command_t> readCommands(const std::string& path) {
+  lcm::LogFile log(path, "r");
+  EXPECT_TRUE(log.good()) << path;
+  std::vector<velocity_command_t> commands;
+  while (const lcm::LogEvent* e = log.readNextEvent()) {
+    velocity_command_t c;
+    if (e->channel == channels::kVelocityCommand && c.decode(e->data, 0, e->datalen) >= 0) commands.push_back(c);
+  }
+  return commands;
+}
+
+// The fixture through detector and controller, by the live code paths, against the recorded commands.
+TEST(ControllerReplay, CommandsMatchTheRecordedExpectedCommands) {
+  DetectorNode detector(loadDetectorConfig(ConfigReader::fromString("{}")), std::nullopt);
+  const ReplayResult detected = replayDetectorLog(kInput, detector);
+  std::vector<std::pair<obstacle_grid_t, depth_validity_t>> frames;
+  for (const auto& out : detected.outputs) frames.emplace_back(out.grid, out.validity);
+  ControllerNode controller(loadControllerConfig(ConfigReader::fromString("{}")));
+  const auto commands = controlFrames(frames, controller, kFixtureControllerLatencyUs);
+  const auto expected = readCommands(std::string(POLEGUARD_FIXTURE_DIR) + "/" + kFixtureExpectedCommandsLog);
+  // Before the first frame's validity arrives the inputs are incomplete: a stale stop; then one
+  // command per frame.
+  ASSERT_EQ(commands.size(), static_cast<std::size_t>(kFixtureFrames) + 1);
+  ASSERT_EQ(expected.size(), commands.size());
+  EXPECT_EQ(commands.front().reason, velocity_command_t::REASON_STALE);
+  EXPECT_EQ(commands.front().linear_mps, 0.0f);
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_EQ(commands[i].utime, expected[i].utime);
+    EXPECT_EQ(commands[i].seq, expected[i].seq);
+    EXPECT_EQ(commands[i].reason, expected[i].reason);
+    EXPECT_FLOAT_EQ(commands[i].linear_mps, expected[i].linear_mps);
+    EXPECT_FLOAT_EQ(commands[i].angular_radps, expected[i].angular_radps);
+    if (i > 0) EXPECT_EQ(commands[i].utime, frames[i - 1].first.utime);  // its source frame's capture time
+  }
+  // The fixture's box lies 2.5 m ahead, outside the 1 m control box: the robot cruises, ramping up.
+  EXPECT_EQ(commands.back().reason, velocity_command_t::REASON_CRUISE);
+  EXPECT_FLOAT_EQ(commands.back().linear_mps, 0.2f);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/depth_message.hpp"
 #include "poleguard/common/message_bytes.hpp"
+#include "poleguard/controller/controller_node.hpp"
 #include "poleguard/detector/detector_messages.hpp"
 #include "poleguard/detector/detector_replay.hpp"
 #include "poleguard/simulator/fixture_scene.hpp"
@@ -85,9 +86,20 @@ int main(int argc, char** argv) {
       writeEvent(log, out.validity.utime, channels::kDepthValidity, out.validity);
     }
   }
-  std::printf("wrote %s (%ju bytes) and %s (%zu frames, %zu problems reported)\n", input_path.c_str(),
-              static_cast<std::uintmax_t>(std::filesystem::file_size(input_path)), expected_path.c_str(),
-              result.outputs.size(), result.problems.size());
+  // The controller on the detector's outputs, each 10 ms after its frame was captured.
+  std::vector<std::pair<obstacle_grid_t, depth_validity_t>> frames;
+  for (const auto& out : result.outputs) frames.emplace_back(out.grid, out.validity);
+  ControllerNode controller(loadControllerConfig(ConfigReader::fromString("{}")));
+  const auto commands = controlFrames(frames, controller, kFixtureControllerLatencyUs);
+  const std::string commands_path = output_dir + "/" + kFixtureExpectedCommandsLog;
+  {
+    lcm::LogFile log(commands_path, "w");
+    for (const auto& command : commands) writeEvent(log, command.utime, channels::kVelocityCommand, command);
+  }
+  std::printf("wrote %s (%ju bytes), %s (%zu frames, %zu problems reported) and %s (%zu commands)\n",
+              input_path.c_str(), static_cast<std::uintmax_t>(std::filesystem::file_size(input_path)),
+              expected_path.c_str(), result.outputs.size(), result.problems.size(), commands_path.c_str(),
+              commands.size());
   for (const auto& p : result.problems) std::printf("  %s\n", p.c_str());
   return 0;
 }

@@ -50,27 +50,39 @@ BoxOccupancy occupancyInBox(const GridView& grid, const ControllerParams& p) {
 void Controller::onGrid(GridView grid, std::int64_t now_us) {
   grid_ = std::move(grid);
   grid_received_us_ = now_us;
+  matchInputs(now_us);
 }
 
 void Controller::onValidity(ValidityView validity, std::int64_t now_us) {
   validity_ = validity;
   validity_received_us_ = now_us;
+  matchInputs(now_us);
 }
 
-bool Controller::newFrameReady() const {
-  return grid_ && validity_ && grid_->seq == validity_->seq && grid_->seq != last_commanded_seq_;
+void Controller::matchInputs(std::int64_t now_us) {
+  if (!grid_ || !validity_ || grid_->seq != validity_->seq || grid_->utime != validity_->utime) return;
+  if (matched_ && matched_->first.seq == grid_->seq) return;
+  matched_.emplace(*grid_, *validity_);
+  matched_us_ = now_us;
+}
+
+bool Controller::newFrameReady() const { return matched_ && matched_->first.seq != last_commanded_seq_; }
+
+std::string Controller::staleness(std::int64_t now_us) const {
+  const auto stale_us = static_cast<std::int64_t>(params_.stale_after_s * 1e6);
+  const std::string limit = std::to_string(stale_us / 1000) + " ms";
+  if (!matched_) return "no grid and validity of one frame yet";
+  if (now_us - matched_us_ <= stale_us) return {};
+  // Say which input is missing.
+  if (now_us - grid_received_us_ > stale_us) return "no grid for over " + limit;
+  if (now_us - validity_received_us_ > stale_us) return "no validity for over " + limit;
+  return "grid and validity come from different frames for over " + limit;
 }
 
 VelocityCommand Controller::update(std::int64_t now_us) {
-  const auto stale_us = static_cast<std::int64_t>(params_.stale_after_s * 1e6);
   VelocityCommand stale;
   stale.reason = CommandReason::kStale;
-  if (!grid_ || !validity_) stale.detail = "no grid or no validity yet";
-  else if (now_us - grid_received_us_ > stale_us) stale.detail = "no grid for over " + std::to_string(stale_us / 1000) + " ms";
-  else if (now_us - validity_received_us_ > stale_us)
-    stale.detail = "no validity for over " + std::to_string(stale_us / 1000) + " ms";
-  else if (grid_->seq != validity_->seq || grid_->utime != validity_->utime)
-    stale.detail = "grid and validity come from different frames";
+  stale.detail = staleness(now_us);
   if (!stale.detail.empty()) {
     // Never drive on old data: zero at once, not ramped down (the base brakes at its own limit).
     last_linear_ = last_angular_ = 0.0;
@@ -82,8 +94,8 @@ VelocityCommand Controller::update(std::int64_t now_us) {
     }
     return stale;
   }
-  last_commanded_seq_ = grid_->seq;
-  return lawFor(*grid_, *validity_, now_us);
+  last_commanded_seq_ = matched_->first.seq;
+  return lawFor(matched_->first, matched_->second, now_us);
 }
 
 VelocityCommand Controller::lawFor(const GridView& grid, const ValidityView& validity, std::int64_t now_us) {

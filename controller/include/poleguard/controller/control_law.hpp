@@ -76,11 +76,13 @@ class Controller {
 
   void onGrid(GridView grid, std::int64_t now_us);
   void onValidity(ValidityView validity, std::int64_t now_us);
-  // The command for now: the control law when a grid and a validity ratio of the same frame are fresh
-  // (newer than stale_after_s), otherwise a zero command with reason kStale.
+  // The command for now: the control law on the newest frame whose grid and validity ratio have both
+  // arrived, if that was within stale_after_s; otherwise a zero command with reason kStale.
   VelocityCommand update(std::int64_t now_us);
-  // True when inputs of a new frame have come in since the last update() (one command per frame).
+  // True when a frame's grid and validity have both arrived since the last update() (one command a frame).
   bool newFrameReady() const;
+  // Why update() would give a stale-input stop now, or an empty string if the inputs are usable.
+  std::string staleness(std::int64_t now_us) const;
 
   bool turning() const { return turn_direction_ != 0; }
   int turnDirection() const { return turn_direction_; }
@@ -91,9 +93,14 @@ class Controller {
   VelocityCommand rateLimited(VelocityCommand wanted, std::int64_t now_us);
 
   ControllerParams params_;
+  void matchInputs(std::int64_t now_us);
+
   std::optional<GridView> grid_;
   std::optional<ValidityView> validity_;
   std::int64_t grid_received_us_ = 0, validity_received_us_ = 0;
+  // The newest frame with both inputs, and when its second input arrived.
+  std::optional<std::pair<GridView, ValidityView>> matched_;
+  std::int64_t matched_us_ = 0;
   std::int64_t last_commanded_seq_ = -1;
   // One bit of turning state: 0 none, +1 left, -1 right; kept until the box is clear.
   int turn_direction_ = 0;

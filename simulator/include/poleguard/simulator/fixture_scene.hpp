@@ -9,6 +9,8 @@ namespace poleguard {
 
 inline constexpr const char* kFixtureInputLog = "detector_replay_input.lcmlog";
 inline constexpr const char* kFixtureExpectedLog = "detector_replay_expected.lcmlog";
+inline constexpr const char* kFixtureExpectedCommandsLog = "controller_replay_expected.lcmlog";
+inline constexpr std::int64_t kFixtureControllerLatencyUs = 10'000;
 inline constexpr int kFixtureFrames = 24;
 inline constexpr std::int64_t kFixtureStartUtime = 1'700'000'000'000'000;
 inline constexpr double kFixtureCameraHeight = 0.55;

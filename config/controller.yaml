@@ -1,0 +1,23 @@
+# poleguard_controller. Every key is optional; these are the defaults (the paper's normal speeds).
+profile: normal                # normal: 0.2 m/s, 2.8 rad/s; high_speed: 0.8 m/s, 5.6 rad/s
+box:                           # the box looked at, ground frame (x forward, y left)
+  x_min_m: 0.0
+  x_max_m: 1.0
+  y_min_m: -0.25
+  y_max_m: 0.25
+# The profile sets these; a key given here overrides it.
+# max_linear_mps: 0.2
+# max_angular_radps: 2.8
+# linear_gain_per_s: 0.2       # c1: v = c1 * distance to the nearest occupied cell
+# linear_accel_mps2: 0.6
+# angular_accel_radps2: 6.0
+angular_gain_per_s: 6.0        # c2: |w| = c2 * |angle of the occupied cells' centroid|, away from it
+min_avoid_angular_radps: 0.5   # an obstacle dead ahead still turns the robot
+blind_invalid_ratio: 0.4       # tau_v: above it, stop and turn in place
+blind_stop_s: 0.3
+blind_turn_radps: 1.0
+stale_after_s: 0.2             # no grid or validity for this long: zero command
+frame_period_s: 0.0333
+lcm_url: ""
+stale_check_period_s: 0.05
+status_period_s: 1.0

@@ -1,0 +1,23 @@
+#pragma once
+#include <string>
+
+#include "poleguard/common/config_reader.hpp"
+#include "poleguard/controller/control_law.hpp"
+
+namespace poleguard {
+
+// controller.yaml. `profile` picks the paper's speeds ("normal": 0.2 m/s and 2.8 rad/s,
+// "high_speed": 0.8 m/s and 5.6 rad/s, with the distance gain scaled alike); any other key overrides.
+struct ControllerConfig {
+  ControllerParams law;
+  std::string profile = "normal";
+  std::string lcm_url;
+  double stale_check_period_s = 0.05;  // how often the process checks for stale input
+  double status_period_s = 1.0;
+};
+
+ControllerParams speedProfile(const std::string& name);  // throws std::invalid_argument for an unknown name
+ControllerConfig loadControllerConfig(ConfigReader reader);  // throws ConfigError naming the key
+ControllerConfig loadControllerConfigFile(const std::string& path);
+
+}  // namespace poleguard

@@ -1,0 +1,19 @@
+#pragma once
+// Translation between the controller's core types and its LCM messages.
+#include <string>
+
+#include "poleguard/controller/control_law.hpp"
+#include "poleguard/depth_validity_t.hpp"
+#include "poleguard/obstacle_grid_t.hpp"
+#include "poleguard/velocity_command_t.hpp"
+
+namespace poleguard {
+
+// Return an empty string on success, otherwise what is wrong with the message.
+std::string gridFromMessage(const obstacle_grid_t& msg, GridView& grid);
+std::string validityFromMessage(const depth_validity_t& msg, ValidityView& validity);
+
+velocity_command_t commandToMessage(const VelocityCommand& command);
+VelocityCommand commandFromMessage(const velocity_command_t& msg);
+
+}  // namespace poleguard

@@ -1,0 +1,46 @@
+#pragma once
+// The controller between its messages; the live process and the replay tests both go through it.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "poleguard/controller/controller_config.hpp"
+#include "poleguard/depth_validity_t.hpp"
+#include "poleguard/obstacle_grid_t.hpp"
+#include "poleguard/velocity_command_t.hpp"
+
+namespace poleguard {
+
+struct ControllerCounters {
+  std::int64_t received = 0, published = 0, dropped = 0, rejected = 0;
+};
+
+class ControllerNode {
+ public:
+  explicit ControllerNode(ControllerConfig config) : config_(config), controller_(config.law) {}
+
+  // Raw LCM payloads; never throw. A message that is malformed is counted and explained in *problem.
+  void onGrid(const void* data, int size, std::int64_t now_us, std::string* problem);
+  void onValidity(const void* data, int size, std::int64_t now_us, std::string* problem);
+  // The command to publish now, if any: one per frame whose grid and validity have both arrived,
+  // and, while the inputs are stale, a zero command every stale_check_period_s.
+  std::optional<velocity_command_t> poll(std::int64_t now_us);
+
+  const ControllerCounters& counters() const { return counters_; }
+  std::string state(std::int64_t now_us) const;
+
+ private:
+  ControllerConfig config_;
+  Controller controller_;
+  ControllerCounters counters_;
+  std::optional<std::int64_t> last_stale_publish_us_;
+};
+
+// Replay: each frame's grid and validity reach the node `latency_us` after the frame's capture time,
+// through the same calls as live; returns the commands it publishes.
+std::vector<velocity_command_t> controlFrames(const std::vector<std::pair<obstacle_grid_t, depth_validity_t>>& frames,
+                                              ControllerNode& node, std::int64_t latency_us);
+
+}  // namespace poleguard

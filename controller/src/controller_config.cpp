@@ -1,0 +1,65 @@
+#include "poleguard/controller/controller_config.hpp"
+
+#include <stdexcept>
+
+namespace poleguard {
+
+ControllerParams speedProfile(const std::string& name) {
+  ControllerParams p;
+  if (name == "normal") return p;
+  if (name == "high_speed") {
+    p.max_linear_mps = 0.8;
+    p.max_angular_radps = 5.6;
+    p.linear_gain_per_s = 0.8;  // full speed at the far edge of the 1 m box, as in the normal profile
+    p.linear_accel_mps2 = 1.2;
+    p.angular_accel_radps2 = 12.0;
+    return p;
+  }
+  throw std::invalid_argument("unknown speed profile '" + name + "' (normal, high_speed)");
+}
+
+ControllerConfig loadControllerConfig(ConfigReader r) {
+  ControllerConfig c;
+  c.profile = r.get<std::string>("profile", c.profile);
+  try {
+    c.law = speedProfile(c.profile);
+  } catch (const std::invalid_argument& e) {
+    r.fail("profile", std::string("names ") + e.what());
+  }
+  auto& p = c.law;
+  {
+    ConfigReader box = r.child("box");
+    p.box_x_min_m = box.getInRange("x_min_m", p.box_x_min_m, -5.0, 5.0);
+    p.box_x_max_m = box.getInRange("x_max_m", p.box_x_max_m, -5.0, 5.0);
+    p.box_y_min_m = box.getInRange("y_min_m", p.box_y_min_m, -5.0, 5.0);
+    p.box_y_max_m = box.getInRange("y_max_m", p.box_y_max_m, -5.0, 5.0);
+    if (p.box_x_max_m <= p.box_x_min_m) box.fail("x_max_m", "must exceed x_min_m");
+    if (p.box_y_max_m <= p.box_y_min_m) box.fail("y_max_m", "must exceed y_min_m");
+    box.finish();
+  }
+  p.max_linear_mps = r.getInRange("max_linear_mps", p.max_linear_mps, 0.0, 1.2);
+  p.max_angular_radps = r.getInRange("max_angular_radps", p.max_angular_radps, 0.0, 10.0);
+  p.linear_gain_per_s = r.getInRange("linear_gain_per_s", p.linear_gain_per_s, 0.0, 10.0);
+  p.angular_gain_per_s = r.getInRange("angular_gain_per_s", p.angular_gain_per_s, 0.0, 50.0);
+  p.min_avoid_angular_radps = r.getInRange("min_avoid_angular_radps", p.min_avoid_angular_radps, 0.0, 10.0);
+  p.linear_accel_mps2 = r.getInRange("linear_accel_mps2", p.linear_accel_mps2, 0.01, 20.0);
+  p.angular_accel_radps2 = r.getInRange("angular_accel_radps2", p.angular_accel_radps2, 0.01, 100.0);
+  p.blind_invalid_ratio = r.getInRange("blind_invalid_ratio", p.blind_invalid_ratio, 0.0, 1.0);
+  p.blind_stop_s = r.getInRange("blind_stop_s", p.blind_stop_s, 0.0, 10.0);
+  p.blind_turn_radps = r.getInRange("blind_turn_radps", p.blind_turn_radps, 0.0, 10.0);
+  p.stale_after_s = r.getInRange("stale_after_s", p.stale_after_s, 0.01, 5.0);
+  p.frame_period_s = r.getInRange("frame_period_s", p.frame_period_s, 0.001, 1.0);
+  if (p.min_avoid_angular_radps > p.max_angular_radps)
+    r.fail("min_avoid_angular_radps", "must not exceed max_angular_radps");
+  c.lcm_url = r.get<std::string>("lcm_url", "");
+  c.stale_check_period_s = r.getInRange("stale_check_period_s", c.stale_check_period_s, 0.005, 1.0);
+  c.status_period_s = r.getInRange("status_period_s", c.status_period_s, 0.05, 60.0);
+  r.finish();
+  return c;
+}
+
+ControllerConfig loadControllerConfigFile(const std::string& path) {
+  return loadControllerConfig(ConfigReader::fromFile(path));
+}
+
+}  // namespace poleguard

@@ -1,0 +1,101 @@
+// poleguard_controller: OBSTACLE_GRID and DEPTH_VALIDITY in, VELOCITY_COMMAND out.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <exception>
+
+#include "poleguard/common/channels.hpp"
+#include "poleguard/common/process_shell.hpp"
+#include "poleguard/controller/controller_node.hpp"
+
+namespace {
+using namespace poleguard;
+
+class ControllerShell {
+ public:
+  ControllerShell(lcm::LCM& lcm, ControllerNode& node) : lcm_(lcm), node_(node) {}
+  void onGrid(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    std::string problem;
+    node_.onGrid(rbuf->data, static_cast<int>(rbuf->data_size), wallClockMicros(), &problem);
+    afterInput(problem);
+  }
+  void onValidity(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    std::string problem;
+    node_.onValidity(rbuf->data, static_cast<int>(rbuf->data_size), wallClockMicros(), &problem);
+    afterInput(problem);
+  }
+  void publishDue() {
+    if (const auto command = node_.poll(wallClockMicros())) lcm_.publish(channels::kVelocityCommand, &*command);
+  }
+
+ private:
+  void afterInput(const std::string& problem) {
+    if (!problem.empty()) {
+      std::int64_t suppressed = 0;
+      if (log_limit_.allow(wallClockMicros(), &suppressed)) {
+        if (suppressed > 0) spdlog::warn("({} similar messages suppressed)", suppressed);
+        spdlog::warn("{}", problem);
+      }
+    }
+    publishDue();
+  }
+  lcm::LCM& lcm_;
+  ControllerNode& node_;
+  LogRateLimiter log_limit_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"poleguard controller: obstacle grids and validity ratios to velocity commands"};
+  std::string config_path, lcm_url, profile;
+  app.add_option("-c,--config", config_path, "controller YAML config")->check(CLI::ExistingFile);
+  app.add_option("--profile", profile, "speed profile: normal or high_speed (overrides the config's)");
+  app.add_option("--lcm-url", lcm_url, "LCM URL (overrides the config and LCM_DEFAULT_URL)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    std::string yaml = "{}";
+    ConfigReader reader = config_path.empty() ? ConfigReader::fromString(yaml) : ConfigReader::fromFile(config_path);
+    ControllerConfig config = loadControllerConfig(reader);
+    if (!profile.empty()) {
+      const ControllerParams chosen = speedProfile(profile);
+      config.law.max_linear_mps = chosen.max_linear_mps;
+      config.law.max_angular_radps = chosen.max_angular_radps;
+      config.law.linear_gain_per_s = chosen.linear_gain_per_s;
+      config.law.linear_accel_mps2 = chosen.linear_accel_mps2;
+      config.law.angular_accel_radps2 = chosen.angular_accel_radps2;
+      config.profile = profile;
+    }
+    if (!lcm_url.empty()) config.lcm_url = lcm_url;
+    spdlog::info("profile {}: {:.2f} m/s, {:.2f} rad/s", config.profile, config.law.max_linear_mps,
+                 config.law.max_angular_radps);
+
+    auto lcm = openLcm(config.lcm_url);
+    ControllerNode node(config);
+    ControllerShell shell(*lcm, node);
+    lcm->subscribe(channels::kObstacleGrid, &ControllerShell::onGrid, &shell);
+    lcm->subscribe(channels::kDepthValidity, &ControllerShell::onValidity, &shell);
+    StatusReporter status(*lcm, "controller", static_cast<std::int64_t>(config.status_period_s * 1e6));
+    installStopSignalHandlers();
+    const int wait_ms = std::max(1, static_cast<int>(config.stale_check_period_s * 1000));
+    auto counters = [&] {
+      const auto& c = node.counters();
+      return ProcessCounters{c.received, c.published, c.dropped, c.rejected};
+    };
+    while (!stopRequested()) {
+      if (lcm->handleTimeout(wait_ms) < 0 && !stopRequested()) throw std::runtime_error("LCM receive failed");
+      shell.publishDue();
+      status.update(wallClockMicros(), node.state(wallClockMicros()), counters());
+    }
+    // Leave the robot a stop.
+    velocity_command_t stop{};
+    stop.reason = velocity_command_t::REASON_STOP;
+    stop.reason_text = "controller stopping";
+    lcm->publish(channels::kVelocityCommand, &stop);
+    status.update(wallClockMicros(), "stopped", counters(), true);
+    return 0;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,62 @@
+#include "poleguard/controller/controller_messages.hpp"
+
+#include <cmath>
+
+namespace poleguard {
+
+std::string gridFromMessage(const obstacle_grid_t& msg, GridView& grid) {
+  if (!(std::isfinite(msg.cell_size_m) && msg.cell_size_m > 0.0f && std::isfinite(msg.x_min_m) &&
+        std::isfinite(msg.y_min_m)))
+    return "grid geometry is not finite and positive";
+  if (msg.num_x <= 0 || msg.num_y <= 0) return "grid has no cells";
+  if (msg.num_cells != static_cast<std::int32_t>(msg.num_x) * msg.num_y ||
+      msg.cells.size() != static_cast<std::size_t>(msg.num_cells))
+    return "grid says " + std::to_string(msg.num_x) + " x " + std::to_string(msg.num_y) + " but holds " +
+           std::to_string(msg.cells.size()) + " cells";
+  grid.cell_size_m = msg.cell_size_m;
+  grid.x_min_m = msg.x_min_m;
+  grid.y_min_m = msg.y_min_m;
+  grid.num_x = msg.num_x;
+  grid.num_y = msg.num_y;
+  grid.cells.assign(msg.cells.begin(), msg.cells.end());
+  grid.utime = msg.utime;
+  grid.seq = msg.seq;
+  return {};
+}
+
+std::string validityFromMessage(const depth_validity_t& msg, ValidityView& validity) {
+  if (!std::isfinite(msg.invalid_ratio) || msg.invalid_ratio < 0.0f || msg.invalid_ratio > 1.0f)
+    return "invalid_ratio " + std::to_string(msg.invalid_ratio) + " is not in [0, 1]";
+  validity = {msg.invalid_ratio, msg.utime, msg.seq};
+  return {};
+}
+
+velocity_command_t commandToMessage(const VelocityCommand& c) {
+  velocity_command_t msg;
+  msg.utime = c.utime;
+  msg.seq = c.seq;
+  msg.linear_mps = static_cast<float>(c.linear_mps);
+  msg.angular_radps = static_cast<float>(c.angular_radps);
+  msg.reason = static_cast<std::int8_t>(c.reason);
+  msg.reason_text = c.detail.empty() ? toString(c.reason) : std::string(toString(c.reason)) + ": " + c.detail;
+  static_assert(int(CommandReason::kCruise) == velocity_command_t::REASON_CRUISE &&
+                int(CommandReason::kAvoid) == velocity_command_t::REASON_AVOID &&
+                int(CommandReason::kBlindStop) == velocity_command_t::REASON_BLIND_STOP &&
+                int(CommandReason::kBlindTurn) == velocity_command_t::REASON_BLIND_TURN &&
+                int(CommandReason::kStale) == velocity_command_t::REASON_STALE &&
+                int(CommandReason::kStop) == velocity_command_t::REASON_STOP);
+  return msg;
+}
+
+VelocityCommand commandFromMessage(const velocity_command_t& msg) {
+  VelocityCommand c;
+  c.utime = msg.utime;
+  c.seq = msg.seq;
+  c.linear_mps = msg.linear_mps;
+  c.angular_radps = msg.angular_radps;
+  c.reason = static_cast<CommandReason>(msg.reason);
+  c.detail = msg.reason_text;
+  return c;
+}
+
+}  // namespace poleguard

@@ -1,0 +1,76 @@
+#include "poleguard/controller/controller_node.hpp"
+
+#include "poleguard/common/message_bytes.hpp"
+#include "poleguard/controller/controller_messages.hpp"
+
+namespace poleguard {
+
+void ControllerNode::onGrid(const void* data, int size, std::int64_t now_us, std::string* problem) {
+  ++counters_.received;
+  obstacle_grid_t msg;
+  GridView grid;
+  if (msg.decode(data, 0, size) < 0) {
+    ++counters_.rejected;
+    *problem = "OBSTACLE_GRID message of " + std::to_string(size) + " bytes does not decode";
+    return;
+  }
+  if (std::string error = gridFromMessage(msg, grid); !error.empty()) {
+    ++counters_.rejected;
+    *problem = "OBSTACLE_GRID of frame " + std::to_string(msg.seq) + " rejected: " + error;
+    return;
+  }
+  controller_.onGrid(std::move(grid), now_us);
+}
+
+void ControllerNode::onValidity(const void* data, int size, std::int64_t now_us, std::string* problem) {
+  ++counters_.received;
+  depth_validity_t msg;
+  ValidityView validity;
+  if (msg.decode(data, 0, size) < 0) {
+    ++counters_.rejected;
+    *problem = "DEPTH_VALIDITY message of " + std::to_string(size) + " bytes does not decode";
+    return;
+  }
+  if (std::string error = validityFromMessage(msg, validity); !error.empty()) {
+    ++counters_.rejected;
+    *problem = "DEPTH_VALIDITY of frame " + std::to_string(msg.seq) + " rejected: " + error;
+    return;
+  }
+  controller_.onValidity(validity, now_us);
+}
+
+std::optional<velocity_command_t> ControllerNode::poll(std::int64_t now_us) {
+  if (controller_.newFrameReady() && controller_.staleness(now_us).empty()) {
+    last_stale_publish_us_.reset();
+    ++counters_.published;
+    return commandToMessage(controller_.update(now_us));
+  }
+  if (controller_.staleness(now_us).empty()) return std::nullopt;
+  const auto period = static_cast<std::int64_t>(config_.stale_check_period_s * 1e6);
+  if (last_stale_publish_us_ && now_us - *last_stale_publish_us_ < period) return std::nullopt;
+  last_stale_publish_us_ = now_us;
+  ++counters_.published;
+  return commandToMessage(controller_.update(now_us));
+}
+
+std::vector<velocity_command_t> controlFrames(const std::vector<std::pair<obstacle_grid_t, depth_validity_t>>& frames,
+                                              ControllerNode& node, std::int64_t latency_us) {
+  std::vector<velocity_command_t> commands;
+  for (const auto& [grid, validity] : frames) {
+    const std::int64_t now = grid.utime + latency_us;
+    std::string problem;
+    const auto grid_bytes = encodeMessage(grid);
+    const auto validity_bytes = encodeMessage(validity);
+    node.onGrid(grid_bytes.data(), static_cast<int>(grid_bytes.size()), now, &problem);
+    if (auto c = node.poll(now)) commands.push_back(std::move(*c));
+    node.onValidity(validity_bytes.data(), static_cast<int>(validity_bytes.size()), now, &problem);
+    if (auto c = node.poll(now)) commands.push_back(std::move(*c));
+  }
+  return commands;
+}
+
+std::string ControllerNode::state(std::int64_t now_us) const {
+  return controller_.staleness(now_us).empty() ? "running" : "stale_input";
+}
+
+}  // namespace poleguard
