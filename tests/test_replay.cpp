@@ -110,7 +110,9 @@ TEST(ControllerReplay, CommandsMatchTheRecordedExpectedCommands) {
     EXPECT_EQ(commands[i].reason, expected[i].reason);
     EXPECT_FLOAT_EQ(commands[i].linear_mps, expected[i].linear_mps);
     EXPECT_FLOAT_EQ(commands[i].angular_radps, expected[i].angular_radps);
-    if (i > 0) EXPECT_EQ(commands[i].utime, frames[i - 1].first.utime);  // its source frame's capture time
+    if (i > 0) {
+      EXPECT_EQ(commands[i].utime, frames[i - 1].first.utime);  // its source frame's capture time
+    }
   }
   // The fixture's box lies 2.5 m ahead, outside the 1 m control box: the robot cruises, ramping up.
   EXPECT_EQ(commands.back().reason, velocity_command_t::REASON_CRUISE);
