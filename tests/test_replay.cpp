@@ -51,8 +51,8 @@ TEST(DetectorReplay, TheSceneObjectsAreWhereTheyAre) {
   const auto& grid = result.outputs.front().grid;  // frame 0: the robot at the world origin
   GridGeometry g;
   auto flagsAt = [&](double x, double y) { return grid.cells[*g.cellIndex(x, y)]; };
-  // The box (x 2.5-2.8, y -0.3-0.1, 0.3 m high): obstacle on its near face.
-  EXPECT_TRUE(flagsAt(2.55, -0.1) & obstacle_grid_t::CELL_OBSTACLE);
+  // The box (x 1.5-1.8, y -0.3-0.1, 0.3 m high): obstacle on its near face.
+  EXPECT_TRUE(flagsAt(1.55, -0.1) & obstacle_grid_t::CELL_OBSTACLE);
   // The specular leg (x 2.0-2.05, y 0.6-0.65): no reading, so a pole where it meets the floor.
   bool pole_at_leg = false;
   for (double x = 1.9; x <= 2.1; x += 0.05)
@@ -63,7 +63,7 @@ TEST(DetectorReplay, TheSceneObjectsAreWhereTheyAre) {
   // The low bridge (0.3-0.4 m up, y -1.5 to -0.5 at x 4.2): an obstacle.
   EXPECT_TRUE(flagsAt(4.25, -1.0) & obstacle_grid_t::CELL_OBSTACLE);
   // Open floor between the robot and the box.
-  EXPECT_EQ(flagsAt(1.5, -0.5), obstacle_grid_t::CELL_FLOOR);
+  EXPECT_EQ(flagsAt(1.0, -0.5), obstacle_grid_t::CELL_FLOOR);
   // The validity ratio: the leg and the far wall's top are the only pixels without a reading.
   for (const auto& out : result.outputs) {
     EXPECT_GT(out.validity.invalid_ratio, 0.0f);
@@ -114,9 +114,19 @@ TEST(ControllerReplay, CommandsMatchTheRecordedExpectedCommands) {
       EXPECT_EQ(commands[i].utime, frames[i - 1].first.utime);  // its source frame's capture time
     }
   }
-  // The fixture's box lies 2.5 m ahead, outside the 1 m control box: the robot cruises, ramping up.
-  EXPECT_EQ(commands.back().reason, velocity_command_t::REASON_CRUISE);
-  EXPECT_FLOAT_EQ(commands.back().linear_mps, 0.2f);
+  // The box starts 1.5 m ahead and the robot drives 3 cm a frame: it cruises, then the box enters the
+  // 1 m control box and it slows down and turns left, away from the box's centre, which is right of
+  // the robot's axis (y -0.3 to 0.1).
+  EXPECT_EQ(commands[1].reason, velocity_command_t::REASON_CRUISE);
+  int avoiding = 0;
+  for (const auto& c : commands)
+    if (c.reason == velocity_command_t::REASON_AVOID) {
+      ++avoiding;
+      EXPECT_GT(c.angular_radps, 0.0f);
+    }
+  EXPECT_GT(avoiding, 3);
+  EXPECT_EQ(commands.back().reason, velocity_command_t::REASON_AVOID);
+  EXPECT_LT(commands.back().linear_mps, 0.2f);
 }
 
 }  // namespace

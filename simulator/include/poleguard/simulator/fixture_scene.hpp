@@ -17,7 +17,7 @@ inline constexpr double kFixtureCameraHeight = 0.55;
 inline constexpr double kFixturePitch = 12.0 * M_PI / 180.0;
 
 // World x forward from the start pose, y left, z up.
-inline Box fixtureObstacleBox() { return {{2.5, -0.30, 0.0}, {2.8, 0.10, 0.30}, false}; }
+inline Box fixtureObstacleBox() { return {{1.5, -0.30, 0.0}, {1.8, 0.10, 0.30}, false}; }
 inline Box fixtureSpecularLeg() { return {{2.0, 0.60, 0.0}, {2.05, 0.65, 0.70}, true}; }
 inline Box fixtureHighBridge() { return {{3.5, -1.5, 0.70}, {3.7, 1.5, 0.80}, false}; }
 inline Box fixtureLowBridge() { return {{4.2, -1.5, 0.30}, {4.4, -0.5, 0.40}, false}; }
