@@ -32,3 +32,11 @@ set_tests_properties(system.calibrate_then_detect_on_private_bus PROPERTIES TIME
 
 add_executable(poleguard_check_detector_log check_detector_log.cpp)
 target_link_libraries(poleguard_check_detector_log PRIVATE poleguard::detector_node)
+
+add_executable(poleguard_check_controller_log check_controller_log.cpp)
+target_link_libraries(poleguard_check_controller_log PRIVATE poleguard::lcmtypes poleguard::common PkgConfig::LCM)
+
+add_test(NAME system.controller_on_private_bus
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/controller_system_test.sh
+          $<TARGET_FILE:poleguard_controller> $<TARGET_FILE:poleguard_check_controller_log> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+set_tests_properties(system.controller_on_private_bus PROPERTIES TIMEOUT 120)
