@@ -1,0 +1,82 @@
+#pragma once
+// The client side of a P2OS session, as a state machine over bytes and time (no I/O): the handshake
+// (with CLOSE and retry when an old session is still open), OPEN and ENABLE, a stop first after every
+// (re)connection, VEL and RVEL within the robot's limits, a command or PULSE at least every 500 ms,
+// a stop once VELOCITY_COMMAND is older than 250 ms, odometry from the SIPs, and an orderly close.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "poleguard/base_driver/p2os.hpp"
+
+namespace poleguard::p2os {
+
+struct BaseLinkParams {
+  double max_linear_mps = 0.8;     // commands are clamped to these
+  double max_angular_radps = 5.6;
+  double command_timeout_s = 0.25;  // no fresh command for this long: stop
+  double keepalive_s = 0.5;         // the robot hears from us at least this often (its watchdog is 2 s)
+  double handshake_retry_s = 1.0;   // resend the handshake step after this long without an answer
+  double sip_timeout_s = 2.0;       // no SIP for this long with the session open: the link is lost
+  std::optional<RobotParams> robot;  // conversion factors; unset: built in, by the subclass the robot names
+};
+
+enum class LinkState { kDisconnected, kSync0, kSync1, kSync2, kOpen };
+const char* toString(LinkState state);
+
+struct BaseReport {
+  LinkState link = LinkState::kDisconnected;
+  std::string robot_name, robot_subclass;
+  double x_m = 0.0, y_m = 0.0, theta_rad = 0.0;
+  double linear_mps = 0.0, angular_radps = 0.0;
+  double battery_v = 0.0;
+  bool left_stalled = false, right_stalled = false, motors_enabled = false;
+  std::int64_t sips = 0;
+};
+
+class BaseLink {
+ public:
+  explicit BaseLink(BaseLinkParams params) : params_(std::move(params)) {}
+
+  // The transport is up (again): starts the handshake.
+  Bytes connected(std::int64_t now_us);
+  // The transport went down.
+  void disconnected();
+  // Bytes from the robot; returns what to send. Sets *sip_received when a SIP was decoded.
+  Bytes receive(const std::uint8_t* data, std::size_t size, std::int64_t now_us, bool* sip_received = nullptr);
+  Bytes receive(const Bytes& data, std::int64_t now_us, bool* sip_received = nullptr) {
+    return receive(data.data(), data.size(), now_us, sip_received);
+  }
+  // Call often (every 50 ms or so): handshake retries, motion commands, keep-alive, the stale stop.
+  Bytes tick(std::int64_t now_us);
+  // A velocity command. Returns false, and changes nothing, for NaN or infinite values; clamps the rest.
+  bool setCommand(double linear_mps, double angular_radps, std::int64_t now_us);
+  // Stop, motors off, CLOSE.
+  Bytes shutdown();
+
+  LinkState state() const { return state_; }
+  const BaseReport& report() const { return report_; }
+  bool linkLost(std::int64_t now_us) const;
+  const ParserCounters& parserCounters() const { return parser_.counters(); }
+  std::int64_t rejectedCommands() const { return rejected_commands_; }
+
+ private:
+  Bytes send(Bytes bytes, std::int64_t now_us);
+  Bytes motionCommands(double linear_mps, double angular_radps, std::int64_t now_us);
+
+  BaseLinkParams params_;
+  PacketParser parser_;
+  LinkState state_ = LinkState::kDisconnected;
+  std::int64_t state_since_us_ = 0;
+  std::int64_t last_sent_us_ = 0;
+  std::int64_t last_sip_us_ = 0;
+  std::optional<RobotParams> robot_;
+  std::optional<OdometryIntegrator> odometry_;
+  double commanded_v_ = 0.0, commanded_w_ = 0.0;
+  std::int64_t command_us_ = -1;
+  bool stopped_for_staleness_ = true;
+  std::int64_t rejected_commands_ = 0;
+  BaseReport report_;
+};
+
+}  // namespace poleguard::p2os

@@ -1,0 +1,206 @@
+// The client's link state machine against the emulated Pioneer, in memory, on a simulated clock.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "poleguard/base_driver/base_link.hpp"
+#include "poleguard/base_driver/emulated_pioneer.hpp"
+
+namespace poleguard::p2os {
+namespace {
+
+// Runs both ends in 10 ms steps; the link ticks every 50 ms; bytes cross instantly.
+struct Wire {
+  Wire(BaseLink& l, EmulatedPioneer& r) : link(l), robot(r) {}
+  BaseLink& link;
+  EmulatedPioneer& robot;
+  std::int64_t now = 0;
+  Bytes sent_to_robot;  // everything the link sent, for inspection
+
+  void toRobot(const Bytes& b) {
+    sent_to_robot.insert(sent_to_robot.end(), b.begin(), b.end());
+    Bytes reply = robot.receive(b, now);
+    if (!reply.empty()) toLink(reply);
+  }
+  void toLink(const Bytes& b) {
+    const Bytes answer = link.receive(b, now);
+    if (!answer.empty()) toRobot(answer);
+  }
+  // `command` is called before each tick, for the link's VELOCITY_COMMAND input.
+  template <typename OnTick>
+  void run(double seconds, OnTick on_tick) {
+    const std::int64_t end = now + static_cast<std::int64_t>(seconds * 1e6);
+    while (now < end) {
+      now += 10'000;
+      const Bytes sip = robot.advance(now);
+      if (!sip.empty()) toLink(sip);
+      if (now % 50'000 == 0) {
+        on_tick(now);
+        const Bytes out = link.tick(now);
+        if (!out.empty()) toRobot(out);
+      }
+    }
+  }
+  void run(double seconds) {
+    run(seconds, [](std::int64_t) {});
+  }
+  void connect() { toRobot(link.connected(now)); }
+};
+
+TEST(BaseLink, HandshakeOpensTheSessionNamesTheRobotAndEnablesTheMotors) {
+  BaseLink link(BaseLinkParams{});
+  EmulatedPioneer robot;
+  Wire wire{link, robot};
+  wire.connect();
+  EXPECT_EQ(link.state(), LinkState::kOpen);
+  EXPECT_TRUE(robot.sessionOpen());
+  EXPECT_TRUE(robot.motorsEnabled());
+  EXPECT_EQ(link.report().robot_name, "poleguard-emulator");
+  EXPECT_EQ(link.report().robot_subclass, "p3at");
+  // The session began SYNC0, SYNC1, SYNC2, OPEN, then a stop (VEL 0, RVEL 0) before ENABLE 1.
+  Bytes expected;
+  for (const Bytes& b : {command(Command::kPulse), command(Command::kOpen), command(Command::kClose),
+                         command(Command::kOpen), command(Command::kVel, 0), command(Command::kRotVel, 0),
+                         command(Command::kEnable, 1)})
+    expected.insert(expected.end(), b.begin(), b.end());
+  EXPECT_EQ(wire.sent_to_robot, expected);
+  wire.run(0.5);
+  EXPECT_GE(link.report().sips, 4);  // every 100 ms
+  EXPECT_NEAR(link.report().battery_v, 12.5, 1e-9);
+}
+
+TEST(BaseLink, DrivingFor2sGivesOdometryThatMatchesTheRobotWithin2cm) {
+  BaseLink link(BaseLinkParams{});
+  EmulatedPioneer robot;
+  Wire wire{link, robot};
+  wire.connect();
+  wire.run(2.0, [&](std::int64_t now) { link.setCommand(0.2, 0.0, now); });
+  EXPECT_NEAR(link.report().linear_mps, 0.2, 0.01);
+  // Commands stop, the robot comes to rest; odometry then says where the emulator put it (a SIP
+  // is up to 100 ms old, so the comparison is made at rest).
+  wire.run(1.0);
+  EXPECT_GT(robot.xMetres(), 0.3);  // accelerated at 0.3 m/s^2, 0.2 m/s, braked at 0.6 m/s^2
+  EXPECT_NEAR(link.report().x_m, robot.xMetres(), 0.02);
+  EXPECT_NEAR(link.report().y_m, robot.yMetres(), 0.02);
+  EXPECT_EQ(link.report().linear_mps, 0.0);
+  // Turning too: the heading follows.
+  wire.run(1.0, [&](std::int64_t now) { link.setCommand(0.1, 0.5, now); });
+  wire.run(1.0);
+  EXPECT_GT(robot.thetaRadians(), 0.3);
+  EXPECT_NEAR(link.report().theta_rad, robot.thetaRadians(), 0.005);
+  EXPECT_NEAR(link.report().x_m, robot.xMetres(), 0.02);
+  EXPECT_NEAR(link.report().y_m, robot.yMetres(), 0.02);
+}
+
+TEST(BaseLink, StaleCommandsStopTheRobotWithin250ms) {
+  BaseLink link(BaseLinkParams{});
+  EmulatedPioneer robot;
+  Wire wire{link, robot};
+  wire.connect();
+  wire.run(1.5, [&](std::int64_t now) { link.setCommand(0.2, 0.3, now); });
+  ASSERT_GT(robot.linearMps(), 0.15);
+  const std::int64_t last_command = wire.now;
+  const std::size_t before = wire.sent_to_robot.size();
+  // No more commands: within 250 ms (and one 50 ms tick) the link sends VEL 0 and RVEL 0.
+  wire.run(0.3);
+  const Bytes stop = [] {
+    Bytes b = command(Command::kVel, 0);
+    const Bytes r = command(Command::kRotVel, 0);
+    b.insert(b.end(), r.begin(), r.end());
+    return b;
+  }();
+  const Bytes after(wire.sent_to_robot.begin() + static_cast<std::ptrdiff_t>(before), wire.sent_to_robot.end());
+  ASSERT_GE(after.size(), stop.size());
+  EXPECT_TRUE(std::search(after.begin(), after.end(), stop.begin(), stop.end()) != after.end());
+  EXPECT_LE(wire.now - last_command, 300'000);
+  // The robot then brakes at its deceleration (0.6 m/s^2): stopped well within a second.
+  wire.run(0.7);
+  EXPECT_EQ(robot.linearMps(), 0.0);
+  // While idle the link keeps the session alive: the watchdog never fires.
+  wire.run(3.0);
+  EXPECT_FALSE(robot.watchdogExpired());
+}
+
+TEST(BaseLink, NanAndInfinityAreRejectedAndOutOfRangeIsClamped) {
+  BaseLinkParams params;
+  params.max_linear_mps = 0.5;
+  BaseLink link(params);
+  EmulatedPioneer robot;
+  Wire wire{link, robot};
+  wire.connect();
+  EXPECT_FALSE(link.setCommand(std::nan(""), 0.0, 0));
+  EXPECT_FALSE(link.setCommand(0.1, INFINITY, 0));
+  EXPECT_EQ(link.rejectedCommands(), 2);
+  wire.run(2.0, [&](std::int64_t now) {
+    link.setCommand(std::nan(""), 1.0, now);  // never reaches the robot
+  });
+  EXPECT_EQ(robot.linearMps(), 0.0);
+  EXPECT_EQ(robot.angularRadps(), 0.0);
+  wire.run(3.0, [&](std::int64_t now) { link.setCommand(9.0, 0.0, now); });
+  EXPECT_NEAR(robot.linearMps(), 0.5, 1e-9);  // clamped to the link's limit
+}
+
+TEST(BaseLink, ShutdownStopsDisablesTheMotorsAndCloses) {
+  BaseLink link(BaseLinkParams{});
+  EmulatedPioneer robot;
+  Wire wire{link, robot};
+  wire.connect();
+  wire.run(1.0, [&](std::int64_t now) { link.setCommand(0.2, 0.0, now); });
+  wire.toRobot(link.shutdown());
+  EXPECT_FALSE(robot.sessionOpen());
+  EXPECT_FALSE(robot.motorsEnabled());
+  wire.run(1.0);
+  EXPECT_EQ(robot.linearMps(), 0.0);
+}
+
+TEST(BaseLink, AnOldSessionIsClosedAndTheHandshakeRetried) {
+  EmulatedPioneer robot;
+  {
+    BaseLink first(BaseLinkParams{});
+    Wire wire{first, robot};
+    wire.connect();
+    wire.run(0.5);  // the client dies here without closing
+  }
+  ASSERT_TRUE(robot.sessionOpen());
+  BaseLink second(BaseLinkParams{});
+  Wire wire{second, robot};
+  wire.now = 600'000;
+  wire.connect();       // SYNC0 is taken as a PULSE: no echo, SIPs keep coming
+  wire.run(0.5);        // the next SIP makes the link send CLOSE and start over
+  EXPECT_EQ(second.state(), LinkState::kOpen);
+  EXPECT_TRUE(robot.sessionOpen());
+  EXPECT_TRUE(robot.motorsEnabled());
+}
+
+TEST(EmulatedPioneer, WatchdogHaltsTheRobotWhenCommandsStopFor2s) {
+  EmulatedPioneer robot;
+  BaseLink link(BaseLinkParams{});
+  Wire wire{link, robot};
+  wire.connect();
+  wire.run(1.0, [&](std::int64_t now) { link.setCommand(0.3, 0.0, now); });
+  ASSERT_GT(robot.linearMps(), 0.25);
+  // The client goes silent (no ticks): the robot keeps going for 2 s, then halts.
+  std::int64_t now = wire.now;
+  for (int i = 0; i < 150; ++i) robot.advance(now += 10'000);
+  EXPECT_FALSE(robot.watchdogExpired());
+  EXPECT_GT(robot.linearMps(), 0.25);
+  for (int i = 0; i < 100; ++i) robot.advance(now += 10'000);
+  EXPECT_TRUE(robot.watchdogExpired());
+  for (int i = 0; i < 100; ++i) robot.advance(now += 10'000);
+  EXPECT_EQ(robot.linearMps(), 0.0);
+}
+
+TEST(EmulatedPioneer, AStallHoldsTheRobotAndIsReported) {
+  EmulatedPioneer robot;
+  BaseLink link(BaseLinkParams{});
+  Wire wire{link, robot};
+  wire.connect();
+  robot.setStalled(true);
+  wire.run(1.0, [&](std::int64_t now) { link.setCommand(0.2, 0.0, now); });
+  EXPECT_EQ(robot.xMetres(), 0.0);
+  EXPECT_TRUE(link.report().left_stalled);
+  EXPECT_TRUE(link.report().right_stalled);
+}
+
+}  // namespace
+}  // namespace poleguard::p2os
