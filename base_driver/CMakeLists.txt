@@ -6,3 +6,17 @@ add_library(poleguard_p2os
   src/p2os.cpp)
 add_library(poleguard::p2os ALIAS poleguard_p2os)
 target_include_directories(poleguard_p2os PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+# Serial, TCP and pseudo-terminal descriptors for the process shells.
+add_library(poleguard_p2os_transport src/transport.cpp)
+add_library(poleguard::p2os_transport ALIAS poleguard_p2os_transport)
+target_include_directories(poleguard_p2os_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(poleguard_p2os_transport PRIVATE util)
+
+add_executable(poleguard_base_driver src/base_driver_main.cpp)
+target_link_libraries(poleguard_base_driver PRIVATE poleguard::p2os poleguard::p2os_transport poleguard::process_shell
+  CLI11::CLI11 spdlog::spdlog)
+
+add_executable(poleguard_emulated_pioneer src/emulated_pioneer_main.cpp)
+target_link_libraries(poleguard_emulated_pioneer PRIVATE poleguard::p2os poleguard::p2os_transport
+  poleguard::process_shell CLI11::CLI11)

@@ -41,3 +41,12 @@ add_test(NAME system.controller_on_private_bus
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/controller_system_test.sh
           $<TARGET_FILE:poleguard_controller> $<TARGET_FILE:poleguard_check_controller_log> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 set_tests_properties(system.controller_on_private_bus PROPERTIES TIMEOUT 120)
+
+add_executable(poleguard_check_base_log check_base_log.cpp)
+target_link_libraries(poleguard_check_base_log PRIVATE poleguard::lcmtypes poleguard::common PkgConfig::LCM)
+
+add_test(NAME system.base_driver_with_emulated_pioneer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/base_driver_system_test.sh
+          $<TARGET_FILE:poleguard_base_driver> $<TARGET_FILE:poleguard_emulated_pioneer>
+          $<TARGET_FILE:poleguard_send_velocity> $<TARGET_FILE:poleguard_check_base_log>)
+set_tests_properties(system.base_driver_with_emulated_pioneer PROPERTIES TIMEOUT 120)

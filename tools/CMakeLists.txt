@@ -5,3 +5,6 @@ target_link_libraries(poleguard_make_detector_fixture PRIVATE poleguard::detecto
 add_executable(poleguard_detector_demo detector_demo.cpp)
 target_link_libraries(poleguard_detector_demo PRIVATE poleguard::detector_node poleguard::simulator_core
   poleguard::common CLI11::CLI11 OpenCV::imgproc OpenCV::imgcodecs OpenCV::core)
+
+add_executable(poleguard_send_velocity send_velocity.cpp)
+target_link_libraries(poleguard_send_velocity PRIVATE poleguard::process_shell CLI11::CLI11)

@@ -1,0 +1,183 @@
+// poleguard_base_driver: VELOCITY_COMMAND in, P2OS to the Pioneer (serial port or TCP), BASE_STATE out.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <optional>
+
+#include "poleguard/base_driver/base_link.hpp"
+#include "poleguard/base_driver/transport.hpp"
+#include "poleguard/base_state_t.hpp"
+#include "poleguard/common/channels.hpp"
+#include "poleguard/common/process_shell.hpp"
+#include "poleguard/velocity_command_t.hpp"
+
+namespace {
+using namespace poleguard;
+using namespace poleguard::p2os;
+
+std::int64_t steadyMicros() {
+  using namespace std::chrono;
+  return duration_cast<microseconds>(steady_clock::now().time_since_epoch()).count();
+}
+
+struct Endpoint {
+  std::string serial_port;
+  int baud = 9600;
+  std::string tcp_host = "127.0.0.1";
+  int tcp_port = 8101;
+  int open() const { return serial_port.empty() ? connectTcp(tcp_host, tcp_port) : openSerialPort(serial_port, baud); }
+  std::string describe() const {
+    return serial_port.empty() ? tcp_host + ":" + std::to_string(tcp_port) : serial_port + " at " + std::to_string(baud);
+  }
+};
+
+class CommandInput {
+ public:
+  CommandInput(BaseLink& link, ProcessCounters& counters) : link_(link), counters_(counters) {}
+  void onCommand(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    ++counters_.received;
+    velocity_command_t msg;
+    if (msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
+      ++counters_.rejected;
+      warn("VELOCITY_COMMAND does not decode");
+      return;
+    }
+    if (!link_.setCommand(msg.linear_mps, msg.angular_radps, steadyMicros())) {
+      ++counters_.rejected;
+      warn("VELOCITY_COMMAND with NaN or infinite velocity rejected");
+    }
+  }
+
+ private:
+  void warn(const char* what) {
+    std::int64_t suppressed = 0;
+    if (limit_.allow(wallClockMicros(), &suppressed)) spdlog::warn("{}", what);
+  }
+  BaseLink& link_;
+  ProcessCounters& counters_;
+  LogRateLimiter limit_;
+};
+
+base_state_t toMessage(const BaseReport& r, std::int64_t utime) {
+  base_state_t msg;
+  msg.utime = utime;
+  msg.x_m = r.x_m;
+  msg.y_m = r.y_m;
+  msg.theta_rad = r.theta_rad;
+  msg.linear_mps = static_cast<float>(r.linear_mps);
+  msg.angular_radps = static_cast<float>(r.angular_radps);
+  msg.battery_v = static_cast<float>(r.battery_v);
+  msg.stall_left = r.left_stalled;
+  msg.stall_right = r.right_stalled;
+  msg.motors_enabled = r.motors_enabled;
+  msg.link_state = r.link == LinkState::kOpen           ? base_state_t::LINK_CONNECTED
+                   : r.link == LinkState::kDisconnected ? base_state_t::LINK_DISCONNECTED
+                                                        : base_state_t::LINK_CONNECTING;
+  return msg;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"poleguard base driver: velocity commands to a Pioneer over P2OS"};
+  Endpoint endpoint;
+  std::string tcp, lcm_url;
+  BaseLinkParams params;
+  app.add_option("--serial", endpoint.serial_port, "serial port, e.g. /dev/ttyUSB0");
+  app.add_option("--baud", endpoint.baud, "serial speed: 9600 (older controllers) or 115200 (ARCOS)");
+  app.add_option("--tcp", tcp, "host:port of a MobileSim-compatible server (default 127.0.0.1:8101)");
+  app.add_option("--max-linear-mps", params.max_linear_mps, "clamp commands to this speed");
+  app.add_option("--max-angular-radps", params.max_angular_radps, "clamp commands to this turn rate");
+  app.add_option("--lcm-url", lcm_url, "LCM URL (default LCM_DEFAULT_URL)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (!tcp.empty()) {
+      const auto colon = tcp.rfind(':');
+      if (colon == std::string::npos) throw std::invalid_argument("--tcp wants host:port, got '" + tcp + "'");
+      endpoint.tcp_host = tcp.substr(0, colon);
+      endpoint.tcp_port = std::stoi(tcp.substr(colon + 1));
+    }
+    if (!(params.max_linear_mps > 0 && params.max_linear_mps <= 1.2 && params.max_angular_radps > 0 &&
+          params.max_angular_radps <= 6.0))
+      throw std::invalid_argument("limits must be in (0, 1.2] m/s and (0, 6] rad/s");
+
+    auto lcm = openLcm(lcm_url);
+    ProcessCounters counters;
+    BaseLink link(params);
+    CommandInput input(link, counters);
+    lcm->subscribe(channels::kVelocityCommand, &CommandInput::onCommand, &input);
+    StatusReporter status(*lcm, "base_driver");
+    installStopSignalHandlers();
+
+    int fd = -1;
+    std::int64_t next_connect_us = 0, next_tick_us = 0;
+    std::uint8_t buffer[512];
+    auto drop_link = [&](const std::string& why) {
+      spdlog::warn("link to {} lost: {}", endpoint.describe(), why);
+      close(fd);
+      fd = -1;
+      link.disconnected();
+      next_connect_us = steadyMicros() + 1'000'000;
+    };
+    while (!stopRequested()) {
+      const std::int64_t now = steadyMicros();
+      if (fd < 0 && now >= next_connect_us) {
+        try {
+          fd = endpoint.open();
+          spdlog::info("connected to {}", endpoint.describe());
+          const Bytes hello = link.connected(now);
+          if (!writeAll(fd, hello.data(), hello.size())) drop_link("write failed");
+        } catch (const std::exception& e) {
+          spdlog::warn("{}; retrying in 1 s", e.what());
+          next_connect_us = now + 1'000'000;
+        }
+      }
+      lcm->handleTimeout(fd < 0 ? 50 : 1);
+      if (fd >= 0) {
+        const long n = readSome(fd, buffer, sizeof buffer, 5);
+        if (n < 0) {
+          drop_link("closed by the robot");
+          continue;
+        }
+        bool sip = false;
+        const Bytes answer = link.receive(buffer, static_cast<std::size_t>(n), steadyMicros(), &sip);
+        if (!answer.empty() && !writeAll(fd, answer.data(), answer.size())) {
+          drop_link("write failed");
+          continue;
+        }
+        if (link.state() == LinkState::kOpen && sip) {
+          const base_state_t state = toMessage(link.report(), wallClockMicros());
+          lcm->publish(channels::kBaseState, &state);
+          ++counters.published;
+        }
+        if (steadyMicros() >= next_tick_us) {
+          next_tick_us = steadyMicros() + 50'000;
+          const Bytes out = link.tick(steadyMicros());
+          if (!out.empty() && !writeAll(fd, out.data(), out.size())) {
+            drop_link("write failed");
+            continue;
+          }
+          if (link.linkLost(steadyMicros())) drop_link("no SIP for 2 s");
+        }
+      }
+      status.update(wallClockMicros(), toString(link.state()), counters);
+    }
+    if (fd >= 0) {
+      const Bytes bye = link.shutdown();
+      writeAll(fd, bye.data(), bye.size());
+      tcdrain(fd);
+      close(fd);
+      spdlog::info("stopped the robot, disabled the motors and closed the session");
+    }
+    status.update(wallClockMicros(), "stopped", counters, true);
+    return 0;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,104 @@
+// poleguard_emulated_pioneer: the robot's side of P2OS on loopback TCP or a pseudo-terminal, for
+// tests and the simulator. Prints what it does (session, motors, watchdog) and, at exit, the pose
+// it integrated.
+#include <CLI/CLI.hpp>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+
+#include "poleguard/base_driver/emulated_pioneer.hpp"
+#include "poleguard/base_driver/transport.hpp"
+#include "poleguard/common/process_shell.hpp"
+
+namespace {
+using namespace poleguard;
+using namespace poleguard::p2os;
+
+std::int64_t steadyMicros() {
+  using namespace std::chrono;
+  return duration_cast<microseconds>(steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Emulated Pioneer: the robot's side of P2OS"};
+  std::string tcp = "127.0.0.1:8101";
+  bool use_pty = false;
+  EmulatorParams params;
+  app.add_option("--tcp", tcp, "listen on host:port (loopback only)");
+  app.add_flag("--pty", use_pty, "serve on a pseudo-terminal instead; its path is printed");
+  app.add_option("--subclass", params.subclass, "robot subclass to announce (p3at, p3at-sh)");
+  app.add_option("--watchdog-s", params.watchdog_s, "halt when no command has come for this long");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const auto colon = tcp.rfind(':');
+    if (!use_pty && colon == std::string::npos) throw std::invalid_argument("--tcp wants host:port, got '" + tcp + "'");
+    const std::string host = tcp.substr(0, colon);
+    if (!use_pty && host != "127.0.0.1" && host != "localhost")
+      throw std::invalid_argument("the emulator listens on loopback only, not " + host);
+
+    int listener = -1, client = -1;
+    if (use_pty) {
+      std::string device;
+      client = openPseudoTerminal(&device);
+      std::printf("pty %s\n", device.c_str());
+    } else {
+      listener = listenTcp(host, std::stoi(tcp.substr(colon + 1)));
+      std::printf("listening on %s\n", tcp.c_str());
+    }
+    std::fflush(stdout);
+
+    EmulatedPioneer robot(params);
+    installStopSignalHandlers();
+    bool was_open = false, was_enabled = false, was_expired = false, was_moving = false;
+    const std::int64_t start = steadyMicros();
+    std::uint8_t buffer[512];
+    while (!stopRequested()) {
+      if (client < 0) {
+        client = acceptClient(listener);
+        if (client < 0) {
+          usleep(10'000);
+        } else {
+          std::printf("client connected\n");
+        }
+      }
+      const std::int64_t now = steadyMicros();
+      if (client >= 0) {
+        const long n = readSome(client, buffer, sizeof buffer, 10);
+        if (n < 0) {
+          std::printf("client gone\n");
+          close(client);
+          client = -1;
+        } else if (n > 0) {
+          const Bytes reply = robot.receive(buffer, static_cast<std::size_t>(n), steadyMicros());
+          if (!reply.empty()) writeAll(client, reply.data(), reply.size());
+        }
+      }
+      const Bytes sip = robot.advance(steadyMicros());
+      if (!sip.empty() && client >= 0) writeAll(client, sip.data(), sip.size());
+      if (robot.sessionOpen() != was_open) std::printf("session %s\n", robot.sessionOpen() ? "open" : "closed");
+      if (robot.motorsEnabled() != was_enabled) std::printf("motors %s\n", robot.motorsEnabled() ? "enabled" : "disabled");
+      if (robot.watchdogExpired() != was_expired)
+        std::printf("watchdog %s\n", robot.watchdogExpired() ? "expired: halting" : "cleared");
+      const bool moving = std::abs(robot.linearMps()) > 1e-6 || std::abs(robot.angularRadps()) > 1e-6;
+      if (moving != was_moving)
+        std::printf("%s at %.3f s\n", moving ? "moving" : "stopped", (steadyMicros() - start) * 1e-6);
+      was_moving = moving;
+      was_open = robot.sessionOpen();
+      was_enabled = robot.motorsEnabled();
+      was_expired = robot.watchdogExpired();
+      std::fflush(stdout);
+      (void)now;
+    }
+    std::printf("final x_m %.4f y_m %.4f theta_rad %.4f linear_mps %.4f commands %d\n", robot.xMetres(),
+                robot.yMetres(), robot.thetaRadians(), robot.linearMps(), robot.commandsReceived());
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "poleguard_emulated_pioneer: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,45 @@
+// Checks a bus recording of base_driver: BASE_STATE was published about every 100 ms while the link
+// was open, and the last one's odometry matches the emulated robot's own pose within 2 cm.
+//   check_base_log RECORDED.lcmlog X_M Y_M
+#include <lcm/lcm-cpp.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "poleguard/base_state_t.hpp"
+#include "poleguard/common/channels.hpp"
+
+int main(int argc, char** argv) {
+  using namespace poleguard;
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: %s RECORDED.lcmlog X_M Y_M\n", argv[0]);
+    return 2;
+  }
+  const double x = std::stod(argv[2]), y = std::stod(argv[3]);
+  lcm::LogFile log(argv[1], "r");
+  int states = 0, connected = 0;
+  base_state_t last{};
+  while (const lcm::LogEvent* e = log.readNextEvent()) {
+    if (e->channel != channels::kBaseState) continue;
+    base_state_t s;
+    if (s.decode(e->data, 0, e->datalen) < 0) continue;
+    ++states;
+    connected += s.link_state == base_state_t::LINK_CONNECTED;
+    last = s;
+  }
+  int passed = 0, failed = 0;
+  auto check = [&](bool ok, const std::string& what) {
+    (ok ? passed : failed)++;
+    std::printf("%s: %s\n", ok ? "ok" : "FAILED", what.c_str());
+  };
+  check(states >= 20, std::to_string(states) + " BASE_STATE messages");
+  check(connected == states, "all of them with the link connected");
+  check(last.motors_enabled, "motors enabled");
+  check(std::hypot(last.x_m - x, last.y_m - y) <= 0.02,
+        "odometry (" + std::to_string(last.x_m) + ", " + std::to_string(last.y_m) + ") within 2 cm of the robot's (" +
+            std::to_string(x) + ", " + std::to_string(y) + ")");
+  check(std::abs(last.battery_v - 12.5f) < 0.05f, "battery 12.5 V");
+  std::printf("%d passed, %d failed\n", passed, failed);
+  return failed == 0 ? 0 : 1;
+}

@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# base_driver against the emulated Pioneer over TCP and over a pseudo-terminal, on a private LCM bus:
+# the handshake; 0.2 m/s for 2 s gives odometry within 2 cm of what the robot integrated; killing
+# the command source (SIGKILL) stops the robot; SIGTERM stops it, disables the motors and closes.
+set -euo pipefail
+base_driver=$1
+emulator=$2
+send_velocity=$3
+checker=$4
+here=$(cd "$(dirname "$0")" && pwd)
+source "$here/../../scripts/private_bus.sh" "$@"
+source "$here/lib.sh"
+
+wait_for() {  # wait_for FILE PATTERN SECONDS
+  for _ in $(seq $((${3} * 20))); do
+    grep -q "$2" "$1" && return 0
+    sleep 0.05
+  done
+  fail "no '$2' in $1 within $3 s: $(cat "$1")"
+}
+seconds_of() { grep -m1 "$2" "$1" | awk '{print $3}'; }
+
+run_case() {  # run_case NAME (tcp|pty)
+  local name=$1 mode=$2 dir="$work/$1"
+  mkdir -p "$dir"
+  echo "--- $name"
+  if [ "$mode" = tcp ]; then
+    "$emulator" --tcp 127.0.0.1:8101 >"$dir/robot.log" 2>&1 &
+    local robot_pid=$!
+    wait_for "$dir/robot.log" "listening on" 5
+    local link_args=(--tcp 127.0.0.1:8101)
+  else
+    "$emulator" --pty >"$dir/robot.log" 2>&1 &
+    local robot_pid=$!
+    wait_for "$dir/robot.log" "^pty " 5
+    local link_args=(--serial "$(awk '/^pty /{print $2}' "$dir/robot.log")" --baud 115200)
+  fi
+  lcm-logger -q -f "$dir/recorded.lcmlog" &
+  local logger_pid=$!
+  "$base_driver" "${link_args[@]}" >"$dir/base.log" 2>&1 &
+  local base_pid=$!
+  wait_for "$dir/robot.log" "motors enabled" 5
+
+  # 0.2 m/s for 2 s, then nothing: the driver stops the robot within 250 ms, which brakes to rest.
+  "$send_velocity" --linear 0.2 --duration 2 --rate 20
+  sleep 1.2
+  grep -q "^stopped" "$dir/robot.log" || fail "$name: the robot did not come to rest"
+
+  # A command source killed mid-stream: the robot stops.
+  "$send_velocity" --linear 0.2 --duration 30 --rate 20 &
+  local source_pid=$!
+  sleep 1.5
+  grep -c "^moving" "$dir/robot.log" | grep -q 2 || fail "$name: the robot did not move again"
+  kill -KILL "$source_pid"
+  wait "$source_pid" 2>/dev/null || true
+  sleep 1.0
+  [ "$(grep -c '^stopped' "$dir/robot.log")" -ge 2 ] || fail "$name: the robot kept moving after the source died"
+
+  # SIGTERM: stop, motors off, CLOSE.
+  kill -TERM "$base_pid"
+  local status=0
+  wait "$base_pid" || status=$?
+  [ "$status" -eq 0 ] || fail "$name: base_driver exited with $status"
+  wait_for "$dir/robot.log" "session closed" 3
+  grep -q "motors disabled" "$dir/robot.log" || fail "$name: motors not disabled"
+  kill -INT "$logger_pid"
+  wait "$logger_pid" || true
+  kill -TERM "$robot_pid"
+  wait "$robot_pid" || true
+  cat "$dir/robot.log"
+  local x y
+  x=$(awk '/^final/{print $3}' "$dir/robot.log")
+  y=$(awk '/^final/{print $5}' "$dir/robot.log")
+  "$checker" "$dir/recorded.lcmlog" "$x" "$y"
+}
+
+run_case tcp tcp
+run_case pty pty
+echo "base_driver system test: 2 passed, 0 failed"
