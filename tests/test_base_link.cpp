@@ -57,16 +57,36 @@ TEST(BaseLink, HandshakeOpensTheSessionNamesTheRobotAndEnablesTheMotors) {
   EXPECT_TRUE(robot.motorsEnabled());
   EXPECT_EQ(link.report().robot_name, "poleguard-emulator");
   EXPECT_EQ(link.report().robot_subclass, "p3at");
-  // The session began SYNC0, SYNC1, SYNC2, OPEN, then a stop (VEL 0, RVEL 0) before ENABLE 1.
+  // The session began SYNC0, SYNC1, SYNC2, OPEN, then a stop (VEL 0, RVEL 0) before ENABLE 1, and
+  // asked for the robot's configuration.
   Bytes expected;
   for (const Bytes& b : {command(Command::kPulse), command(Command::kOpen), command(Command::kClose),
                          command(Command::kOpen), command(Command::kVel, 0), command(Command::kRotVel, 0),
-                         command(Command::kEnable, 1)})
+                         command(Command::kEnable, 1), command(Command::kConfig)})
     expected.insert(expected.end(), b.begin(), b.end());
   EXPECT_EQ(wire.sent_to_robot, expected);
   wire.run(0.5);
   EXPECT_GE(link.report().sips, 4);  // every 100 ms
   EXPECT_NEAR(link.report().battery_v, 12.5, 1e-9);
+  ASSERT_TRUE(link.report().config);
+  EXPECT_EQ(link.report().config->watchdog_ms, 2000);
+  EXPECT_EQ(link.report().config->trans_vel_top_mmps, 600);
+  EXPECT_EQ(link.report().config->subtype, "p3at");
+}
+
+TEST(BaseLink, CommandsAreClampedToTheRobotsOwnTopSpeed) {
+  BaseLink link(BaseLinkParams{});  // allows 0.8 m/s; the emulated p3at's firmware says 0.6
+  EmulatedPioneer robot;
+  Wire wire{link, robot};
+  wire.connect();
+  wire.run(4.0, [&](std::int64_t now) { link.setCommand(0.8, 0.0, now); });
+  const Bytes vel600 = command(Command::kVel, 600), vel800 = command(Command::kVel, 800);
+  auto contains = [&](const Bytes& needle) {
+    return std::search(wire.sent_to_robot.begin(), wire.sent_to_robot.end(), needle.begin(), needle.end()) !=
+           wire.sent_to_robot.end();
+  };
+  EXPECT_TRUE(contains(vel600));
+  EXPECT_FALSE(contains(vel800));
 }
 
 TEST(BaseLink, DrivingFor2sGivesOdometryThatMatchesTheRobotWithin2cm) {

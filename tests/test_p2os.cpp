@@ -154,6 +154,58 @@ TEST(P2osSip, DecodesAHandBuiltPacket) {
   EXPECT_FALSE(decodeSip(Packet{hex({0x20, 0, 0})}));
 }
 
+TEST(P2osConfig, DecodesTheFieldsInTheRobotsOrder) {
+  // Type 0x20; "Pioneer" "p3at-sh" "SN7"; a byte; RotVelTop 300; TransVelTop 1200; RotAccTop 500;
+  // TransAccTop 1000; PwmMax 500; name "p3"; SipCycle 100; bauds 1, 2; HasGripper 0; FrontSonar 1;
+  // RearSonar 1; LowBattery 110; RevCount 16570; Watchdog 2000; then NormalMPacs, StallVal,
+  // StallCount, JoyVel, JoyRotVel, RotVelMax 100, TransVelMax 400.
+  Bytes b = hex({0x20});
+  auto str = [&](const char* s) {
+    for (; *s; ++s) b.push_back(static_cast<std::uint8_t>(*s));
+    b.push_back(0);
+  };
+  auto u16 = [&](int v) {
+    b.push_back(static_cast<std::uint8_t>(v & 0xFF));
+    b.push_back(static_cast<std::uint8_t>(v >> 8));
+  };
+  str("Pioneer");
+  str("p3at-sh");
+  str("SN7");
+  b.push_back(0);
+  for (int v : {300, 1200, 500, 1000, 500}) u16(v);
+  str("p3");
+  for (int v : {100, 1, 2}) b.push_back(static_cast<std::uint8_t>(v));
+  u16(0);
+  u16(1);
+  b.push_back(1);
+  for (int v : {110, 16570, 2000}) u16(v);
+  const std::size_t up_to_watchdog = b.size();
+  b.push_back(0);
+  for (int v : {0, 0, 300, 50, 100, 400}) u16(v);
+  const auto config = decodeConfig(Packet{b});
+  ASSERT_TRUE(config);
+  EXPECT_EQ(config->type, "Pioneer");
+  EXPECT_EQ(config->subtype, "p3at-sh");
+  EXPECT_EQ(config->serial, "SN7");
+  EXPECT_EQ(config->name, "p3");
+  EXPECT_EQ(config->rot_vel_top_degps, 300);
+  EXPECT_EQ(config->trans_vel_top_mmps, 1200);
+  EXPECT_EQ(config->sip_cycle_ms, 100);
+  EXPECT_EQ(config->watchdog_ms, 2000);
+  EXPECT_EQ(config->rot_vel_max_degps, 100);
+  EXPECT_EQ(config->trans_vel_max_mmps, 400);
+  // Ending after Watchdog is fine (older firmware); before it, or unterminated strings, are not.
+  const auto short_config = decodeConfig(Packet{Bytes(b.begin(), b.begin() + up_to_watchdog)});
+  ASSERT_TRUE(short_config);
+  EXPECT_EQ(short_config->trans_vel_max_mmps, 0);
+  EXPECT_FALSE(decodeConfig(Packet{Bytes(b.begin(), b.begin() + up_to_watchdog - 1)}));
+  EXPECT_FALSE(decodeConfig(Packet{hex({0x20, 'P', 'i'})}));
+  EXPECT_FALSE(decodeConfig(Packet{hex({0x32})}));
+  // Round trip through the encoder the emulated robot uses.
+  EXPECT_EQ(decodeConfig(encodeConfig(*config))->watchdog_ms, 2000);
+  EXPECT_EQ(decodeConfig(encodeConfig(*config))->trans_vel_max_mmps, 400);
+}
+
 TEST(P2osSip, OdometryUnwrapsFifteenBitPositions) {
   OdometryIntegrator odometry(*builtInRobotParams("p3at-sh"));
   Sip s;

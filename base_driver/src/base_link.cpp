@@ -96,7 +96,19 @@ Bytes BaseLink::receive(const std::uint8_t* data, std::size_t size, std::int64_t
       // After any (re)connection the robot may resume an old motion: stop first, then power the motors.
       append(motionCommands(0.0, 0.0, now_us));
       append(command(Command::kEnable, 1));
+      append(command(Command::kConfig));  // for the robot's own speed limits and watchdog
       stopped_for_staleness_ = true;
+    } else if (type == kConfigPacket) {
+      if (const auto config = decodeConfig(packet)) {
+        report_.config = *config;
+        // Never command more than the robot's firmware allows.
+        if (config->trans_vel_top_mmps > 0)
+          top_linear_mps_ = std::min(params_.max_linear_mps, config->trans_vel_top_mmps / 1000.0);
+        if (config->rot_vel_top_degps > 0)
+          top_angular_radps_ = std::min(params_.max_angular_radps, config->rot_vel_top_degps * kPi / 180.0);
+        commanded_v_ = std::clamp(commanded_v_, -top_linear_mps_, top_linear_mps_);
+        commanded_w_ = std::clamp(commanded_w_, -top_angular_radps_, top_angular_radps_);
+      }
     }
   }
   report_.link = state_;
@@ -108,8 +120,8 @@ bool BaseLink::setCommand(double linear_mps, double angular_radps, std::int64_t 
     ++rejected_commands_;
     return false;
   }
-  commanded_v_ = std::clamp(linear_mps, -params_.max_linear_mps, params_.max_linear_mps);
-  commanded_w_ = std::clamp(angular_radps, -params_.max_angular_radps, params_.max_angular_radps);
+  commanded_v_ = std::clamp(linear_mps, -top_linear_mps_, top_linear_mps_);
+  commanded_w_ = std::clamp(angular_radps, -top_angular_radps_, top_angular_radps_);
   command_us_ = now_us;
   return true;
 }

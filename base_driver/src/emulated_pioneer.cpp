@@ -113,6 +113,22 @@ Bytes EmulatedPioneer::handle(const Packet& packet, std::int64_t now_us) {
     case Command::kResetOdometry:
       x_mm_ = y_mm_ = theta_ = 0.0;
       break;
+    case Command::kConfig: {
+      RobotConfig c;
+      c.type = params_.robot_class;
+      c.subtype = params_.subclass;
+      c.serial = "EMU-0001";
+      c.name = params_.name;
+      c.rot_vel_top_degps = static_cast<int>(std::lround(params_.max_angular_radps * 180.0 / kPi));
+      c.trans_vel_top_mmps = static_cast<int>(std::lround(params_.max_linear_mps * 1000.0));
+      c.rot_accel_top = 300;
+      c.trans_accel_top = static_cast<int>(std::lround(params_.accel_mps2 * 1000.0));
+      c.sip_cycle_ms = static_cast<int>(std::lround(params_.sip_period_s * 1000.0));
+      c.watchdog_ms = static_cast<int>(std::lround(params_.watchdog_s * 1000.0));
+      c.rot_vel_max_degps = c.rot_vel_top_degps;
+      c.trans_vel_max_mmps = c.trans_vel_top_mmps;
+      return frame(encodeConfig(c).body);
+    }
     default:
       break;  // limits (SETA, SETV, ...), SONAR, CONFIG: accepted, not modelled
   }

@@ -193,6 +193,111 @@ Packet encodeSip(const Sip& s) {
   return p;
 }
 
+namespace {
+// Reads the configuration packet's fields in order; every read checks the bounds.
+struct FieldReader {
+  const Bytes& b;
+  std::size_t at = 1;  // after the type byte
+  bool ok = true;
+  int u8() {
+    if (at + 1 > b.size()) return ok = false, 0;
+    return b[at++];
+  }
+  int u16() {
+    if (at + 2 > b.size()) return ok = false, 0;
+    const int v = b[at] | (b[at + 1] << 8);
+    at += 2;
+    return v;
+  }
+  std::string str() {
+    std::string s;
+    while (at < b.size() && b[at] != 0) s.push_back(static_cast<char>(b[at++]));
+    if (at >= b.size()) return ok = false, s;
+    ++at;  // the NUL
+    return s;
+  }
+};
+}  // namespace
+
+std::optional<RobotConfig> decodeConfig(const Packet& packet) {
+  if (packet.type() != kConfigPacket) return std::nullopt;
+  FieldReader r{packet.body};
+  RobotConfig c;
+  c.type = r.str();
+  c.subtype = r.str();
+  c.serial = r.str();
+  r.u8();
+  c.rot_vel_top_degps = r.u16();
+  c.trans_vel_top_mmps = r.u16();
+  c.rot_accel_top = r.u16();
+  c.trans_accel_top = r.u16();
+  r.u16();  // PwmMax
+  c.name = r.str();
+  c.sip_cycle_ms = r.u8();
+  r.u8();   // HostBaud
+  r.u8();   // AuxBaud
+  r.u16();  // HasGripper
+  r.u16();  // FrontSonar
+  r.u8();   // RearSonar
+  r.u16();  // LowBattery
+  r.u16();  // RevCount
+  c.watchdog_ms = r.u16();
+  if (!r.ok) return std::nullopt;
+  // Later fields are read only as far as bytes are present.
+  FieldReader rest = r;
+  rest.u8();   // NormalMPacs
+  rest.u16();  // StallVal
+  rest.u16();  // StallCount
+  rest.u16();  // JoyVel
+  rest.u16();  // JoyRotVel
+  const int rot_vel_max = rest.u16();
+  const int trans_vel_max = rest.u16();
+  if (rest.ok) {
+    c.rot_vel_max_degps = rot_vel_max;
+    c.trans_vel_max_mmps = trans_vel_max;
+  }
+  return c;
+}
+
+Packet encodeConfig(const RobotConfig& c) {
+  Packet p;
+  Bytes& b = p.body;
+  b.push_back(kConfigPacket);
+  auto str = [&](const std::string& s) {
+    b.insert(b.end(), s.begin(), s.end());
+    b.push_back(0);
+  };
+  auto u8 = [&](int v) { b.push_back(static_cast<std::uint8_t>(v)); };
+  auto u16 = [&](int v) { put16(b, static_cast<std::uint16_t>(v)); };
+  str(c.type);
+  str(c.subtype);
+  str(c.serial);
+  u8(0);
+  u16(c.rot_vel_top_degps);
+  u16(c.trans_vel_top_mmps);
+  u16(c.rot_accel_top);
+  u16(c.trans_accel_top);
+  u16(0);
+  str(c.name);
+  u8(c.sip_cycle_ms);
+  u8(0);
+  u8(0);
+  u16(0);
+  u16(0);
+  u8(0);
+  u16(0);
+  u16(0);
+  u16(c.watchdog_ms);
+  u8(0);
+  u16(0);
+  u16(0);
+  u16(0);
+  u16(0);
+  u16(c.rot_vel_max_degps);
+  u16(c.trans_vel_max_mmps);
+  return p;
+}
+
 void OdometryIntegrator::update(const Sip& sip) {
   theta_raw_ = sip.theta_raw;
   if (!started_) {

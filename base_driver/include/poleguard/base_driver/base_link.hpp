@@ -32,11 +32,13 @@ struct BaseReport {
   double battery_v = 0.0;
   bool left_stalled = false, right_stalled = false, motors_enabled = false;
   std::int64_t sips = 0;
+  std::optional<RobotConfig> config;  // once the robot has answered CONFIG
 };
 
 class BaseLink {
  public:
-  explicit BaseLink(BaseLinkParams params) : params_(std::move(params)) {}
+  explicit BaseLink(BaseLinkParams params)
+      : params_(std::move(params)), top_linear_mps_(params_.max_linear_mps), top_angular_radps_(params_.max_angular_radps) {}
 
   // The transport is up (again): starts the handshake.
   Bytes connected(std::int64_t now_us);
@@ -76,6 +78,7 @@ class BaseLink {
   std::int64_t command_us_ = -1;
   bool stopped_for_staleness_ = true;
   std::int64_t rejected_commands_ = 0;
+  double top_linear_mps_, top_angular_radps_;  // the configured limits, lowered to the robot's own
   BaseReport report_;
 };
 

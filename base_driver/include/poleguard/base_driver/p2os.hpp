@@ -129,6 +129,23 @@ std::optional<Sip> decodeSip(const Packet& packet);
 // Builds a SIP (for the emulated robot); fields beyond the standard part are not sent.
 Packet encodeSip(const Sip& sip);
 
+// The configuration packet (type 0x20, the answer to CONFIG), as far as the client uses it. Fields
+// in the robot's order: type, subtype and serial number (strings), one byte, RotVelTop (deg/s),
+// TransVelTop (mm/s), RotAccTop, TransAccTop, PwmMax, name (string), SipCycle, HostBaud, AuxBaud
+// (bytes), HasGripper, FrontSonar (u16), RearSonar (byte), LowBattery, RevCount, Watchdog (ms) (u16),
+// NormalMPacs (byte), StallVal, StallCount, JoyVel, JoyRotVel, RotVelMax, TransVelMax (u16), ...
+struct RobotConfig {
+  std::string type, subtype, serial, name;
+  int rot_vel_top_degps = 0, trans_vel_top_mmps = 0;
+  int rot_accel_top = 0, trans_accel_top = 0;
+  int sip_cycle_ms = 0;
+  int watchdog_ms = 0;
+  int rot_vel_max_degps = 0, trans_vel_max_mmps = 0;  // 0 when the packet ends before them
+};
+// Nullopt unless the packet is a configuration packet holding at least the fields up to Watchdog.
+std::optional<RobotConfig> decodeConfig(const Packet& packet);
+Packet encodeConfig(const RobotConfig& config);
+
 // Odometry from successive SIPs: undoes the 15-bit wrap of x and y (a jump of more than 0x1000
 // units is a wrap) and converts to metres and radians.
 class OdometryIntegrator {
