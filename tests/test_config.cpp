@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "poleguard/base_driver/base_driver_config.hpp"
 #include "poleguard/controller/controller_config.hpp"
 #include "poleguard/detector/detector_config.hpp"
 
@@ -81,6 +82,25 @@ TEST(ControllerConfig, ProfilesGiveThePaperSpeedsAndKeysOverrideThem) {
   EXPECT_EQ(errorOf("speed: 1\n"), "controller.yaml: unknown key 'speed'");
 }
 
+TEST(BaseDriverConfig, BadValuesAreErrorsThatNameTheKey) {
+  auto errorOf = [](const std::string& yaml) -> std::string {
+    try {
+      loadBaseDriverConfig(ConfigReader::fromString(yaml, "base_driver.yaml"));
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(errorOf("baud: 4800\n").find("'baud' must be 9600"), std::string::npos);
+  EXPECT_NE(errorOf("command_timeout_s: 1.0\n").find("'command_timeout_s' must be in"), std::string::npos);
+  EXPECT_NE(errorOf("robots:\n  p3dx:\n    dist_conv_mm: 0.5\n").find("'robots.p3dx.angle_conv_rad'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("robots:\n  p3dx:\n    angle_conv_rad: 0.0015\n    dist_conv_mm: 0.5\n    diff_conv: 0.005\n"
+                    "    wheel: 3\n").find("unknown key 'robots.p3dx.wheel'"),
+            std::string::npos);
+  EXPECT_EQ(errorOf("{}"), "");
+}
+
 TEST(ShippedConfigs, EveryShippedConfigLoads) {
   const std::filesystem::path dir = std::filesystem::path(POLEGUARD_SOURCE_DIR) / "config";
   int loaded = 0;
@@ -95,6 +115,14 @@ TEST(ShippedConfigs, EveryShippedConfigLoads) {
     } else if (name.rfind("calibrate", 0) == 0) {
       EXPECT_NO_THROW(loadCalibrateConfigFile(entry.path().string()));
       ++loaded;
+    } else if (name.rfind("base_driver", 0) == 0) {
+      const BaseDriverConfig c = loadBaseDriverConfigFile(entry.path().string());
+      EXPECT_EQ(c.tcp_port, 8101);
+      ASSERT_TRUE(p2os::robotParamsFor("p3dx", c.link.robots));
+      EXPECT_EQ(p2os::robotParamsFor("p3dx", c.link.robots)->dist_conv_mm, 0.485);
+      EXPECT_EQ(p2os::robotParamsFor("p3at", c.link.robots)->dist_conv_mm, 0.465);  // built in
+      EXPECT_FALSE(p2os::robotParamsFor("seekur", c.link.robots));
+      ++loaded;
     } else if (name.rfind("controller", 0) == 0) {
       const ControllerConfig c = loadControllerConfigFile(entry.path().string());
       EXPECT_EQ(c.law.box_x_max_m, 1.0);
@@ -103,7 +131,7 @@ TEST(ShippedConfigs, EveryShippedConfigLoads) {
       ADD_FAILURE() << "no loader knows the shipped config " << name;
     }
   }
-  EXPECT_GE(loaded, 3);
+  EXPECT_GE(loaded, 4);
 }
 
 TEST(ShippedConfigs, ADetectorConfigWithAMissingFileFailsClearly) {

@@ -9,6 +9,7 @@
 #include <exception>
 #include <optional>
 
+#include "poleguard/base_driver/base_driver_config.hpp"
 #include "poleguard/base_driver/base_link.hpp"
 #include "poleguard/base_driver/transport.hpp"
 #include "poleguard/base_state_t.hpp"
@@ -85,26 +86,29 @@ base_state_t toMessage(const BaseReport& r, std::int64_t utime) {
 
 int main(int argc, char** argv) {
   CLI::App app{"poleguard base driver: velocity commands to a Pioneer over P2OS"};
-  Endpoint endpoint;
-  std::string tcp, lcm_url;
-  BaseLinkParams params;
-  app.add_option("--serial", endpoint.serial_port, "serial port, e.g. /dev/ttyUSB0");
-  app.add_option("--baud", endpoint.baud, "serial speed: 9600 (older controllers) or 115200 (ARCOS)");
-  app.add_option("--tcp", tcp, "host:port of a MobileSim-compatible server (default 127.0.0.1:8101)");
-  app.add_option("--max-linear-mps", params.max_linear_mps, "clamp commands to this speed");
-  app.add_option("--max-angular-radps", params.max_angular_radps, "clamp commands to this turn rate");
+  std::string config_path, serial, tcp, lcm_url;
+  int baud = 0;
+  app.add_option("-c,--config", config_path, "base_driver YAML config")->check(CLI::ExistingFile);
+  app.add_option("--serial", serial, "serial port, e.g. /dev/ttyUSB0 (overrides the config)");
+  app.add_option("--baud", baud, "serial speed: 9600 (older controllers) or 115200 (ARCOS)");
+  app.add_option("--tcp", tcp, "host:port of a MobileSim-compatible server (overrides the config)");
   app.add_option("--lcm-url", lcm_url, "LCM URL (default LCM_DEFAULT_URL)");
   CLI11_PARSE(app, argc, argv);
   try {
+    BaseDriverConfig config = config_path.empty() ? loadBaseDriverConfig(ConfigReader::fromString("{}"))
+                                                  : loadBaseDriverConfigFile(config_path);
+    Endpoint endpoint{config.serial_port, config.baud, config.tcp_host, config.tcp_port};
+    if (!serial.empty()) endpoint.serial_port = serial;
+    if (baud != 0) endpoint.baud = baud;
     if (!tcp.empty()) {
       const auto colon = tcp.rfind(':');
       if (colon == std::string::npos) throw std::invalid_argument("--tcp wants host:port, got '" + tcp + "'");
+      endpoint.serial_port.clear();
       endpoint.tcp_host = tcp.substr(0, colon);
       endpoint.tcp_port = std::stoi(tcp.substr(colon + 1));
     }
-    if (!(params.max_linear_mps > 0 && params.max_linear_mps <= 1.2 && params.max_angular_radps > 0 &&
-          params.max_angular_radps <= 6.0))
-      throw std::invalid_argument("limits must be in (0, 1.2] m/s and (0, 6] rad/s");
+    if (lcm_url.empty()) lcm_url = config.lcm_url;
+    const BaseLinkParams params = config.link;
 
     auto lcm = openLcm(lcm_url);
     ProcessCounters counters;
@@ -115,6 +119,7 @@ int main(int argc, char** argv) {
     installStopSignalHandlers();
 
     int fd = -1;
+    bool announced = false;
     std::int64_t next_connect_us = 0, next_tick_us = 0;
     std::uint8_t buffer[512];
     auto drop_link = [&](const std::string& why) {
@@ -150,6 +155,14 @@ int main(int argc, char** argv) {
           drop_link("write failed");
           continue;
         }
+        if (link.state() == LinkState::kOpen && !announced) {
+          announced = true;
+          spdlog::info("robot '{}' subclass '{}'", link.report().robot_name, link.report().robot_subclass);
+          if (!link.report().robot_known)
+            spdlog::warn("no conversion factors for subclass '{}' (give them under robots: in the config); "
+                         "using p3at's", link.report().robot_subclass);
+        }
+        if (link.state() != LinkState::kOpen) announced = false;
         if (link.state() == LinkState::kOpen && sip) {
           const base_state_t state = toMessage(link.report(), wallClockMicros());
           lcm->publish(channels::kBaseState, &state);

@@ -9,6 +9,11 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }
 
+std::optional<RobotParams> robotParamsFor(const std::string& subclass, const std::map<std::string, RobotParams>& robots) {
+  if (const auto it = robots.find(subclass); it != robots.end()) return it->second;
+  return builtInRobotParams(subclass);
+}
+
 const char* toString(LinkState state) {
   switch (state) {
     case LinkState::kDisconnected: return "disconnected";
@@ -86,7 +91,8 @@ Bytes BaseLink::receive(const std::uint8_t* data, std::size_t size, std::int64_t
       const auto identity = parseSync2Reply(packet);
       report_.robot_name = identity ? identity->name : "";
       report_.robot_subclass = identity ? identity->subclass : "";
-      robot_ = params_.robot ? params_.robot : builtInRobotParams(report_.robot_subclass);
+      robot_ = robotParamsFor(report_.robot_subclass, params_.robots);
+      report_.robot_known = robot_.has_value();
       if (!robot_) robot_ = builtInRobotParams("p3at");  // unknown subclass: the driver warns
       odometry_.emplace(*robot_);
       state_ = LinkState::kOpen;

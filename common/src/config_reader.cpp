@@ -36,6 +36,13 @@ void ConfigReader::fail(const std::string& key, const std::string& what) const {
 
 bool ConfigReader::has(const std::string& key) const { return node_ && node_[key]; }
 
+std::vector<std::string> ConfigReader::keys() const {
+  std::vector<std::string> out;
+  if (node_ && node_.IsMap())
+    for (const auto& entry : node_) out.push_back(entry.first.as<std::string>());
+  return out;
+}
+
 double ConfigReader::getInRange(const std::string& key, double fallback, double lo, double hi) {
   const double value = get<double>(key, fallback);
   if (!std::isfinite(value) || value < lo || value > hi) {

@@ -4,6 +4,7 @@
 // (re)connection, VEL and RVEL within the robot's limits, a command or PULSE at least every 500 ms,
 // a stop once VELOCITY_COMMAND is older than 250 ms, odometry from the SIPs, and an orderly close.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -13,13 +14,17 @@ namespace poleguard::p2os {
 
 struct BaseLinkParams {
   double max_linear_mps = 0.8;     // commands are clamped to these
-  double max_angular_radps = 5.6;
+  double max_angular_radps = 300.0 * 3.14159265358979323846 / 180.0;  // the P3-AT's absolute cap
   double command_timeout_s = 0.25;  // no fresh command for this long: stop
   double keepalive_s = 0.5;         // the robot hears from us at least this often (its watchdog is 2 s)
   double handshake_retry_s = 1.0;   // resend the handshake step after this long without an answer
   double sip_timeout_s = 2.0;       // no SIP for this long with the session open: the link is lost
-  std::optional<RobotParams> robot;  // conversion factors; unset: built in, by the subclass the robot names
+  // Conversion factors by the subclass the robot names, beside the built-in p3at and p3at-sh.
+  std::map<std::string, RobotParams> robots;
 };
+
+// The conversion factors for `subclass`: from `robots`, else built in; nullopt if neither knows it.
+std::optional<RobotParams> robotParamsFor(const std::string& subclass, const std::map<std::string, RobotParams>& robots);
 
 enum class LinkState { kDisconnected, kSync0, kSync1, kSync2, kOpen };
 const char* toString(LinkState state);
@@ -27,6 +32,7 @@ const char* toString(LinkState state);
 struct BaseReport {
   LinkState link = LinkState::kDisconnected;
   std::string robot_name, robot_subclass;
+  bool robot_known = true;  // false: the subclass has no conversion factors, p3at's are used
   double x_m = 0.0, y_m = 0.0, theta_rad = 0.0;
   double linear_mps = 0.0, angular_radps = 0.0;
   double battery_v = 0.0;

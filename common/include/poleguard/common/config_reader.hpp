@@ -33,6 +33,8 @@ class ConfigReader {
   double getInRange(const std::string& key, double fallback, double lo, double hi);
   int getIntInRange(const std::string& key, int fallback, int lo, int hi);
   bool has(const std::string& key) const;
+  // The keys of this mapping, in file order (for maps keyed by name, such as robots by subclass).
+  std::vector<std::string> keys() const;
 
   // A nested mapping (an empty one when absent); its keys are checked by its own finish().
   ConfigReader child(const std::string& key);
