@@ -50,3 +50,8 @@ add_test(NAME system.base_driver_with_emulated_pioneer
           $<TARGET_FILE:poleguard_base_driver> $<TARGET_FILE:poleguard_emulated_pioneer>
           $<TARGET_FILE:poleguard_send_velocity> $<TARGET_FILE:poleguard_check_base_log>)
 set_tests_properties(system.base_driver_with_emulated_pioneer PROPERTIES TIMEOUT 120)
+
+# libFuzzer targets for every decoder and the P2OS parser, built with clang in build-fuzz/, 20 s each.
+add_test(NAME fuzz.p2os_and_messages COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_fuzzers.sh 20)
+set_tests_properties(fuzz.p2os_and_messages PROPERTIES TIMEOUT 1200
+  ENVIRONMENT "POLEGUARD_FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz-clang")

@@ -6,11 +6,13 @@
 #include <limits>
 
 #include "poleguard/common/depth_message.hpp"
-#include "poleguard/common/message_bytes.hpp"
+#include "poleguard/common/message_checks.hpp"
 #include "poleguard/common/real_frames.hpp"
 #include "poleguard/detector/detector_messages.hpp"
 #include "poleguard/detector/detector_node.hpp"
 #include "poleguard/detector/plane_file.hpp"
+#include "poleguard/process_status_t.hpp"
+#include "poleguard/velocity_command_t.hpp"
 #include "poleguard/simulator/fixture_scene.hpp"
 
 namespace poleguard {
@@ -149,6 +151,63 @@ TEST(PlaneFile, BadFilesAreErrorsNamingTheKey) {
   EXPECT_NE(errorOf(good + "mask_file: missing.png\n").find("'mask_file'"), std::string::npos);
   EXPECT_NE(errorOf("format_version: 2\n").find("'format_version'"), std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+TEST(MessageDecoding, MalformedLengthsAreRejectedNotThrown) {
+  // A velocity command whose reason_text length field is 0: lcm-gen's decode would throw, or with
+  // a negative length read past the buffer.
+  velocity_command_t command{};
+  command.reason_text = "x";
+  auto bytes = encode(command);
+  // The string's int32 length sits just before its bytes at the end: "x\0" is 2 bytes.
+  const std::size_t length_at = bytes.size() - 2 - 4;
+  bytes[length_at] = bytes[length_at + 1] = bytes[length_at + 2] = bytes[length_at + 3] = 0;
+  velocity_command_t decoded;
+  EXPECT_FALSE(decodeMessage(decoded, bytes.data(), static_cast<int>(bytes.size())));
+  bytes[length_at] = 0x80;  // INT_MIN
+  EXPECT_FALSE(decodeMessage(decoded, bytes.data(), static_cast<int>(bytes.size())));
+  // A whole one decodes, and so does a process status; a status with a too-long name does not.
+  EXPECT_TRUE(decodeMessage(decoded, encode(command).data(), static_cast<int>(encode(command).size())));
+  process_status_t status{};
+  status.name = "detector";
+  status.state = "running";
+  auto status_bytes = encode(status);
+  process_status_t status_decoded;
+  EXPECT_TRUE(decodeMessage(status_decoded, status_bytes.data(), static_cast<int>(status_bytes.size())));
+  EXPECT_EQ(status_decoded.state, "running");
+  status_bytes[16 + 3] = 100;  // name length 100 > what follows
+  EXPECT_FALSE(decodeMessage(status_decoded, status_bytes.data(), static_cast<int>(status_bytes.size())));
+  // A grid, whole and cut short.
+  obstacle_grid_t grid{};
+  grid.num_cells = 0;
+  auto grid_bytes = encode(grid);
+  obstacle_grid_t grid_decoded;
+  EXPECT_TRUE(decodeMessage(grid_decoded, grid_bytes.data(), static_cast<int>(grid_bytes.size())));
+  EXPECT_FALSE(decodeMessage(grid_decoded, grid_bytes.data(), 3));
+  EXPECT_FALSE(decodeMessage(grid_decoded, nullptr, 10));
+}
+
+TEST(MessageDecoding, ClaimedArrayLengthsBeyondTheBytesAreRejectedBeforeAllocating) {
+  const DepthImage frame = DepthRenderer{SensorModel{}}.render(fixtureScene(), fixturePose(0), 1, 0, 0);
+  auto bytes = encode(depthToMessage(frame, depth_image_t::COMPRESSION_ZSTD));
+  depth_image_t depth;
+  ASSERT_TRUE(decodeMessage(depth, bytes.data(), static_cast<int>(bytes.size())));
+  // data_size is the int32 just before the data: claim 2 GB.
+  const std::size_t at = bytes.size() - depth.data.size() - 4;
+  bytes[at] = 0x7f;
+  EXPECT_FALSE(plausibleLengths<depth_image_t>(bytes.data(), static_cast<int>(bytes.size())));
+  EXPECT_FALSE(decodeMessage(depth, bytes.data(), static_cast<int>(bytes.size())));
+
+  obstacle_grid_t grid{};
+  grid.num_x = grid.num_y = 2;
+  grid.num_cells = 4;
+  grid.cells = {1, 2, 3, 4};
+  auto grid_bytes = encode(grid);
+  obstacle_grid_t decoded;
+  ASSERT_TRUE(decodeMessage(decoded, grid_bytes.data(), static_cast<int>(grid_bytes.size())));
+  EXPECT_EQ(decoded.cells, grid.cells);
+  grid_bytes[grid_bytes.size() - 16 - 4 - 4] = 0x40;  // num_cells' top byte: a billion cells
+  EXPECT_FALSE(decodeMessage(decoded, grid_bytes.data(), static_cast<int>(grid_bytes.size())));
 }
 
 TEST(DetectorNode, CountsAndNeverThrowsOnBadInput) {

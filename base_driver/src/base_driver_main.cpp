@@ -14,6 +14,7 @@
 #include "poleguard/base_driver/transport.hpp"
 #include "poleguard/base_state_t.hpp"
 #include "poleguard/common/channels.hpp"
+#include "poleguard/common/message_checks.hpp"
 #include "poleguard/common/process_shell.hpp"
 #include "poleguard/velocity_command_t.hpp"
 
@@ -43,7 +44,7 @@ class CommandInput {
   void onCommand(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     ++counters_.received;
     velocity_command_t msg;
-    if (msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
+    if (!decodeMessage(msg, rbuf->data, static_cast<int>(rbuf->data_size))) {
       ++counters_.rejected;
       warn("VELOCITY_COMMAND does not decode");
       return;

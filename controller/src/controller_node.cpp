@@ -1,6 +1,6 @@
 #include "poleguard/controller/controller_node.hpp"
 
-#include "poleguard/common/message_bytes.hpp"
+#include "poleguard/common/message_checks.hpp"
 #include "poleguard/controller/controller_messages.hpp"
 
 namespace poleguard {
@@ -9,7 +9,7 @@ void ControllerNode::onGrid(const void* data, int size, std::int64_t now_us, std
   ++counters_.received;
   obstacle_grid_t msg;
   GridView grid;
-  if (msg.decode(data, 0, size) < 0) {
+  if (!decodeMessage(msg, data, size)) {
     ++counters_.rejected;
     *problem = "OBSTACLE_GRID message of " + std::to_string(size) + " bytes does not decode";
     return;
@@ -26,7 +26,7 @@ void ControllerNode::onValidity(const void* data, int size, std::int64_t now_us,
   ++counters_.received;
   depth_validity_t msg;
   ValidityView validity;
-  if (msg.decode(data, 0, size) < 0) {
+  if (!decodeMessage(msg, data, size)) {
     ++counters_.rejected;
     *problem = "DEPTH_VALIDITY message of " + std::to_string(size) + " bytes does not decode";
     return;

@@ -10,6 +10,7 @@
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/depth_file.hpp"
 #include "poleguard/common/depth_message.hpp"
+#include "poleguard/common/message_checks.hpp"
 #include "poleguard/common/process_shell.hpp"
 #include "poleguard/detector/detector_config.hpp"
 #include "poleguard/detector/detector_messages.hpp"
@@ -28,7 +29,7 @@ std::vector<DepthImage> captureFrames(lcm::LCM& lcm, int wanted, double timeout_
     void onDepth(const lcm::ReceiveBuffer* rbuf, const std::string&) {
       depth_image_t msg;
       DepthImage frame;
-      if (msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
+      if (!decodeMessage(msg, rbuf->data, static_cast<int>(rbuf->data_size))) {
         ++*rejected;
         return;
       }

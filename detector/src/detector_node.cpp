@@ -3,6 +3,7 @@
 #include <exception>
 
 #include "poleguard/common/depth_message.hpp"
+#include "poleguard/common/message_checks.hpp"
 #include "poleguard/depth_image_t.hpp"
 #include "poleguard/detector/detector_messages.hpp"
 #include "poleguard/ground_plane_t.hpp"
@@ -18,7 +19,7 @@ std::optional<DetectorOutputs> DetectorNode::onDepth(const void* data, int size,
   ++counters_.received;
   try {
     depth_image_t msg;
-    if (msg.decode(data, 0, size) < 0) {
+    if (!decodeMessage(msg, data, size)) {
       ++counters_.rejected;
       *problem = "DEPTH message of " + std::to_string(size) + " bytes does not decode as depth_image_t";
       return std::nullopt;
@@ -57,7 +58,7 @@ std::optional<DetectorOutputs> DetectorNode::onDepth(const void* data, int size,
 bool DetectorNode::onGroundPlane(const void* data, int size, std::string* problem) {
   ++counters_.received;
   ground_plane_t msg;
-  if (msg.decode(data, 0, size) < 0) {
+  if (!decodeMessage(msg, data, size)) {
     ++counters_.rejected;
     *problem = "GROUND_PLANE message of " + std::to_string(size) + " bytes does not decode as ground_plane_t";
     return false;
