@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # base_driver against the emulated Pioneer over TCP and over a pseudo-terminal, on a private LCM bus:
 # the handshake; 0.2 m/s for 2 s gives odometry within 2 cm of what the robot integrated; killing
-# the command source (SIGKILL) stops the robot; SIGTERM stops it, disables the motors and closes.
+# the command source (SIGKILL) stops the robot; over TCP, a robot that goes away and comes back is
+# reconnected to; SIGTERM stops it, disables the motors and closes. Odometry is compared with the
+# pose of the robot the driver was last connected to.
 set -euo pipefail
 base_driver=$1
 emulator=$2
@@ -55,6 +57,21 @@ run_case() {  # run_case NAME (tcp|pty)
   wait "$source_pid" 2>/dev/null || true
   sleep 1.0
   [ "$(grep -c '^stopped' "$dir/robot.log")" -ge 2 ] || fail "$name: the robot kept moving after the source died"
+
+  if [ "$mode" = tcp ]; then
+    # The robot goes away and comes back: the driver reconnects, stops it first and drives on.
+    kill -TERM "$robot_pid"
+    wait "$robot_pid" || true
+    cp "$dir/robot.log" "$dir/robot-first.log"
+    "$emulator" --tcp 127.0.0.1:8101 >"$dir/robot.log" 2>&1 &
+    robot_pid=$!
+    wait_for "$dir/robot.log" "motors enabled" 10
+    wait_for "$dir/base.log" "link to 127.0.0.1:8101 lost" 1
+    "$send_velocity" --linear 0.1 --duration 1 --rate 20
+    sleep 1.0
+    grep -q "^moving" "$dir/robot.log" || fail "$name: no motion after reconnecting"
+    echo "reconnected: $(grep -c 'connected to' "$dir/base.log") connections"
+  fi
 
   # SIGTERM: stop, motors off, CLOSE.
   kill -TERM "$base_pid"
