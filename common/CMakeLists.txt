@@ -21,7 +21,7 @@ target_link_libraries(poleguard_common
 add_library(poleguard_process_shell src/process_shell.cpp)
 add_library(poleguard::process_shell ALIAS poleguard_process_shell)
 target_include_directories(poleguard_process_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(poleguard_process_shell PUBLIC PkgConfig::LCM poleguard::lcmtypes)
+target_link_libraries(poleguard_process_shell PUBLIC PkgConfig::LCM poleguard::lcmtypes PRIVATE spdlog::spdlog)
 
 # DEPTH message <-> DepthImage.
 add_library(poleguard_depth_message src/depth_message.cpp)

@@ -4,7 +4,6 @@
 #include <termios.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <exception>
 #include <optional>
@@ -21,11 +20,6 @@
 namespace {
 using namespace poleguard;
 using namespace poleguard::p2os;
-
-std::int64_t steadyMicros() {
-  using namespace std::chrono;
-  return duration_cast<microseconds>(steady_clock::now().time_since_epoch()).count();
-}
 
 struct Endpoint {
   std::string serial_port;
@@ -49,17 +43,14 @@ class CommandInput {
       warn("VELOCITY_COMMAND does not decode");
       return;
     }
-    if (!link_.setCommand(msg.linear_mps, msg.angular_radps, steadyMicros())) {
+    if (!link_.setCommand(msg.linear_mps, msg.angular_radps, steadyClockMicros())) {
       ++counters_.rejected;
       warn("VELOCITY_COMMAND with NaN or infinite velocity rejected");
     }
   }
 
  private:
-  void warn(const char* what) {
-    std::int64_t suppressed = 0;
-    if (limit_.allow(wallClockMicros(), &suppressed)) spdlog::warn("{}", what);
-  }
+  void warn(const char* what) { warnLimited(limit_, what); }
   BaseLink& link_;
   ProcessCounters& counters_;
   LogRateLimiter limit_;
@@ -128,10 +119,10 @@ int main(int argc, char** argv) {
       close(fd);
       fd = -1;
       link.disconnected();
-      next_connect_us = steadyMicros() + 1'000'000;
+      next_connect_us = steadyClockMicros() + 1'000'000;
     };
     while (!stopRequested()) {
-      const std::int64_t now = steadyMicros();
+      const std::int64_t now = steadyClockMicros();
       if (fd < 0 && now >= next_connect_us) {
         try {
           fd = endpoint.open();
@@ -151,7 +142,7 @@ int main(int argc, char** argv) {
           continue;
         }
         bool sip = false;
-        const Bytes answer = link.receive(buffer, static_cast<std::size_t>(n), steadyMicros(), &sip);
+        const Bytes answer = link.receive(buffer, static_cast<std::size_t>(n), steadyClockMicros(), &sip);
         if (!answer.empty() && !writeAll(fd, answer.data(), answer.size())) {
           drop_link("write failed");
           continue;
@@ -169,14 +160,14 @@ int main(int argc, char** argv) {
           lcm->publish(channels::kBaseState, &state);
           ++counters.published;
         }
-        if (steadyMicros() >= next_tick_us) {
-          next_tick_us = steadyMicros() + 50'000;
-          const Bytes out = link.tick(steadyMicros());
+        if (steadyClockMicros() >= next_tick_us) {
+          next_tick_us = steadyClockMicros() + 50'000;
+          const Bytes out = link.tick(steadyClockMicros());
           if (!out.empty() && !writeAll(fd, out.data(), out.size())) {
             drop_link("write failed");
             continue;
           }
-          if (link.linkLost(steadyMicros())) drop_link("no SIP for 2 s");
+          if (link.linkLost(steadyClockMicros())) drop_link("no SIP for 2 s");
         }
       }
       status.update(wallClockMicros(), toString(link.state()), counters);

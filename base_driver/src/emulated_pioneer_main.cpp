@@ -5,7 +5,6 @@
 
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -18,10 +17,6 @@ namespace {
 using namespace poleguard;
 using namespace poleguard::p2os;
 
-std::int64_t steadyMicros() {
-  using namespace std::chrono;
-  return duration_cast<microseconds>(steady_clock::now().time_since_epoch()).count();
-}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -55,7 +50,7 @@ int main(int argc, char** argv) {
     EmulatedPioneer robot(params);
     installStopSignalHandlers();
     bool was_open = false, was_enabled = false, was_expired = false, was_moving = false;
-    const std::int64_t start = steadyMicros();
+    const std::int64_t start = steadyClockMicros();
     std::uint8_t buffer[512];
     while (!stopRequested()) {
       if (client < 0) {
@@ -66,7 +61,7 @@ int main(int argc, char** argv) {
           std::printf("client connected\n");
         }
       }
-      const std::int64_t now = steadyMicros();
+      const std::int64_t now = steadyClockMicros();
       if (client >= 0) {
         const long n = readSome(client, buffer, sizeof buffer, 10);
         if (n < 0) {
@@ -74,11 +69,11 @@ int main(int argc, char** argv) {
           close(client);
           client = -1;
         } else if (n > 0) {
-          const Bytes reply = robot.receive(buffer, static_cast<std::size_t>(n), steadyMicros());
+          const Bytes reply = robot.receive(buffer, static_cast<std::size_t>(n), steadyClockMicros());
           if (!reply.empty()) writeAll(client, reply.data(), reply.size());
         }
       }
-      const Bytes sip = robot.advance(steadyMicros());
+      const Bytes sip = robot.advance(steadyClockMicros());
       if (!sip.empty() && client >= 0) writeAll(client, sip.data(), sip.size());
       if (robot.sessionOpen() != was_open) std::printf("session %s\n", robot.sessionOpen() ? "open" : "closed");
       if (robot.motorsEnabled() != was_enabled) std::printf("motors %s\n", robot.motorsEnabled() ? "enabled" : "disabled");
@@ -86,7 +81,7 @@ int main(int argc, char** argv) {
         std::printf("watchdog %s\n", robot.watchdogExpired() ? "expired: halting" : "cleared");
       const bool moving = std::abs(robot.linearMps()) > 1e-6 || std::abs(robot.angularRadps()) > 1e-6;
       if (moving != was_moving)
-        std::printf("%s at %.3f s\n", moving ? "moving" : "stopped", (steadyMicros() - start) * 1e-6);
+        std::printf("%s at %.3f s\n", moving ? "moving" : "stopped", (steadyClockMicros() - start) * 1e-6);
       was_moving = moving;
       was_open = robot.sessionOpen();
       was_enabled = robot.motorsEnabled();

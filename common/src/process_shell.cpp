@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include <spdlog/spdlog.h>
+
 #include "poleguard/common/channels.hpp"
 #include "poleguard/process_status_t.hpp"
 
@@ -13,6 +15,18 @@ namespace poleguard {
 std::int64_t wallClockMicros() {
   using namespace std::chrono;
   return duration_cast<microseconds>(system_clock::now().time_since_epoch()).count();
+}
+
+std::int64_t steadyClockMicros() {
+  using namespace std::chrono;
+  return duration_cast<microseconds>(steady_clock::now().time_since_epoch()).count();
+}
+
+void warnLimited(LogRateLimiter& limiter, const std::string& what) {
+  std::int64_t suppressed = 0;
+  if (!limiter.allow(wallClockMicros(), &suppressed)) return;
+  if (suppressed > 0) spdlog::warn("({} similar messages suppressed)", suppressed);
+  spdlog::warn("{}", what);
 }
 
 std::unique_ptr<lcm::LCM> openLcm(const std::string& url) {

@@ -30,13 +30,7 @@ class ControllerShell {
 
  private:
   void afterInput(const std::string& problem) {
-    if (!problem.empty()) {
-      std::int64_t suppressed = 0;
-      if (log_limit_.allow(wallClockMicros(), &suppressed)) {
-        if (suppressed > 0) spdlog::warn("({} similar messages suppressed)", suppressed);
-        spdlog::warn("{}", problem);
-      }
-    }
+    if (!problem.empty()) warnLimited(log_limit_, problem);
     publishDue();
   }
   lcm::LCM& lcm_;

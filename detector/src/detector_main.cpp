@@ -33,12 +33,7 @@ class DetectorShell {
   }
 
  private:
-  void report(const std::string& problem) {
-    std::int64_t suppressed = 0;
-    if (!log_limit_.allow(wallClockMicros(), &suppressed)) return;
-    if (suppressed > 0) spdlog::warn("({} similar messages suppressed)", suppressed);
-    spdlog::warn("{}", problem);
-  }
+  void report(const std::string& problem) { warnLimited(log_limit_, problem); }
 
   lcm::LCM& lcm_;
   DetectorNode& node_;

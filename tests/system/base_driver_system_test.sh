@@ -37,8 +37,7 @@ run_case() {  # run_case NAME (tcp|pty)
     wait_for "$dir/robot.log" "^pty " 5
     local link_args=(--serial "$(awk '/^pty /{print $2}' "$dir/robot.log")" --baud 115200)
   fi
-  lcm-logger -q -f "$dir/recorded.lcmlog" &
-  local logger_pid=$!
+  start_logger "$dir/recorded.lcmlog"
   "$base_driver" "${link_args[@]}" >"$dir/base.log" 2>&1 &
   local base_pid=$!
   wait_for "$dir/robot.log" "motors enabled" 5
@@ -74,14 +73,10 @@ run_case() {  # run_case NAME (tcp|pty)
   fi
 
   # SIGTERM: stop, motors off, CLOSE.
-  kill -TERM "$base_pid"
-  local status=0
-  wait "$base_pid" || status=$?
-  [ "$status" -eq 0 ] || fail "$name: base_driver exited with $status"
+  stop_process "$base_pid" "$name: base_driver" "$dir/base.log"
   wait_for "$dir/robot.log" "session closed" 3
   grep -q "motors disabled" "$dir/robot.log" || fail "$name: motors not disabled"
-  kill -INT "$logger_pid"
-  wait "$logger_pid" || true
+  stop_logger
   kill -TERM "$robot_pid"
   wait "$robot_pid" || true
   cat "$dir/robot.log"

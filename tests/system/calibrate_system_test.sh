@@ -30,21 +30,14 @@ awk -v h="$height" -v p="$pitch" 'BEGIN { exit !((h - 0.55)^2 < 0.005^2 && (p - 
 echo "plane file: height $height m, pitch $pitch deg"
 
 echo "--- the detector loads it"
-lcm-logger -q -f "$work/recorded.lcmlog" &
-logger_pid=$!
+start_logger "$work/recorded.lcmlog"
 "$detector" --plane "$work/plane.yaml" >"$work/detector.log" 2>&1 &
 detector_pid=$!
 sleep 0.8
 lcm-logplayer "$fixtures/detector_replay_input.lcmlog" >/dev/null
 sleep 0.5
-kill -TERM "$detector_pid"
-status=0
-wait "$detector_pid" || status=$?
-sleep 0.3
-kill -INT "$logger_pid"
-wait "$logger_pid" || true
-cat "$work/detector.log"
-[ "$status" -eq 0 ] || fail "detector exited with $status"
+stop_process "$detector_pid" detector "$work/detector.log"
+stop_logger
 grep -q "plane $work/plane.yaml: camera height 0.55" "$work/detector.log" || fail "detector did not load the plane"
 "$checker" "$work/recorded.lcmlog" --frames 24
 

@@ -9,19 +9,12 @@ here=$(cd "$(dirname "$0")" && pwd)
 source "$here/../../scripts/private_bus.sh" "$@"
 source "$here/lib.sh"
 
-lcm-logger -q -f "$work/recorded.lcmlog" &
-logger_pid=$!
+start_logger "$work/recorded.lcmlog"
 "$controller" >"$work/controller.log" 2>&1 &
 controller_pid=$!
 sleep 0.8
 lcm-logplayer "$fixtures/detector_replay_expected.lcmlog" >/dev/null
 sleep 0.6
-kill -TERM "$controller_pid"
-status=0
-wait "$controller_pid" || status=$?
-sleep 0.3
-kill -INT "$logger_pid"
-wait "$logger_pid" || true
-cat "$work/controller.log"
-[ "$status" -eq 0 ] || fail "controller exited with $status"
+stop_process "$controller_pid" controller "$work/controller.log"
+stop_logger
 "$checker" "$work/recorded.lcmlog"

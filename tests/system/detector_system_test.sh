@@ -10,8 +10,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 source "$here/../../scripts/private_bus.sh" "$@"
 source "$here/lib.sh"
 
-lcm-logger -q -f "$work/recorded.lcmlog" &
-logger_pid=$!
+start_logger "$work/recorded.lcmlog"
 "$detector" >"$work/detector.log" 2>&1 &
 detector_pid=$!
 
@@ -23,14 +22,6 @@ done
 sleep 0.3
 lcm-logplayer "$fixtures/detector_replay_input.lcmlog"
 sleep 0.5
-kill -TERM "$detector_pid"
-detector_status=0
-wait "$detector_pid" || detector_status=$?
-sleep 0.3
-kill -INT "$logger_pid"
-wait "$logger_pid" || true
-
-echo "--- detector output"
-cat "$work/detector.log"
-[ "$detector_status" -eq 0 ] || fail "detector exited with $detector_status"
+stop_process "$detector_pid" detector "$work/detector.log"
+stop_logger
 "$checker" "$work/recorded.lcmlog" --expected "$fixtures/detector_replay_expected.lcmlog"

@@ -18,6 +18,8 @@ struct ProcessCounters {
 
 // Wall-clock time in microseconds since the epoch (shells only; cores take time as an argument).
 std::int64_t wallClockMicros();
+// Monotonic time in microseconds, for timeouts and rates in shells.
+std::int64_t steadyClockMicros();
 
 // Opens LCM at `url` (empty: LCM_DEFAULT_URL, else LCM's default). Throws std::runtime_error if LCM
 // cannot start, naming the URL.
@@ -55,5 +57,8 @@ class LogRateLimiter {
   int in_window_ = 0;
   std::int64_t suppressed_ = 0;
 };
+
+// Logs `what` as a warning unless `limiter` holds it back, saying how many were held back before.
+void warnLimited(LogRateLimiter& limiter, const std::string& what);
 
 }  // namespace poleguard
