@@ -43,7 +43,7 @@ std::optional<DetectorOutputs> DetectorNode::onDepth(const void* data, int size,
                  std::to_string(detector_->mask().width) + "x" + std::to_string(detector_->mask().height);
       return std::nullopt;
     }
-    detector_->detect(frame_, detection_, keep_classes_ ? &classes_ : nullptr);
+    detector_->detect(frame_, detection_);
     DetectorOutputs out{gridToMessage(detection_, frame_.utime, frame_.seq, config_.detection.min_obstacle_points),
                         validityToMessage(detection_, frame_.utime, frame_.seq)};
     counters_.published += 2;

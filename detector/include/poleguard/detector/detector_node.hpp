@@ -35,10 +35,6 @@ class DetectorNode {
 
   const DetectorCounters& counters() const { return counters_; }
   std::string state() const { return detector_ ? "running" : "waiting_for_plane"; }
-  // Per-pixel classes of the last processed frame (for pictures), if enabled.
-  void keepPixelClasses(bool keep) { keep_classes_ = keep; }
-  const std::vector<PixelClass>& lastPixelClasses() const { return classes_; }
-  const FrameDetection& lastDetection() const { return detection_; }
 
  private:
   DetectorConfig config_;
@@ -47,8 +43,6 @@ class DetectorNode {
   std::optional<GroundPlane> pending_plane_;  // from GROUND_PLANE before the first frame sized the mask
   DepthImage frame_;
   FrameDetection detection_;
-  std::vector<PixelClass> classes_;
-  bool keep_classes_ = false;
   DetectorCounters counters_;
 };
 
