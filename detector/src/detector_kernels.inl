@@ -145,19 +145,29 @@ inline void finishRow(const FramePass& p, const std::uint8_t* above, std::uint8_
     std::memcpy(invalid + u, &any, sizeof any);
   }
   invalid[width] = 0;
+  u8v any_pole{};
   for (int u = 0; u < width; u += kBytes) {
     const u8v near = load<u8v>(invalid + u - 1) | load<u8v>(invalid + u) | load<u8v>(invalid + u + 1);
     const u8v pole = near & (load<u8v>(row + u) == kFloor) & kToPole;
     const u8v updated = load<u8v>(row + u) + pole;
     std::memcpy(row + u, &updated, sizeof updated);
     std::memcpy(poles + u, &pole, sizeof pole);
+    any_pole |= pole;
   }
-  const int whole = width - width % N;
-  for (int u = 0; u < whole; u += N) {
-    const i32 k = load<i32>(keys + u) + widenU8(poles + u);
-    std::memcpy(keys + u, &k, sizeof k);
+  std::uint64_t pole_words[sizeof(u8v) / 8];
+  std::memcpy(pole_words, &any_pole, sizeof pole_words);
+  std::uint64_t has_poles = 0;
+  for (std::uint64_t w : pole_words) has_poles |= w;
+  // Most rows hold no pole: then the keys stay as they are. (Padding past the width may have pole
+  // bytes; they are never added to a key.)
+  if (has_poles != 0) {
+    const int whole = width - width % N;
+    for (int u = 0; u < whole; u += N) {
+      const i32 k = load<i32>(keys + u) + widenU8(poles + u);
+      std::memcpy(keys + u, &k, sizeof k);
+    }
+    for (int u = whole; u < width; ++u) keys[u] += poles[u];
   }
-  for (int u = whole; u < width; ++u) keys[u] += poles[u];
 
   std::int32_t run_key = keys[0];
   int run_start = 0;
@@ -208,7 +218,7 @@ inline void runFramePass(const FramePass& p) {
     if (v < height) {
       if (p.raw) classifyRow<true>(p, v, key_row(v), class_row(v));
       else classifyRow<false>(p, v, key_row(v), class_row(v));
-      if (p.any_masked) masked_invalid += maskRow(p, v, class_row(v));
+      if (p.masked_rows[v]) masked_invalid += maskRow(p, v, class_row(v));
     }
     if (v == 0) continue;
     const int done = v - 1;  // row done is final now that the row below it is classified

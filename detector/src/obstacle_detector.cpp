@@ -183,9 +183,12 @@ void ObstacleDetector::prepare(const DepthImage& frame) {
   // The mask (0 or 1 a pixel) with rows padded for whole-vector reads.
   mask_stride_ = frame.width + kRowPadding;
   mask_rows_.assign(static_cast<std::size_t>(mask_stride_) * frame.height, 0);
-  for (int v = 0; v < frame.height; ++v)
-    std::memcpy(mask_rows_.data() + static_cast<std::size_t>(v) * mask_stride_,
-                mask_.masked.data() + static_cast<std::size_t>(v) * frame.width, frame.width);
+  masked_rows_.assign(frame.height, 0);
+  for (int v = 0; v < frame.height; ++v) {
+    const std::uint8_t* row = mask_.masked.data() + static_cast<std::size_t>(v) * frame.width;
+    std::memcpy(mask_rows_.data() + static_cast<std::size_t>(v) * mask_stride_, row, frame.width);
+    masked_rows_[v] = std::any_of(row, row + frame.width, [](std::uint8_t m) { return m != 0; });
+  }
 
   // Work rows: three of keys and of classes (the pole test looks one row up and down), plus a row of
   // floor classes standing in above the first and below the last row.
@@ -219,7 +222,7 @@ struct FramePass {
   const std::uint16_t* floor_cells; // per pixel: the cell where its ray meets the floor, or outside_cell
   const std::uint8_t* mask;         // 1 = masked, mask_stride bytes a row
   int mask_stride;
-  bool any_masked;
+  const std::uint8_t* masked_rows;  // per row: holds a masked pixel
   float x_min, y_min, num_x, num_y, num_y_cells;  // grid in cells
   std::int32_t outside_cell;
   std::int32_t* keys;       // 3 rows of width (+ padding): cell * kNumPixelClassSlots + class
@@ -395,7 +398,7 @@ void ObstacleDetector::detect(const DepthImage& frame, FrameDetection& out, std:
   pass.floor_cells = floor_cells_.data();
   pass.mask = mask_rows_.data();
   pass.mask_stride = mask_stride_;
-  pass.any_masked = masked_count_ > 0;
+  pass.masked_rows = masked_rows_.data();
   pass.x_min = static_cast<float>(g.x_min_m / g.cell_size_m);
   pass.y_min = static_cast<float>(g.y_min_m / g.cell_size_m);
   pass.num_x = static_cast<float>(g.numX());

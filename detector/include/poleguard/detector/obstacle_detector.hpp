@@ -144,6 +144,7 @@ class ObstacleDetector {
   std::vector<float> column_index_;
   std::vector<std::uint16_t> floor_cells_;  // per pixel: the cell where its ray meets the floor
   std::vector<std::uint8_t> mask_rows_;
+  std::vector<std::uint8_t> masked_rows_;
   int mask_stride_ = 0;
   std::vector<std::int32_t> keys_;
   std::vector<std::uint8_t> class_rows_;
