@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <exception>
+#include <filesystem>
 
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/process_shell.hpp"
@@ -60,6 +61,9 @@ int main(int argc, char** argv) {
 
     std::optional<Calibration> calibration;
     if (!config.plane_file.empty()) {
+      if (!std::filesystem::exists(config.plane_file))
+        throw std::runtime_error("plane file " + config.plane_file + " does not exist: calibrate first (poleguard_calibrate -o " +
+                                 config.plane_file + "), or set plane_file: \"\" to wait for GROUND_PLANE");
       calibration = readPlaneFile(config.plane_file);
       spdlog::info("plane {}: camera height {:.3f} m, pitch {:.1f} deg, roll {:.1f} deg, {} masked pixels",
                    config.plane_file, calibration->plane.cameraHeight(), calibration->quality.pitch_deg,
