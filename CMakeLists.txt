@@ -38,6 +38,7 @@ add_subdirectory(detector)
 add_subdirectory(simulator)
 add_subdirectory(base_driver)
 add_subdirectory(controller)
+add_subdirectory(sensor_driver)
 add_subdirectory(tools)
 
 if(POLEGUARD_BUILD_TESTS)

@@ -10,9 +10,10 @@ add_executable(poleguard_unit_tests
   test_p2os.cpp
   test_plane_fit.cpp
   test_real_frames.cpp
-  test_replay.cpp)
+  test_replay.cpp
+  test_sensor_driver_core.cpp)
 target_link_libraries(poleguard_unit_tests PRIVATE
-  poleguard::detector_node poleguard::simulator_core poleguard::common poleguard::base_driver_config poleguard::controller_node GTest::gtest_main)
+  poleguard::detector_node poleguard::simulator_core poleguard::common poleguard::base_driver_config poleguard::controller_node poleguard::sensor_driver_core GTest::gtest_main)
 target_compile_definitions(poleguard_unit_tests PRIVATE
   POLEGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   POLEGUARD_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")

@@ -1,0 +1,6 @@
+# The sensor driver's core: the standard library (and the config reader) only. The process is still
+# to come (issue 5; see README.md for what fakenect taught so far).
+add_library(poleguard_sensor_driver_core src/sensor_driver_core.cpp)
+add_library(poleguard::sensor_driver_core ALIAS poleguard_sensor_driver_core)
+target_include_directories(poleguard_sensor_driver_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(poleguard_sensor_driver_core PUBLIC poleguard::common poleguard::core_types)
