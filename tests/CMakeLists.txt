@@ -56,3 +56,12 @@ set_tests_properties(system.base_driver_with_emulated_pioneer PROPERTIES TIMEOUT
 add_test(NAME fuzz.p2os_and_messages COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_fuzzers.sh 20)
 set_tests_properties(fuzz.p2os_and_messages PROPERTIES TIMEOUT 1200
   ENVIRONMENT "POLEGUARD_FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz-clang")
+
+add_executable(poleguard_check_depth_log check_depth_log.cpp)
+target_link_libraries(poleguard_check_depth_log PRIVATE poleguard::depth_message poleguard::common PkgConfig::LCM)
+
+add_test(NAME system.sensor_driver_under_fakenect
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/sensor_driver_system_test.sh
+          $<TARGET_FILE:poleguard_sensor_driver> $<TARGET_FILE:poleguard_check_depth_log>
+          ${POLEGUARD_REAL_DATA_DIR}/open3d_testdata/examples/TestData/RGBD/other_formats/NYU_depth.pgm)
+set_tests_properties(system.sensor_driver_under_fakenect PROPERTIES TIMEOUT 120)

@@ -5,6 +5,7 @@
 #include "poleguard/base_driver/base_driver_config.hpp"
 #include "poleguard/controller/controller_config.hpp"
 #include "poleguard/detector/detector_config.hpp"
+#include "poleguard/sensor_driver/sensor_driver_core.hpp"
 
 namespace poleguard {
 namespace {
@@ -123,6 +124,10 @@ TEST(ShippedConfigs, EveryShippedConfigLoads) {
       EXPECT_EQ(p2os::robotParamsFor("p3at", c.link.robots)->dist_conv_mm, 0.465);  // built in
       EXPECT_FALSE(p2os::robotParamsFor("seekur", c.link.robots));
       ++loaded;
+    } else if (name.rfind("sensor_driver", 0) == 0) {
+      const SensorDriverConfig c = loadSensorDriverConfig(ConfigReader::fromFile(entry.path().string()));
+      EXPECT_EQ(c.intrinsics.fx, 594.2);
+      ++loaded;
     } else if (name.rfind("controller", 0) == 0) {
       const ControllerConfig c = loadControllerConfigFile(entry.path().string());
       EXPECT_EQ(c.law.box_x_max_m, 1.0);
@@ -131,7 +136,7 @@ TEST(ShippedConfigs, EveryShippedConfigLoads) {
       ADD_FAILURE() << "no loader knows the shipped config " << name;
     }
   }
-  EXPECT_GE(loaded, 4);
+  EXPECT_GE(loaded, 5);
 }
 
 TEST(ShippedConfigs, ADetectorConfigWithAMissingFileFailsClearly) {

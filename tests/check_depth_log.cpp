@@ -1,0 +1,67 @@
+// Checks a bus recording of the sensor driver playing a fakenect dump of copies of one raw frame:
+//   check_depth_log RECORDED.lcmlog FRAME.pgm (raw_11bit|millimetres) N
+// N DEPTH messages, sequence 0..N-1, each holding the frame's samples (raw) or their conversion to
+// millimetres by the Kinect v1 formula; and the driver's PROCESS_STATUS.
+#include <lcm/lcm-cpp.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "poleguard/common/channels.hpp"
+#include "poleguard/common/depth_file.hpp"
+#include "poleguard/common/depth_message.hpp"
+#include "poleguard/common/message_checks.hpp"
+#include "poleguard/process_status_t.hpp"
+
+int main(int argc, char** argv) {
+  using namespace poleguard;
+  if (argc != 5) {
+    std::fprintf(stderr, "usage: %s RECORDED.lcmlog FRAME.pgm FORMAT N\n", argv[0]);
+    return 2;
+  }
+  DepthFileSpec spec;
+  spec.format = DepthFileFormat::kFakenectRaw11Bit;
+  spec.raw_encoding = DepthEncoding::kinectRaw();
+  const DepthImage expected = readDepthFile(argv[2], spec, CameraIntrinsics::kinectV1());
+  const bool millimetres = std::string(argv[3]) == "millimetres";
+  const int wanted = std::stoi(argv[4]);
+  int passed = 0, failed = 0, frames = 0, statuses = 0;
+  auto check = [&](bool ok, const std::string& what) {
+    (ok ? passed : failed)++;
+    if (!ok) std::printf("FAILED: %s\n", what.c_str());
+  };
+  lcm::LogFile log(argv[1], "r");
+  while (const lcm::LogEvent* e = log.readNextEvent()) {
+    if (e->channel == channels::kProcessStatus) {
+      process_status_t s;
+      statuses += decodeMessage(s, e->data, e->datalen) && s.name == "sensor_driver";
+      continue;
+    }
+    if (e->channel != channels::kDepth) continue;
+    depth_image_t msg;
+    DepthImage frame;
+    if (!decodeMessage(msg, e->data, e->datalen) || !depthFromMessage(msg, frame).empty()) {
+      check(false, "DEPTH message " + std::to_string(frames) + " decodes");
+      continue;
+    }
+    check(frame.seq == frames, "frame " + std::to_string(frames) + " has seq " + std::to_string(frame.seq));
+    check(frame.width == 640 && frame.height == 480, "640x480");
+    if (millimetres) {
+      bool same = frame.encoding.format == DepthFormat::kMillimetres;
+      for (std::size_t i = 0; same && i < frame.pixels.size(); ++i) {
+        const double z = expected.encoding.toMetres(expected.pixels[i]);
+        same = frame.pixels[i] == (z > 0 ? static_cast<int>(std::lround(z * 1000)) : 0);
+      }
+      check(same, "frame " + std::to_string(frames) + " is the dump's frame in millimetres");
+    } else {
+      check(frame.encoding.format == DepthFormat::kRaw11Bit && frame.pixels == expected.pixels,
+            "frame " + std::to_string(frames) + " is the dump's raw frame");
+    }
+    ++frames;
+  }
+  check(frames == wanted, std::to_string(frames) + " DEPTH frames of " + std::to_string(wanted));
+  check(statuses >= 1, "PROCESS_STATUS from the sensor driver");
+  std::printf("%d DEPTH frames checked (%s): %d passed, %d failed\n", frames, argv[3], passed, failed);
+  return failed == 0 ? 0 : 1;
+}
