@@ -1,2 +1,5 @@
 add_executable(poleguard_detector_bench detector_bench.cpp)
 target_link_libraries(poleguard_detector_bench PRIVATE poleguard::detector_core poleguard::common benchmark::benchmark)
+
+add_executable(poleguard_depth_compression_bench depth_compression_bench.cpp)
+target_link_libraries(poleguard_depth_compression_bench PRIVATE poleguard::common poleguard::simulator_core benchmark::benchmark)

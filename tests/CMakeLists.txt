@@ -63,5 +63,6 @@ target_link_libraries(poleguard_check_depth_log PRIVATE poleguard::depth_message
 add_test(NAME system.sensor_driver_under_fakenect
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/sensor_driver_system_test.sh
           $<TARGET_FILE:poleguard_sensor_driver> $<TARGET_FILE:poleguard_check_depth_log>
-          ${POLEGUARD_REAL_DATA_DIR}/open3d_testdata/examples/TestData/RGBD/other_formats/NYU_depth.pgm)
+          ${POLEGUARD_REAL_DATA_DIR}/open3d_testdata/examples/TestData/RGBD/other_formats/NYU_depth.pgm
+          $<TARGET_FILE:poleguard_fakenect_dump> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/detector_replay_input.lcmlog)
 set_tests_properties(system.sensor_driver_under_fakenect PROPERTIES TIMEOUT 120)

@@ -1,5 +1,6 @@
-// Checks a bus recording of the sensor driver playing a fakenect dump of copies of one raw frame:
-//   check_depth_log RECORDED.lcmlog FRAME.pgm (raw_11bit|millimetres) N
+// Checks a bus recording of the sensor driver playing a fakenect dump:
+//   check_depth_log RECORDED.lcmlog FRAME.pgm (raw_11bit|millimetres) N    a dump of copies of one raw frame
+//   check_depth_log RECORDED.lcmlog SOURCE.lcmlog raw_11bit N              a dump made from a log's DEPTH
 // N DEPTH messages, sequence 0..N-1, each holding the frame's samples (raw) or their conversion to
 // millimetres by the Kinect v1 formula; and the driver's PROCESS_STATUS.
 #include <lcm/lcm-cpp.hpp>
@@ -7,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/depth_file.hpp"
@@ -16,14 +18,27 @@
 
 int main(int argc, char** argv) {
   using namespace poleguard;
-  if (argc != 5) {
-    std::fprintf(stderr, "usage: %s RECORDED.lcmlog FRAME.pgm FORMAT N\n", argv[0]);
+  if (argc != 5 && !(argc == 6 && std::string(argv[5]) == "--no-status")) {
+    std::fprintf(stderr, "usage: %s RECORDED.lcmlog (FRAME.pgm | SOURCE.lcmlog) FORMAT N [--no-status]\n", argv[0]);
     return 2;
   }
+  const bool want_status = argc == 5;
   DepthFileSpec spec;
   spec.format = DepthFileFormat::kFakenectRaw11Bit;
   spec.raw_encoding = DepthEncoding::kinectRaw();
-  const DepthImage expected = readDepthFile(argv[2], spec, CameraIntrinsics::kinectV1());
+  const std::string source = argv[2];
+  std::vector<DepthImage> expected_frames;
+  if (source.size() > 7 && source.substr(source.size() - 7) == ".lcmlog") {
+    lcm::LogFile in(source, "r");
+    while (const lcm::LogEvent* e = in.readNextEvent()) {
+      depth_image_t msg;
+      DepthImage f;
+      if (e->channel == channels::kDepth && decodeMessage(msg, e->data, e->datalen) && depthFromMessage(msg, f).empty())
+        expected_frames.push_back(std::move(f));
+    }
+  }
+  const DepthImage expected = expected_frames.empty() ? readDepthFile(argv[2], spec, CameraIntrinsics::kinectV1())
+                                                      : DepthImage{};
   const bool millimetres = std::string(argv[3]) == "millimetres";
   const int wanted = std::stoi(argv[4]);
   int passed = 0, failed = 0, frames = 0, statuses = 0;
@@ -55,13 +70,16 @@ int main(int argc, char** argv) {
       }
       check(same, "frame " + std::to_string(frames) + " is the dump's frame in millimetres");
     } else {
-      check(frame.encoding.format == DepthFormat::kRaw11Bit && frame.pixels == expected.pixels,
+      const DepthImage& want = expected_frames.empty()
+                                   ? expected
+                                   : expected_frames[std::min<std::size_t>(frames, expected_frames.size() - 1)];
+      check(frame.encoding.format == DepthFormat::kRaw11Bit && frame.pixels == want.pixels,
             "frame " + std::to_string(frames) + " is the dump's raw frame");
     }
     ++frames;
   }
   check(frames == wanted, std::to_string(frames) + " DEPTH frames of " + std::to_string(wanted));
-  check(statuses >= 1, "PROCESS_STATUS from the sensor driver");
+  if (want_status) check(statuses >= 1, "PROCESS_STATUS from the sensor driver");
   std::printf("%d DEPTH frames checked (%s): %d passed, %d failed\n", frames, argv[3], passed, failed);
   return failed == 0 ? 0 : 1;
 }

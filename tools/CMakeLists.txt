@@ -8,3 +8,6 @@ target_link_libraries(poleguard_detector_demo PRIVATE poleguard::detector_node p
 
 add_executable(poleguard_send_velocity send_velocity.cpp)
 target_link_libraries(poleguard_send_velocity PRIVATE poleguard::process_shell CLI11::CLI11)
+
+add_executable(poleguard_fakenect_dump fakenect_dump.cpp)
+target_link_libraries(poleguard_fakenect_dump PRIVATE poleguard::depth_message poleguard::common PkgConfig::LCM CLI11::CLI11)
