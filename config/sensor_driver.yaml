@@ -1,5 +1,6 @@
 # poleguard_sensor_driver. Every key is optional; these are the defaults (Kinect v1).
 device_index: 0
+device_serial: ""              # set: open the Kinect with this camera serial instead of by index
 format: raw_11bit              # raw_11bit, or millimetres (converted by the raw_inverse_depth_* fit)
 compression: none              # none, or zstd for links that cannot carry 18 MB/s
 intrinsics:                    # the depth (IR) camera

@@ -7,6 +7,7 @@ namespace poleguard {
 SensorDriverConfig loadSensorDriverConfig(ConfigReader r) {
   SensorDriverConfig c;
   c.device_index = r.getIntInRange("device_index", c.device_index, 0, 15);
+  c.device_serial = r.get<std::string>("device_serial", "");
   const auto format = r.get<std::string>("format", "raw_11bit");
   if (format == "raw_11bit") c.publish_format = DepthFormat::kRaw11Bit;
   else if (format == "millimetres") c.publish_format = DepthFormat::kMillimetres;

@@ -41,7 +41,10 @@ class KinectDriver {
     }
     freenect_set_log_level(context_, FREENECT_LOG_FATAL);
     freenect_select_subdevices(context_, static_cast<freenect_device_flags>(FREENECT_DEVICE_CAMERA | FREENECT_DEVICE_MOTOR));
-    if (freenect_open_device(context_, &device_, config_.device_index) < 0) {
+    const int opened = config_.device_serial.empty()
+                           ? freenect_open_device(context_, &device_, config_.device_index)
+                           : freenect_open_device_by_camera_serial(context_, &device_, config_.device_serial.c_str());
+    if (opened < 0) {
       device_ = nullptr;
       close();
       return false;
@@ -133,6 +136,8 @@ int main(int argc, char** argv) {
     StatusReporter status(*lcm, "sensor_driver");
     KinectDriver driver(*lcm, config);
     installStopSignalHandlers();
+    const std::string device_name = config.device_serial.empty() ? "at index " + std::to_string(config.device_index)
+                                                                  : "with serial " + config.device_serial;
     std::int64_t next_attempt_us = 0;
     bool warned = false;
     std::string state = "no_device";
@@ -141,11 +146,11 @@ int main(int argc, char** argv) {
       if (!driver.isOpen()) {
         if (now >= next_attempt_us) {
           if (driver.open()) {
-            spdlog::info("Kinect {} streaming", config.device_index);
+            spdlog::info("Kinect {} streaming", device_name);
             warned = false;
             state = "streaming";
           } else {
-            if (!warned) spdlog::warn("no Kinect at index {}; retrying every {} s", config.device_index, config.retry_s);
+            if (!warned) spdlog::warn("no Kinect {}; retrying every {} s", device_name, config.retry_s);
             warned = true;
             next_attempt_us = now + static_cast<std::int64_t>(config.retry_s * 1e6);
             state = "no_device";
@@ -154,7 +159,7 @@ int main(int argc, char** argv) {
         lcm->handleTimeout(50);
       } else if (!driver.processEvents()) {
         if (!stopRequested()) {
-          spdlog::warn("Kinect {} stream ended or failed; retrying in {} s", config.device_index, config.retry_s);
+          spdlog::warn("Kinect {} stream ended or failed; retrying in {} s", device_name, config.retry_s);
           driver.close();
           next_attempt_us = now + static_cast<std::int64_t>(config.retry_s * 1e6);
           state = "no_device";

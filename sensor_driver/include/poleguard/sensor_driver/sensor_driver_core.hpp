@@ -13,6 +13,7 @@ namespace poleguard {
 // sensor_driver.yaml
 struct SensorDriverConfig {
   int device_index = 0;
+  std::string device_serial;  // set: open the Kinect with this camera serial number instead of by index
   DepthFormat publish_format = DepthFormat::kRaw11Bit;  // raw_11bit or millimetres (converted here)
   bool compress = false;                                 // zstd, for links that cannot carry 18 MB/s
   CameraIntrinsics intrinsics = CameraIntrinsics::kinectV1();
