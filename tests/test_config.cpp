@@ -69,6 +69,12 @@ TEST(ControllerConfig, ProfilesGiveThePaperSpeedsAndKeysOverrideThem) {
       loadControllerConfig(ConfigReader::fromString("profile: high_speed\nmax_linear_mps: 0.5\n"));
   EXPECT_EQ(tuned.law.max_linear_mps, 0.5);
   EXPECT_EQ(tuned.law.max_angular_radps, 5.6);
+  // The command line's profile replaces the file's; the file's keys still apply.
+  const ControllerConfig cli =
+      loadControllerConfig(ConfigReader::fromString("profile: normal\nmax_linear_mps: 0.5\n"), "high_speed");
+  EXPECT_EQ(cli.profile, "high_speed");
+  EXPECT_EQ(cli.law.max_angular_radps, 5.6);
+  EXPECT_EQ(cli.law.max_linear_mps, 0.5);
   auto errorOf = [](const std::string& yaml) -> std::string {
     try {
       loadControllerConfig(ConfigReader::fromString(yaml, "controller.yaml"));

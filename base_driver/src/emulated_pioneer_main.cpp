@@ -61,7 +61,6 @@ int main(int argc, char** argv) {
           std::printf("client connected\n");
         }
       }
-      const std::int64_t now = steadyClockMicros();
       if (client >= 0) {
         const long n = readSome(client, buffer, sizeof buffer, 10);
         if (n < 0) {
@@ -87,7 +86,6 @@ int main(int argc, char** argv) {
       was_enabled = robot.motorsEnabled();
       was_expired = robot.watchdogExpired();
       std::fflush(stdout);
-      (void)now;
     }
     std::printf("final x_m %.4f y_m %.4f theta_rad %.4f linear_mps %.4f commands %d\n", robot.xMetres(),
                 robot.yMetres(), robot.thetaRadians(), robot.linearMps(), robot.commandsReceived());

@@ -18,9 +18,10 @@ ControllerParams speedProfile(const std::string& name) {
   throw std::invalid_argument("unknown speed profile '" + name + "' (normal, high_speed)");
 }
 
-ControllerConfig loadControllerConfig(ConfigReader r) {
+ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile_override) {
   ControllerConfig c;
   c.profile = r.get<std::string>("profile", c.profile);
+  if (!profile_override.empty()) c.profile = profile_override;
   try {
     c.law = speedProfile(c.profile);
   } catch (const std::invalid_argument& e) {

@@ -48,18 +48,8 @@ int main(int argc, char** argv) {
   app.add_option("--lcm-url", lcm_url, "LCM URL (overrides the config and LCM_DEFAULT_URL)");
   CLI11_PARSE(app, argc, argv);
   try {
-    std::string yaml = "{}";
-    ConfigReader reader = config_path.empty() ? ConfigReader::fromString(yaml) : ConfigReader::fromFile(config_path);
-    ControllerConfig config = loadControllerConfig(reader);
-    if (!profile.empty()) {
-      const ControllerParams chosen = speedProfile(profile);
-      config.law.max_linear_mps = chosen.max_linear_mps;
-      config.law.max_angular_radps = chosen.max_angular_radps;
-      config.law.linear_gain_per_s = chosen.linear_gain_per_s;
-      config.law.linear_accel_mps2 = chosen.linear_accel_mps2;
-      config.law.angular_accel_radps2 = chosen.angular_accel_radps2;
-      config.profile = profile;
-    }
+    ControllerConfig config = loadControllerConfig(
+        config_path.empty() ? ConfigReader::fromString("{}") : ConfigReader::fromFile(config_path), profile);
     if (!lcm_url.empty()) config.lcm_url = lcm_url;
     spdlog::info("profile {}: {:.2f} m/s, {:.2f} rad/s", config.profile, config.law.max_linear_mps,
                  config.law.max_angular_radps);

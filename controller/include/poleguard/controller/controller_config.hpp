@@ -17,7 +17,9 @@ struct ControllerConfig {
 };
 
 ControllerParams speedProfile(const std::string& name);  // throws std::invalid_argument for an unknown name
-ControllerConfig loadControllerConfig(ConfigReader reader);  // throws ConfigError naming the key
+// Throws ConfigError naming the key. A non-empty `profile_override` (the command line's) replaces
+// the file's profile; keys in the file still override the profile's values.
+ControllerConfig loadControllerConfig(ConfigReader reader, const std::string& profile_override = "");
 ControllerConfig loadControllerConfigFile(const std::string& path);
 
 }  // namespace poleguard
