@@ -128,13 +128,54 @@ ObstacleDetector::ObstacleDetector(DetectorParams params, GroundPlane plane, Cal
     : params_(params), plane_(plane.normalised()), mask_(std::move(mask)), masked_count_(mask_.maskedCount()),
       vector_path_(bestVectorPath()) {
   if (params_.grid.numCells() <= 0) throw std::invalid_argument("the grid has no cells");
-  // The per-pixel floor-cell table holds 16-bit cell indices, with numCells() meaning "outside".
-  if (params_.grid.numCells() >= 65535) throw std::invalid_argument("the grid has 65535 cells or more");
+  // Keys (cell * 8 + class) are 32-bit.
+  if (params_.grid.numCells() >= (1 << 27)) throw std::invalid_argument("the grid has 2^27 cells or more");
 }
 
 void ObstacleDetector::setPlane(const GroundPlane& plane) {
   plane_ = plane.normalised();
   prepared_intrinsics_.reset();
+  prepared_encoding_.reset();
+}
+
+void ObstacleDetector::prepareEncoding(const DepthEncoding& encoding) {
+  if (prepared_encoding_ && prepared_encoding_->format == encoding.format &&
+      prepared_encoding_->raw_inverse_depth_slope == encoding.raw_inverse_depth_slope &&
+      prepared_encoding_->raw_inverse_depth_offset == encoding.raw_inverse_depth_offset && raw_rows_.size() == rows_.size())
+    return;
+  // Valid samples: depth within [min_depth, max_depth]. Depth is monotonic in the sample, so they
+  // are one range (empty when first > second).
+  const bool raw = encoding.format == DepthFormat::kRaw11Bit;
+  const int last_sample = raw ? DepthEncoding::kRawNoReading - 1 : 65535;
+  valid_samples_ = {1, 0};
+  int num_valid = 0;
+  for (int sample = 0; sample <= last_sample; ++sample) {
+    const double z = encoding.toMetres(static_cast<std::uint16_t>(sample));
+    if (!(z >= params_.min_depth_m && z <= params_.max_depth_m)) continue;
+    if (num_valid++ == 0) valid_samples_.first = sample;
+    valid_samples_.second = sample;
+  }
+  if (num_valid > 0 && num_valid != valid_samples_.second - valid_samples_.first + 1)
+    throw std::invalid_argument("the depth encoding's valid samples are not one range");
+
+  // Thresholds on height: -tau (at or above), tau and tau_h (above).
+  const double theta[3] = {-params_.floor_tolerance_m, params_.floor_tolerance_m, params_.max_obstacle_height_m};
+  const double d = plane_.offset;
+  for (int i = 0; i < 3; ++i) millimetre_limit_[i] = static_cast<float>(1000.0 * (theta[i] - d));
+  // Raw: above theta <=> n . ray + (d - theta) (slope s + offset) > 0 <=> K s + C > 0 with
+  // K = (d - theta) slope and C = n . ray + (d - theta) offset, linear in u along a row. Divided by
+  // |K| (when not 0): sign(K) s > -C / |K| = a + b u.
+  raw_rows_.resize(rows_.size());
+  for (int i = 0; i < 3; ++i) {
+    const double k = (d - theta[i]) * encoding.raw_inverse_depth_slope;
+    raw_sign_[i] = k > 0 ? 1.0f : k < 0 ? -1.0f : 0.0f;
+    const double scale = k != 0 ? std::abs(k) : 1.0;
+    for (std::size_t v = 0; v < rows_.size(); ++v) {
+      const double c0 = rows_[v].height0 + (d - theta[i]) * encoding.raw_inverse_depth_offset;
+      raw_rows_[v].threshold[i] = {static_cast<float>(-c0 / scale), static_cast<float>(-rows_[v].height_du / scale)};
+    }
+  }
+  prepared_encoding_ = encoding;
 }
 
 void ObstacleDetector::prepare(const DepthImage& frame) {
@@ -161,45 +202,55 @@ void ObstacleDetector::prepare(const DepthImage& frame) {
     linear(ground.forward * inverse_cell, v, &r.forward0, &r.forward_du);
     linear(ground.left * inverse_cell, v, &r.left0, &r.left_du);
   }
-  column_index_.resize(frame.width);
+  column_index_.assign(frame.width + kMaxLanes, 0.0f);
   for (int u = 0; u < frame.width; ++u) column_index_[u] = static_cast<float>(u);
 
   // Floor and pole pixels go to the cell where their ray meets the floor plane: such a pixel lies on
   // the floor within tau, and the ray's intersection is its position without the depth noise, which
-  // along a grazing ray moves the measured point by noise * distance / height.
+  // along a grazing ray moves the measured point by noise * distance / height. Each row is cut into
+  // runs of one such cell.
   const auto& g = params_.grid;
-  floor_cells_.assign(static_cast<std::size_t>(frame.width) * frame.height, static_cast<std::uint16_t>(g.numCells()));
-  for (int v = 0; v < frame.height; ++v)
+  const int outside = g.numCells();
+  floor_runs_.clear();
+  floor_run_begin_.assign(frame.height + 1, 0);
+  for (int v = 0; v < frame.height; ++v) {
+    floor_run_begin_[v] = static_cast<int>(floor_runs_.size());
+    int run_cell = -1;
     for (int u = 0; u < frame.width; ++u) {
       const Eigen::Vector3d ray((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
       const double toward_floor = plane_.normal.dot(ray);
-      if (toward_floor >= 0.0) continue;  // the ray never reaches the floor
-      const Eigen::Vector3d on_floor = ray * (-plane_.offset / toward_floor);
-      const Eigen::Vector3d q = ground.fromCamera(on_floor);
-      if (const auto cell = g.cellIndex(q.x(), q.y()))
-        floor_cells_[static_cast<std::size_t>(v) * frame.width + u] = static_cast<std::uint16_t>(*cell);
+      int cell = outside;
+      if (toward_floor < 0.0) {  // else the ray never reaches the floor
+        const Eigen::Vector3d q = ground.fromCamera(ray * (-plane_.offset / toward_floor));
+        cell = g.cellIndex(q.x(), q.y()).value_or(outside);
+      }
+      if (cell != run_cell) {
+        if (run_cell >= 0) floor_runs_.back().end = u;
+        floor_runs_.push_back({frame.width, cell * kNumPixelClassSlots});
+        run_cell = cell;
+      }
     }
-
-  // The mask (0 or 1 a pixel) with rows padded for whole-vector reads.
-  mask_stride_ = frame.width + kRowPadding;
-  mask_rows_.assign(static_cast<std::size_t>(mask_stride_) * frame.height, 0);
-  masked_rows_.assign(frame.height, 0);
-  for (int v = 0; v < frame.height; ++v) {
-    const std::uint8_t* row = mask_.masked.data() + static_cast<std::size_t>(v) * frame.width;
-    std::memcpy(mask_rows_.data() + static_cast<std::size_t>(v) * mask_stride_, row, frame.width);
-    masked_rows_[v] = std::any_of(row, row + frame.width, [](std::uint8_t m) { return m != 0; });
   }
+  floor_run_begin_[frame.height] = static_cast<int>(floor_runs_.size());
 
-  // Work rows: three of keys and of classes (the pole test looks one row up and down), plus a row of
-  // floor classes standing in above the first and below the last row.
-  // Byte passes read and write whole vectors (up to 64 bytes) past the width: pad by kRowPadding.
-  class_stride_ = frame.width + kRowPadding;
-  keys_.assign(3 * static_cast<std::size_t>(frame.width) + kMaxLanes, 0);
-  class_rows_.assign(4 * static_cast<std::size_t>(class_stride_), static_cast<std::uint8_t>(PixelClass::kFloor));
-  poles_.assign(frame.width + kRowPadding, 0);
-  invalid_.assign(frame.width + kRowPadding, 0);
+  // The mask as bits, and which bits of a row are pixels.
+  words_ = (frame.width + 63) / 64;
+  mask_bits_.assign(static_cast<std::size_t>(words_) * frame.height, 0);
+  for (int v = 0; v < frame.height; ++v)
+    for (int u = 0; u < frame.width; ++u)
+      if (mask_.masked[static_cast<std::size_t>(v) * frame.width + u])
+        mask_bits_[static_cast<std::size_t>(v) * words_ + u / 64] |= std::uint64_t{1} << (u % 64);
+  live_bits_.assign(words_, ~std::uint64_t{0});
+  if (frame.width % 64 != 0) live_bits_.back() = (std::uint64_t{1} << (frame.width % 64)) - 1;
+
+  // Work space: 5 planes for each of 3 rows and the edge row (which stays 0: no invalid pixel).
+  planes_.assign(4 * 5 * static_cast<std::size_t>(words_), 0);
+  obstacle_keys_.assign(frame.width + kMaxLanes, 0);
+  row_bits_.assign(2 * static_cast<std::size_t>(words_ + 1), 0);
+  row_ranks_.assign(2 * static_cast<std::size_t>(words_ + 1), 0);
   prepared_intrinsics_ = k;
   prepared_width_ = frame.width;
+  prepared_encoding_.reset();
 }
 
 // The per-pixel passes live in detector_kernels.inl, compiled twice: for baseline x86-64 (SSE2, 4
@@ -210,60 +261,77 @@ static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "depth samples are litt
 
 namespace detector_kernels {
 
+// One row's bit planes (one bit a pixel, `words` 64-bit words each); the planes hold valid pixels only.
+struct RowPlanes {
+  std::uint64_t* valid;
+  std::uint64_t* above_minus_tau;   // h >= -tau
+  std::uint64_t* above_tau;         // h > tau
+  std::uint64_t* above_tau_h;       // h > tau_h
+  std::uint64_t* unmasked_invalid;  // no reading, outside the calibration mask
+};
+
+// Pixels counted in the cell outside the grid, summed over a frame.
+struct RowTotals {
+  std::int64_t no_reading, no_reading_masked, pass_under, below_floor;
+};
+
+using FloorRun = ObstacleDetector::FloorRun;
+
 // What the passes over a frame need, in plain pointers and floats.
 struct FramePass {
-  int width, height;
+  int width, height, words;  // words: 64-bit words a row of bits
   const std::uint16_t* samples;
   bool raw;
   float slope, inverse_offset;  // raw 11-bit: 1/z = slope * raw + inverse_offset
-  float min_depth, max_depth, offset, tau, tau_h;
+  float valid_min_sample, valid_max_sample;  // samples with depth in [min_depth, max_depth]
+  float raw_sign[3];                                  // raw: per threshold, -1, 0 or 1
+  const ObstacleDetector::RawRowThresholds* raw_rows;  // raw: per row
+  float millimetre_limit[3];                          // millimetres: 1000 (theta - d) per threshold
   const ObstacleDetector::RowCoefficients* rows;
-  const float* column;              // u as a float, u = 0 .. width - 1
-  const std::uint16_t* floor_cells; // per pixel: the cell where its ray meets the floor, or outside_cell
-  const std::uint8_t* mask;         // 1 = masked, mask_stride bytes a row
-  int mask_stride;
-  const std::uint8_t* masked_rows;  // per row: holds a masked pixel
+  const float* column;                // u as a float, u = 0 .. width - 1 (+ padding)
+  const std::uint64_t* mask_bits;     // calibration mask, 1 = masked, `words` a row
+  const std::uint64_t* live_bits;     // `words`: 1 for u < width
+  const FloorRun* floor_runs;         // per row, the runs of one floor cell, tiling the row
+  const int* floor_run_begin;         // height + 1: row v's runs are [begin[v], begin[v + 1])
   float x_min, y_min, num_x, num_y, num_y_cells;  // grid in cells
   std::int32_t outside_cell;
-  std::int32_t* keys;       // 3 rows of width (+ padding): cell * kNumPixelClassSlots + class
-  std::uint8_t* classes;    // 4 rows of class_stride; row 3 is all floor (the image's edges)
-  int class_stride;
-  std::uint8_t* poles;      // width + padding
-  std::uint8_t* invalid;    // width + padding
+  RowPlanes planes[3];  // rows v % 3
+  RowPlanes edge;       // above the first and below the last row: all floor, no invalid pixel
+  std::int32_t* obstacle_keys;  // width + padding
+  std::uint64_t* floor_bits;    // words + 1
+  std::uint64_t* pole_bits;     // words + 1
+  std::uint32_t* floor_before;  // words + 1
+  std::uint32_t* pole_before;   // words + 1
   std::uint32_t* counts;
   std::uint8_t* classes_out;  // or nullptr
 };
+
+// Lanes of `values` whose bit is set in `lanes`, stored in lane order from `out`; returns how many.
+// `out` must have room for N more.
+template <int N, typename V>
+inline int compressStoreScalar(V values, unsigned lanes, std::int32_t* out) {
+  int n = 0;
+  while (lanes != 0) {
+    out[n++] = values[__builtin_ctz(lanes)];
+    lanes &= lanes - 1;
+  }
+  return n;
+}
 
 namespace baseline {
 constexpr int N = 4;
 using f32 = float __attribute__((vector_size(16)));
 using i32 = std::int32_t __attribute__((vector_size(16)));
-using u8x16 = std::uint8_t __attribute__((vector_size(16)));
-using i16 = std::int16_t __attribute__((vector_size(8)));
-using i8 = std::int8_t __attribute__((vector_size(4)));
 #if defined(__x86_64__)
 inline i32 widenU16(const std::uint16_t* p) {
   const __m128i words = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p));
   return (i32)_mm_unpacklo_epi16(words, _mm_setzero_si128());
 }
-inline i32 widenU8(const std::uint8_t* p) {
-  std::int32_t word;
-  std::memcpy(&word, p, sizeof word);
-  const __m128i zero = _mm_setzero_si128();
-  return (i32)_mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(word), zero), zero);
-}
 inline unsigned signBits(i32 mask) { return static_cast<unsigned>(_mm_movemask_ps((__m128)mask)); }
-inline std::uint64_t byteSignBits(u8x16 mask) { return static_cast<unsigned>(_mm_movemask_epi8((__m128i)mask)); }
 #else
 inline i32 widenU16(const std::uint16_t* p) {
   using u16x4 = std::uint16_t __attribute__((vector_size(8)));
   u16x4 v;
-  std::memcpy(&v, p, sizeof v);
-  return __builtin_convertvector(v, i32);
-}
-inline i32 widenU8(const std::uint8_t* p) {
-  using u8x4 = std::uint8_t __attribute__((vector_size(4)));
-  u8x4 v;
   std::memcpy(&v, p, sizeof v);
   return __builtin_convertvector(v, i32);
 }
@@ -272,11 +340,18 @@ inline unsigned signBits(i32 mask) {
   for (int i = 0; i < N; ++i) bits |= (mask[i] < 0 ? 1u : 0u) << i;
   return bits;
 }
-inline std::uint64_t byteSignBits(u8x16 mask) {
-  std::uint64_t bits = 0;
-  for (int i = 0; i < 16; ++i) bits |= std::uint64_t(mask[i] >> 7) << i;
-  return bits;
+#endif
+inline int compressStore(i32 values, unsigned lanes, std::int32_t* out) {
+  return compressStoreScalar<N>(values, lanes, out);
 }
+#if defined(__x86_64__)
+inline unsigned gtBits(f32 a, f32 b) { return static_cast<unsigned>(_mm_movemask_ps(_mm_cmpgt_ps(a, b))); }
+inline unsigned geBits(f32 a, f32 b) { return static_cast<unsigned>(_mm_movemask_ps(_mm_cmpge_ps(a, b))); }
+inline unsigned leBits(f32 a, f32 b) { return static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(a, b))); }
+#else
+inline unsigned gtBits(f32 a, f32 b) { return signBits(a > b); }
+inline unsigned geBits(f32 a, f32 b) { return signBits(a >= b); }
+inline unsigned leBits(f32 a, f32 b) { return signBits(a <= b); }
 #endif
 #include "detector_kernels.inl"
 }  // namespace baseline
@@ -284,30 +359,28 @@ inline std::uint64_t byteSignBits(u8x16 mask) {
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define POLEGUARD_HAVE_AVX2_PATH 1
 #pragma GCC push_options
-#pragma GCC target("avx2")
+#pragma GCC target("avx2,popcnt")
 namespace avx2 {
 constexpr int N = 8;
 using f32 = float __attribute__((vector_size(32)));
 using i32 = std::int32_t __attribute__((vector_size(32)));
-using u8x16 = std::uint8_t __attribute__((vector_size(32)));
-using i16 = std::int16_t __attribute__((vector_size(16)));
-using i8 = std::int8_t __attribute__((vector_size(8)));
 inline i32 widenU16(const std::uint16_t* p) {
   return (i32)_mm256_cvtepu16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
 }
-inline i32 widenU8(const std::uint8_t* p) {
-  return (i32)_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)));
-}
 inline unsigned signBits(i32 mask) { return static_cast<unsigned>(_mm256_movemask_ps((__m256)mask)); }
-inline std::uint64_t byteSignBits(u8x16 mask) {
-  return static_cast<std::uint32_t>(_mm256_movemask_epi8((__m256i)mask));
+inline int compressStore(i32 values, unsigned lanes, std::int32_t* out) {
+  return compressStoreScalar<N>(values, lanes, out);
 }
+inline unsigned cmpBits(__m256 c) { return static_cast<unsigned>(_mm256_movemask_ps(c)); }
+inline unsigned gtBits(f32 a, f32 b) { return cmpBits(_mm256_cmp_ps(a, b, _CMP_GT_OQ)); }
+inline unsigned geBits(f32 a, f32 b) { return cmpBits(_mm256_cmp_ps(a, b, _CMP_GE_OQ)); }
+inline unsigned leBits(f32 a, f32 b) { return cmpBits(_mm256_cmp_ps(a, b, _CMP_LE_OQ)); }
 #include "detector_kernels.inl"
 }  // namespace avx2
 #pragma GCC pop_options
 
 #pragma GCC push_options
-#pragma GCC target("avx512f,avx512bw,avx512dq,avx512vl")
+#pragma GCC target("avx512f,avx512bw,avx512dq,avx512vl,popcnt")
 // GCC 12's own AVX-512 headers trip this warning (PR 105593).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
@@ -315,17 +388,19 @@ namespace avx512 {
 constexpr int N = 16;
 using f32 = float __attribute__((vector_size(64)));
 using i32 = std::int32_t __attribute__((vector_size(64)));
-using u8x16 = std::uint8_t __attribute__((vector_size(64)));
-using i16 = std::int16_t __attribute__((vector_size(32)));
-using i8 = std::int8_t __attribute__((vector_size(16)));
 inline i32 widenU16(const std::uint16_t* p) {
   return (i32)_mm512_cvtepu16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
 }
-inline i32 widenU8(const std::uint8_t* p) {
-  return (i32)_mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
-}
 inline unsigned signBits(i32 mask) { return static_cast<unsigned>(_mm512_movepi32_mask((__m512i)mask)); }
-inline std::uint64_t byteSignBits(u8x16 mask) { return _mm512_movepi8_mask((__m512i)mask); }
+inline int compressStore(i32 values, unsigned lanes, std::int32_t* out) {
+  // Compressing into a register and storing it whole is much faster than a compressing store.
+  const __m512i packed = _mm512_maskz_compress_epi32(static_cast<__mmask16>(lanes), (__m512i)values);
+  _mm512_storeu_si512(out, packed);
+  return __builtin_popcount(lanes);
+}
+inline unsigned gtBits(f32 a, f32 b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
+inline unsigned geBits(f32 a, f32 b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
+inline unsigned leBits(f32 a, f32 b) { return _mm512_cmp_ps_mask(a, b, _CMP_LE_OQ); }
 #include "detector_kernels.inl"
 }  // namespace avx512
 #pragma GCC diagnostic pop
@@ -335,10 +410,10 @@ inline std::uint64_t byteSignBits(u8x16 mask) { return _mm512_movepi8_mask((__m5
 
 ObstacleDetector::VectorPath ObstacleDetector::bestVectorPath() {
 #ifdef POLEGUARD_HAVE_AVX2_PATH
-  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("popcnt") && __builtin_cpu_supports("avx512bw") &&
       __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl"))
     return VectorPath::kAvx512;
-  if (__builtin_cpu_supports("avx2")) return VectorPath::kAvx2;
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt")) return VectorPath::kAvx2;
 #endif
   return VectorPath::kBaseline;
 }
@@ -374,6 +449,7 @@ void ObstacleDetector::detect(const DepthImage& frame, FrameDetection& out, std:
                                 std::to_string(mask_.height));
   if (frame.pixels.size() != frame.pixelCount()) throw std::invalid_argument("frame pixel buffer has the wrong size");
   prepare(frame);
+  prepareEncoding(frame.encoding);
   const auto& g = params_.grid;
   out.grid = g;
   out.num_cells = g.numCells();
@@ -388,28 +464,37 @@ void ObstacleDetector::detect(const DepthImage& frame, FrameDetection& out, std:
   pass.raw = frame.encoding.format == DepthFormat::kRaw11Bit;
   pass.slope = frame.encoding.raw_inverse_depth_slope;
   pass.inverse_offset = frame.encoding.raw_inverse_depth_offset;
-  pass.min_depth = static_cast<float>(params_.min_depth_m);
-  pass.max_depth = static_cast<float>(params_.max_depth_m);
-  pass.offset = static_cast<float>(plane_.offset);
-  pass.tau = static_cast<float>(params_.floor_tolerance_m);
-  pass.tau_h = static_cast<float>(params_.max_obstacle_height_m);
+  pass.valid_min_sample = static_cast<float>(valid_samples_.first);
+  pass.valid_max_sample = static_cast<float>(valid_samples_.second);
+  for (int i = 0; i < 3; ++i) {
+    pass.raw_sign[i] = raw_sign_[i];
+    pass.millimetre_limit[i] = millimetre_limit_[i];
+  }
+  pass.raw_rows = raw_rows_.data();
+  pass.words = words_;
   pass.rows = rows_.data();
   pass.column = column_index_.data();
-  pass.floor_cells = floor_cells_.data();
-  pass.mask = mask_rows_.data();
-  pass.mask_stride = mask_stride_;
-  pass.masked_rows = masked_rows_.data();
+  pass.mask_bits = mask_bits_.data();
+  pass.live_bits = live_bits_.data();
+  pass.floor_runs = floor_runs_.data();
+  pass.floor_run_begin = floor_run_begin_.data();
   pass.x_min = static_cast<float>(g.x_min_m / g.cell_size_m);
   pass.y_min = static_cast<float>(g.y_min_m / g.cell_size_m);
   pass.num_x = static_cast<float>(g.numX());
   pass.num_y = static_cast<float>(g.numY());
   pass.num_y_cells = static_cast<float>(g.numY());
   pass.outside_cell = out.num_cells;
-  pass.keys = keys_.data();
-  pass.classes = class_rows_.data();
-  pass.class_stride = class_stride_;
-  pass.poles = poles_.data();
-  pass.invalid = invalid_.data();
+  auto planes_of = [&](int row) {
+    std::uint64_t* base = planes_.data() + static_cast<std::size_t>(row) * 5 * words_;
+    return detector_kernels::RowPlanes{base, base + words_, base + 2 * words_, base + 3 * words_, base + 4 * words_};
+  };
+  for (int row = 0; row < 3; ++row) pass.planes[row] = planes_of(row);
+  pass.edge = planes_of(3);
+  pass.obstacle_keys = obstacle_keys_.data();
+  pass.floor_bits = row_bits_.data();
+  pass.pole_bits = row_bits_.data() + words_ + 1;
+  pass.floor_before = row_ranks_.data();
+  pass.pole_before = row_ranks_.data() + words_ + 1;
   pass.counts = out.counts.data();
   pass.classes_out = classes ? reinterpret_cast<std::uint8_t*>(classes->data()) : nullptr;
   static_assert(sizeof(PixelClass) == 1);

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "poleguard/common/depth_image.hpp"
@@ -120,7 +121,6 @@ class ObstacleDetector {
   void setVectorPath(VectorPath path);
 
   static constexpr int kMaxLanes = 16;
-  static constexpr int kRowPadding = 128;
 
  public:
   struct RowCoefficients {
@@ -128,9 +128,23 @@ class ObstacleDetector {
     float forward0, forward_du;  // forward . ray / cell size
     float left0, left_du;        // left . ray / cell size
   };
+  // A run of pixels of one row whose rays meet the floor in one cell; a row's runs tile it, so each
+  // starts where the one before ends.
+  // Raw samples: per row and height threshold (-tau, tau, tau_h), a pixel is above it when
+  // sign * sample > a + b * u (see prepareEncoding).
+  struct RawRowThresholds {
+    struct {
+      float a, b;
+    } threshold[3];
+  };
+  struct FloorRun {
+    std::int32_t end;  // one past the run's last pixel
+    std::int32_t key;  // cell * kNumPixelClassSlots (the cell outside the grid for rays that miss it)
+  };
 
  private:
   void prepare(const DepthImage& frame);
+  void prepareEncoding(const DepthEncoding& encoding);
 
   DetectorParams params_;
   GroundPlane plane_;
@@ -140,17 +154,25 @@ class ObstacleDetector {
   // Tables valid for prepared_intrinsics_ and the frame size.
   std::optional<CameraIntrinsics> prepared_intrinsics_;
   int prepared_width_ = 0;
+  int words_ = 0;  // 64-bit words of one bit a pixel in a row
   std::vector<RowCoefficients> rows_;
+  // Tables valid for prepared_encoding_ (and the above).
+  std::optional<DepthEncoding> prepared_encoding_;
+  std::pair<int, int> valid_samples_{1, 0};
+  float raw_sign_[3] = {};
+  float millimetre_limit_[3] = {};
+  std::vector<RawRowThresholds> raw_rows_;
   std::vector<float> column_index_;
-  std::vector<std::uint16_t> floor_cells_;  // per pixel: the cell where its ray meets the floor
-  std::vector<std::uint8_t> mask_rows_;
-  std::vector<std::uint8_t> masked_rows_;
-  int mask_stride_ = 0;
-  std::vector<std::int32_t> keys_;
-  std::vector<std::uint8_t> class_rows_;
-  int class_stride_ = 0;
-  std::vector<std::uint8_t> poles_;
-  std::vector<std::uint8_t> invalid_;
+  std::vector<FloorRun> floor_runs_;
+  std::vector<int> floor_run_begin_;
+  std::vector<std::uint64_t> mask_bits_;
+  std::vector<std::uint64_t> live_bits_;
+  // Work space: bit planes of three rows and an edge row, obstacle keys of a row, one row's floor and
+  // pole bits and their running counts.
+  std::vector<std::uint64_t> planes_;
+  std::vector<std::int32_t> obstacle_keys_;
+  std::vector<std::uint64_t> row_bits_;
+  std::vector<std::uint32_t> row_ranks_;
 };
 
 const char* toString(ObstacleDetector::VectorPath path);
