@@ -180,6 +180,16 @@ TEST(ObstacleDetector, AgreesWithTheLiteralPaperEquationsOnASyntheticFrame) {
   expectAgreesWithLiteral(frame, floorInCameraFrame(fixturePose(0)), CalibrationMask::none(640, 480));
 }
 
+// A camera lower than tau_h: the raw thresholds of tau and tau_h then have opposite signs, which
+// takes the detector's general raw path.
+TEST(ObstacleDetector, AgreesWithTheLiteralPaperEquationsForACameraBelowTauH) {
+  CameraPose pose = fixturePose(0);
+  pose.position.z() = 0.35;
+  const DepthImage frame = DepthRenderer{SensorModel{}}.render(fixtureScene(), pose, 1000, 0, 0);
+  ASSERT_EQ(frame.encoding.format, DepthFormat::kRaw11Bit);
+  expectAgreesWithLiteral(frame, floorInCameraFrame(pose), CalibrationMask::none(640, 480));
+}
+
 TEST(ObstacleDetector, AgreesWithTheLiteralPaperEquationsOnRealFrames) {
   for (const char* name : {"nyu_raw_basement", "cape_tunnel", "nyu_dining_1"}) {
     SCOPED_TRACE(name);

@@ -89,8 +89,11 @@ inline void storeGroupBits(std::uint64_t* plane, int u, unsigned bits) {
 // n . ray + (d - theta)(slope s + offset) > 0, which along a row is sign * s > a + b u: per row, a
 // threshold linear in u for each of -tau, tau and tau_h (see prepareEncoding). Millimetre samples are
 // classified by s (n . ray) against 1000 (theta - d). Valid depth is a range of samples.
-template <bool kRaw>
+enum class SampleKind { kMillimetres, kRaw, kRawOneSign };  // kRawOneSign: the three signs are equal
+
+template <SampleKind kKind>
 inline void classifyRow(const FramePass& p, int v, RowPlanes planes) {
+  constexpr bool kRaw = kKind != SampleKind::kMillimetres;
   const std::uint16_t* samples = p.samples + static_cast<std::size_t>(v) * p.width;
   // Everything the loop reads goes into locals first: the stores below may alias anything, and
   // would otherwise make the compiler reload each parameter for every group.
@@ -127,7 +130,12 @@ inline void classifyRow(const FramePass& p, int v, RowPlanes planes) {
     const f32 u_f = load<f32>(column);
     const unsigned valid = geBits(sample, valid_min) & leBits(sample, valid_max) & live;
     unsigned above_minus_tau, above_tau, above_tau_h;
-    if constexpr (kRaw) {
+    if constexpr (kKind == SampleKind::kRawOneSign) {
+      const f32 signed_sample = sign[0] * sample;
+      above_minus_tau = geBits(signed_sample, a[0] + b[0] * u_f);
+      above_tau = gtBits(signed_sample, a[1] + b[1] * u_f);
+      above_tau_h = gtBits(signed_sample, a[2] + b[2] * u_f);
+    } else if constexpr (kRaw) {
       above_minus_tau = geBits(sign[0] * sample, a[0] + b[0] * u_f);
       above_tau = gtBits(sign[1] * sample, a[1] + b[1] * u_f);
       above_tau_h = gtBits(sign[2] * sample, a[2] + b[2] * u_f);
@@ -196,6 +204,7 @@ inline void classifyRow(const FramePass& p, int v, RowPlanes planes) {
 inline void finishRow(const FramePass& p, int v, const RowPlanes& above, const RowPlanes& row,
                       const RowPlanes& below, RowTotals& totals) {
   const int words = p.words;
+  RowTotals sum = totals;  // in locals: the stores below might alias it
   std::uint64_t* floor = p.floor_bits;
   std::uint64_t* pole = p.pole_bits;
   std::uint64_t any_floor = 0, any_pole = 0;
@@ -215,13 +224,14 @@ inline void finishRow(const FramePass& p, int v, const RowPlanes& above, const R
     any_floor |= floor_like;
     any_pole |= poles;
     const std::uint64_t invalid = ~row.valid[k] & p.live_bits[k];
-    totals.no_reading += popcount(invalid & ~mask[k]);
-    totals.no_reading_masked += popcount(invalid & mask[k]);
-    totals.pass_under += popcount(row.above_tau_h[k]);
-    totals.below_floor += popcount(row.valid[k] & ~row.above_minus_tau[k]);
+    sum.no_reading += popcount(invalid & ~mask[k]);
+    sum.no_reading_masked += popcount(invalid & mask[k]);
+    sum.pass_under += popcount(row.above_tau_h[k]);
+    sum.below_floor += popcount(row.valid[k] & ~row.above_minus_tau[k]);
     previous_near = near;
     near = next_near;
   }
+  totals = sum;
   if (any_floor == 0) return;
   // rank(u): the set bits before pixel u. Runs tile the row, so each run costs one rank.
   floor[words] = pole[words] = 0;
@@ -232,24 +242,24 @@ inline void finishRow(const FramePass& p, int v, const RowPlanes& above, const R
     floor_before[k + 1] = floor_before[k] + popcount(floor[k]);
     pole_before[k + 1] = pole_before[k] + popcount(pole[k]);
   }
-  auto rank = [](const std::uint64_t* bits, const std::uint32_t* before, int u) __attribute__((always_inline)) {
-    return before[u >> 6] + popcount(bits[u >> 6] & ((std::uint64_t{1} << (u & 63)) - 1));
-  };
+  // Set bits before a run's end.
+  auto rank = [](const std::uint64_t* bits, const std::uint32_t* before, const FloorRun& run)
+                  __attribute__((always_inline)) { return before[run.end_word] + popcount(bits[run.end_word] & run.end_bits); };
   const FloorRun* run = p.floor_runs + p.floor_run_begin[v];
   const FloorRun* const end = p.floor_runs + p.floor_run_begin[v + 1];
   std::uint32_t* counts = p.counts;
   std::uint32_t floor_done = 0, pole_done = 0;
   if (any_pole == 0) {
     for (; run != end; ++run) {
-      const std::uint32_t floor_now = rank(floor, floor_before, run->end);
+      const std::uint32_t floor_now = rank(floor, floor_before, *run);
       counts[run->key + int(PixelClass::kFloor)] += floor_now - floor_done;
       floor_done = floor_now;
     }
     return;
   }
   for (; run != end; ++run) {
-    const std::uint32_t floor_now = rank(floor, floor_before, run->end);
-    const std::uint32_t pole_now = rank(pole, pole_before, run->end);
+    const std::uint32_t floor_now = rank(floor, floor_before, *run);
+    const std::uint32_t pole_now = rank(pole, pole_before, *run);
     counts[run->key + int(PixelClass::kFloor)] += floor_now - floor_done;
     counts[run->key + int(PixelClass::kPoleFloor)] += pole_now - pole_done;
     floor_done = floor_now;
@@ -277,10 +287,12 @@ inline void runFramePass(const FramePass& p) {
   const int height = p.height;
   auto planes = [&](int v) __attribute__((always_inline)) { return p.planes[v % 3]; };
   RowTotals totals{};
+  const bool one_sign = p.raw_sign[0] == p.raw_sign[1] && p.raw_sign[1] == p.raw_sign[2];
   for (int v = 0; v <= height; ++v) {
     if (v < height) {
-      if (p.raw) classifyRow<true>(p, v, planes(v));
-      else classifyRow<false>(p, v, planes(v));
+      if (!p.raw) classifyRow<SampleKind::kMillimetres>(p, v, planes(v));
+      else if (one_sign) classifyRow<SampleKind::kRawOneSign>(p, v, planes(v));
+      else classifyRow<SampleKind::kRaw>(p, v, planes(v));
     }
     if (v == 0) continue;
     const int done = v - 1;  // row done is final now that the row below it is classified

@@ -213,6 +213,10 @@ void ObstacleDetector::prepare(const DepthImage& frame) {
   const int outside = g.numCells();
   floor_runs_.clear();
   floor_run_begin_.assign(frame.height + 1, 0);
+  auto endRunAt = [&](int u) {
+    floor_runs_.back().end_word = u / 64;
+    floor_runs_.back().end_bits = (std::uint64_t{1} << (u % 64)) - 1;
+  };
   for (int v = 0; v < frame.height; ++v) {
     floor_run_begin_[v] = static_cast<int>(floor_runs_.size());
     int run_cell = -1;
@@ -225,11 +229,12 @@ void ObstacleDetector::prepare(const DepthImage& frame) {
         cell = g.cellIndex(q.x(), q.y()).value_or(outside);
       }
       if (cell != run_cell) {
-        if (run_cell >= 0) floor_runs_.back().end = u;
-        floor_runs_.push_back({frame.width, cell * kNumPixelClassSlots});
+        if (run_cell >= 0) endRunAt(u);
+        floor_runs_.push_back({0, 0, cell * kNumPixelClassSlots});
         run_cell = cell;
       }
     }
+    endRunAt(frame.width);
   }
   floor_run_begin_[frame.height] = static_cast<int>(floor_runs_.size());
 
@@ -380,7 +385,9 @@ inline unsigned leBits(f32 a, f32 b) { return cmpBits(_mm256_cmp_ps(a, b, _CMP_L
 #pragma GCC pop_options
 
 #pragma GCC push_options
-#pragma GCC target("avx512f,avx512bw,avx512dq,avx512vl,popcnt")
+// AVX-512F only: with AVX-512BW, GCC keeps the 64-bit bit-plane arithmetic in mask registers and
+// moves it back and forth.
+#pragma GCC target("avx512f,popcnt")
 // GCC 12's own AVX-512 headers trip this warning (PR 105593).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
@@ -391,7 +398,7 @@ using i32 = std::int32_t __attribute__((vector_size(64)));
 inline i32 widenU16(const std::uint16_t* p) {
   return (i32)_mm512_cvtepu16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
 }
-inline unsigned signBits(i32 mask) { return static_cast<unsigned>(_mm512_movepi32_mask((__m512i)mask)); }
+inline unsigned signBits(i32 mask) { return _mm512_cmplt_epi32_mask((__m512i)mask, _mm512_setzero_si512()); }
 inline int compressStore(i32 values, unsigned lanes, std::int32_t* out) {
   // Compressing into a register and storing it whole is much faster than a compressing store.
   const __m512i packed = _mm512_maskz_compress_epi32(static_cast<__mmask16>(lanes), (__m512i)values);
@@ -410,8 +417,7 @@ inline unsigned leBits(f32 a, f32 b) { return _mm512_cmp_ps_mask(a, b, _CMP_LE_O
 
 ObstacleDetector::VectorPath ObstacleDetector::bestVectorPath() {
 #ifdef POLEGUARD_HAVE_AVX2_PATH
-  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("popcnt") && __builtin_cpu_supports("avx512bw") &&
-      __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl"))
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("popcnt"))
     return VectorPath::kAvx512;
   if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt")) return VectorPath::kAvx2;
 #endif

@@ -138,7 +138,9 @@ class ObstacleDetector {
     } threshold[3];
   };
   struct FloorRun {
-    std::int32_t end;  // one past the run's last pixel
+    // The run ends before pixel 64 * end_word + n, where end_bits has the n lowest bits set.
+    std::uint64_t end_bits;
+    std::int32_t end_word;
     std::int32_t key;  // cell * kNumPixelClassSlots (the cell outside the grid for rays that miss it)
   };
 
