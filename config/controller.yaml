@@ -21,3 +21,4 @@ frame_period_s: 0.0333
 lcm_url: ""
 stale_check_period_s: 0.05
 status_period_s: 1.0
+clock: wall                    # wall, or message: time is the inputs' utime (lockstep simulation)

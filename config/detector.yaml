@@ -4,6 +4,7 @@ max_obstacle_height_m: 0.5     # tau_h: higher points are passed under
 min_depth_m: 0.3               # nearer readings count as no reading
 max_depth_m: 10.0              # farther readings count as no reading
 min_obstacle_points: 1         # obstacle points a cell needs (the paper: 1)
+infinite_poles: true           # false only for ablation: invalid depth then raises no pole
 grid:                          # ground frame: x forward, y left, origin under the camera
   cell_size_m: 0.125           # rho
   x_min_m: 0.0

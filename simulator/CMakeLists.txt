@@ -1,5 +1,12 @@
 # The simulator's core: Eigen and the standard library only.
-add_library(poleguard_simulator_core src/depth_renderer.cpp)
+add_library(poleguard_simulator_core src/depth_renderer.cpp src/simulation.cpp)
 add_library(poleguard::simulator_core ALIAS poleguard_simulator_core)
 target_include_directories(poleguard_simulator_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(poleguard_simulator_core PUBLIC Eigen3::Eigen poleguard::core_types poleguard::detector_core)
+# -ffp-contract=off: the same frames on any machine, whatever it can fuse.
+target_compile_options(poleguard_simulator_core PRIVATE -O3 -ffp-contract=off)
+
+# World files (yaml-cpp).
+add_library(poleguard_simulator_io src/world_file.cpp)
+add_library(poleguard::simulator_io ALIAS poleguard_simulator_io)
+target_link_libraries(poleguard_simulator_io PUBLIC poleguard::simulator_core poleguard::common)

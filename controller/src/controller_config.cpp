@@ -55,6 +55,9 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
   c.lcm_url = r.get<std::string>("lcm_url", "");
   c.stale_check_period_s = r.getInRange("stale_check_period_s", c.stale_check_period_s, 0.005, 1.0);
   c.status_period_s = r.getInRange("status_period_s", c.status_period_s, 0.05, 60.0);
+  const std::string clock = r.get<std::string>("clock", "wall");
+  if (clock != "wall" && clock != "message") r.fail("clock", "must be wall or message, not '" + clock + "'");
+  c.message_clock = clock == "message";
   r.finish();
   return c;
 }

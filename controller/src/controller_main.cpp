@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
     while (!stopRequested()) {
       if (lcm->handleTimeout(wait_ms) < 0 && !stopRequested()) throw std::runtime_error("LCM receive failed");
       shell.publishDue();
-      status.update(wallClockMicros(), node.state(wallClockMicros()), counters());
+      status.update(wallClockMicros(), node.state(node.now(wallClockMicros())), counters());
     }
     // Leave the robot a stop.
     velocity_command_t stop{};

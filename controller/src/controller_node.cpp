@@ -1,5 +1,7 @@
 #include "poleguard/controller/controller_node.hpp"
 
+#include <algorithm>
+
 #include "poleguard/common/message_checks.hpp"
 #include "poleguard/controller/controller_messages.hpp"
 
@@ -19,7 +21,8 @@ void ControllerNode::onGrid(const void* data, int size, std::int64_t now_us, std
     *problem = "OBSTACLE_GRID of frame " + std::to_string(msg.seq) + " rejected: " + error;
     return;
   }
-  controller_.onGrid(std::move(grid), now_us);
+  latest_input_utime_ = std::max(latest_input_utime_, msg.utime);
+  controller_.onGrid(std::move(grid), now(now_us));
 }
 
 void ControllerNode::onValidity(const void* data, int size, std::int64_t now_us, std::string* problem) {
@@ -36,10 +39,12 @@ void ControllerNode::onValidity(const void* data, int size, std::int64_t now_us,
     *problem = "DEPTH_VALIDITY of frame " + std::to_string(msg.seq) + " rejected: " + error;
     return;
   }
-  controller_.onValidity(validity, now_us);
+  latest_input_utime_ = std::max(latest_input_utime_, msg.utime);
+  controller_.onValidity(validity, now(now_us));
 }
 
-std::optional<velocity_command_t> ControllerNode::poll(std::int64_t now_us) {
+std::optional<velocity_command_t> ControllerNode::poll(std::int64_t wall_us) {
+  const std::int64_t now_us = now(wall_us);
   if (controller_.newFrameReady() && controller_.staleness(now_us).empty()) {
     last_stale_publish_us_.reset();
     ++counters_.published;

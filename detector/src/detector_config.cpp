@@ -23,6 +23,7 @@ DetectorConfig loadDetectorConfig(ConfigReader r) {
     r.fail("max_obstacle_height_m", "must exceed floor_tolerance_m");
   readDepthRange(r, &d.min_depth_m, &d.max_depth_m);
   d.min_obstacle_points = r.getIntInRange("min_obstacle_points", d.min_obstacle_points, 1, 100000);
+  d.infinite_poles = r.get<bool>("infinite_poles", d.infinite_poles);
   {
     ConfigReader g = r.child("grid");
     auto& grid = d.grid;

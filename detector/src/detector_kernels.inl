@@ -218,7 +218,7 @@ inline void finishRow(const FramePass& p, int v, const RowPlanes& above, const R
     // The 8-neighbourhood: the three rows' invalid columns, spread one pixel left and right.
     const std::uint64_t spread = near | (near << 1) | (previous_near >> 63) | (near >> 1) | (next_near << 63);
     const std::uint64_t floor_like = row.above_minus_tau[k] & ~row.above_tau[k];
-    const std::uint64_t poles = floor_like & spread;
+    const std::uint64_t poles = floor_like & spread & p.pole_enable;
     floor[k] = floor_like & ~poles;
     pole[k] = poles;
     any_floor |= floor_like;

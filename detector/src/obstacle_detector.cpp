@@ -300,6 +300,7 @@ struct FramePass {
   const int* floor_run_begin;         // height + 1: row v's runs are [begin[v], begin[v + 1])
   float x_min, y_min, num_x, num_y, num_y_cells;  // grid in cells
   std::int32_t outside_cell;
+  std::uint64_t pole_enable;  // all ones, or 0 when infinite poles are off
   RowPlanes planes[3];  // rows v % 3
   RowPlanes edge;       // above the first and below the last row: all floor, no invalid pixel
   std::int32_t* obstacle_keys;  // width + padding
@@ -490,6 +491,7 @@ void ObstacleDetector::detect(const DepthImage& frame, FrameDetection& out, std:
   pass.num_y = static_cast<float>(g.numY());
   pass.num_y_cells = static_cast<float>(g.numY());
   pass.outside_cell = out.num_cells;
+  pass.pole_enable = params_.infinite_poles ? ~std::uint64_t{0} : 0;
   auto planes_of = [&](int row) {
     std::uint64_t* base = planes_.data() + static_cast<std::size_t>(row) * 5 * words_;
     return detector_kernels::RowPlanes{base, base + words_, base + 2 * words_, base + 3 * words_, base + 4 * words_};
@@ -560,6 +562,7 @@ FrameDetection detectObstaclesLiteral(const DepthImage& frame, const DetectorPar
   std::vector<PixelClass> final_classes = classes;
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
+      if (!params.infinite_poles) break;
       if (classes[static_cast<std::size_t>(v) * w + u] != PixelClass::kNoReading) continue;
       for (int dv = -1; dv <= 1; ++dv)
         for (int du = -1; du <= 1; ++du) {

@@ -29,6 +29,8 @@ class ControllerNode {
   std::optional<velocity_command_t> poll(std::int64_t now_us);
 
   const ControllerCounters& counters() const { return counters_; }
+  // The time the node goes by: `wall_us`, or with the message clock the latest input's utime.
+  std::int64_t now(std::int64_t wall_us) const { return config_.message_clock ? latest_input_utime_ : wall_us; }
   std::string state(std::int64_t now_us) const;
 
  private:
@@ -36,6 +38,7 @@ class ControllerNode {
   Controller controller_;
   ControllerCounters counters_;
   std::optional<std::int64_t> last_stale_publish_us_;
+  std::int64_t latest_input_utime_ = 0;
 };
 
 // Replay: each frame's grid and validity reach the node `latency_us` after the frame's capture time,

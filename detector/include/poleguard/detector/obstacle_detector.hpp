@@ -43,6 +43,7 @@ struct DetectorParams {
   double min_depth_m = 0.3;             // readings nearer than this are treated as no reading
   double max_depth_m = 10.0;            // readings farther than this are treated as no reading
   int min_obstacle_points = 1;          // points a cell needs to count as an obstacle (paper: 1)
+  bool infinite_poles = true;           // false: invalid depth raises no pole (for ablation tests)
   GridGeometry grid;
 };
 

@@ -1,7 +1,9 @@
 #pragma once
-// Renders depth frames of a scene of boxes on a floor as a Kinect v1 would deliver them: pinhole
+// Renders depth frames of a scene as a Kinect v1 would deliver them (shared/KINECT.md): pinhole
 // intrinsics, minimum and maximum range, 11-bit disparity quantisation, noise growing with distance,
-// and no return from specular surfaces. (The full sensor model of the simulator builds on this.)
+// no return from specular surfaces, the projector's shadow, drop-out at grazing angles and on thin
+// structures, and sparse drop-outs on a glossy floor. Deterministic: the same scene, pose, seed and
+// sequence number give the same frame on any machine.
 #include <cstdint>
 #include <vector>
 
@@ -18,8 +20,19 @@ struct Box {
   bool specular = false;  // glass or polished metal: the sensor gets no return
 };
 
+// Upright cylinder: people, table legs, cables.
+struct Cylinder {
+  Eigen::Vector2d centre{0.0, 0.0};
+  double radius = 0.1;
+  double z_min = 0.0;
+  double z_max = 1.0;
+  bool specular = false;
+};
+
 struct Scene {
   std::vector<Box> boxes;
+  std::vector<Cylinder> cylinders;
+  double floor_dropout = 0.0;  // glossy floor: share of floor pixels with no return
 };
 
 // Where the camera is: position in the world, heading about z (radians, counter-clockwise from x) and
@@ -41,6 +54,12 @@ struct SensorModel {
   double min_range_m = 0.45;
   double max_range_m = 8.0;
   double noise_per_metre_squared = 0.0014;  // sigma = k * z^2 (Khoshelham & Elberink); 0 = no noise
+  // The projector sits this far along the camera's x axis (right in the image); the Kinect's is
+  // 7.5 cm to the IR camera's right, so its shadows lie left of foreground edges. 0 = no shadow.
+  double projector_offset_m = 0.075;
+  double grazing_min_cos = 0.1;   // surfaces seen more edge-on than this (about 84 deg) return nothing
+  double thin_radius_m = 0.01;    // cylinders thinner than this are thin structures:
+  double thin_dropout = 0.5;      // seen at least half a pixel wide, and this share of their pixels drop out
 };
 
 // What each pixel saw, before encoding: the depth along the optical axis and whether it returned.
@@ -51,18 +70,27 @@ struct RenderedPixel {
 
 class DepthRenderer {
  public:
-  explicit DepthRenderer(SensorModel model) : model_(model) {}
+  explicit DepthRenderer(SensorModel model);
 
-  // The ideal depths (no noise, no quantisation); pixels with no return have returned = false.
-  std::vector<RenderedPixel> renderIdeal(const Scene& scene, const CameraPose& pose) const;
-  // A frame as the sensor would deliver it; `seed` makes the noise repeatable.
+  // Depths without noise or quantisation; pixels with no return have returned = false. Drop-outs
+  // drawn at random (thin structures, glossy floor) use `seed` and `seq` as render() does.
+  std::vector<RenderedPixel> renderIdeal(const Scene& scene, const CameraPose& pose, std::uint64_t seed = 0,
+                                         std::int64_t seq = 0) const;
+  // A frame as the sensor would deliver it; `seed` and `seq` make the noise repeatable.
   DepthImage render(const Scene& scene, const CameraPose& pose, std::uint64_t seed, std::int64_t utime,
                     std::int64_t seq) const;
+  // The same into an existing frame (reusing its storage).
+  void renderInto(const Scene& scene, const CameraPose& pose, std::uint64_t seed, std::int64_t utime, std::int64_t seq,
+                  DepthImage& frame) const;
 
   const SensorModel& model() const { return model_; }
 
  private:
+  template <typename Sink>
+  void renderRows(const Scene& scene, const CameraPose& pose, std::uint64_t seed, std::int64_t seq, Sink&& sink) const;
+
   SensorModel model_;
+  std::vector<float> gaussian_table_;  // 4096 quantiles of N(0, 1)
 };
 
 // The floor plane in the camera frame for `pose` (what a perfect calibration would find).

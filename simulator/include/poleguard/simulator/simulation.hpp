@@ -1,0 +1,126 @@
+#pragma once
+// The simulated world, robot and people, advanced by the caller's time steps (no clock here).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "poleguard/simulator/depth_renderer.hpp"
+
+namespace poleguard {
+
+// Someone who waits at `start` until the robot comes within trigger_m, then steps in front of it:
+// to gap_m ahead of its front, at speed_mps; stays dwell_s, then walks back.
+struct StepIn {
+  double trigger_m = 1.2;
+  double gap_m = 0.3;
+  double speed_mps = 1.5;
+  double dwell_s = 3.0;
+};
+
+struct Person {
+  Eigen::Vector2d start{0.0, 0.0};
+  std::vector<Eigen::Vector2d> path;  // walked in a loop from start, when not stepping in
+  double speed_mps = 1.0;
+  double radius_m = 0.25;
+  double height_m = 1.7;
+  std::optional<StepIn> step_in;
+};
+
+struct World {
+  std::string name;
+  std::string description;
+  std::vector<Box> boxes;
+  std::vector<Cylinder> cylinders;
+  std::vector<Person> people;
+  double floor_dropout = 0.0;
+  Eigen::Vector3d robot_start{0.0, 0.0, 0.0};  // x, y, heading (rad)
+  // For the top-down picture: the extent drawn.
+  Eigen::Vector2d view_min{-1.0, -3.0}, view_max{9.0, 3.0};
+};
+
+// A P3-AT-sized robot: footprint about its centre, the body from the floor to height_m, the sensor at
+// its front.
+struct RobotParams {
+  double length_m = 0.5;
+  double width_m = 0.5;
+  double height_m = 0.48;           // with the sensor: passes under anything higher
+  double sensor_forward_m = 0.22;   // from the centre
+  double sensor_height_m = 0.45;
+  double sensor_pitch_rad = 15.0 * 3.14159265358979323846 / 180.0;  // looking down
+  double max_linear_mps = 1.2;
+  double max_angular_radps = 5.24;  // the P3-AT's 300 deg/s
+  double linear_accel_mps2 = 1.0;
+  double linear_decel_mps2 = 1.5;
+  double angular_accel_radps2 = 6.0;
+};
+
+struct RobotState {
+  double x = 0.0, y = 0.0, theta = 0.0;
+  double linear_mps = 0.0, angular_radps = 0.0;
+};
+
+struct SimulationTruth {
+  RobotState robot;
+  double clearance_m = 0.0;      // body to the nearest obstacle it could hit
+  bool in_collision = false;     // the robot pushed into an obstacle during the last step
+  int collisions_total = 0;      // entries into contact
+  double distance_travelled_m = 0.0;
+  bool under_passable = false;   // the body is under something higher than it
+};
+
+class Simulation {
+ public:
+  Simulation(World world, RobotParams robot, SensorModel sensor, std::uint64_t seed);
+
+  // Moves everything on by dt_s with the robot commanded (linear, angular), within its limits.
+  void advance(double commanded_linear_mps, double commanded_angular_radps, double dt_s);
+  // The current view: the static world with the people where they are now.
+  Scene scene() const;
+  CameraPose cameraPose() const;
+  // The depth frame at the current time (sequence number seq; the noise depends on seed and seq).
+  void renderFrame(std::int64_t utime, std::int64_t seq, DepthImage& frame) const;
+  // The floor in the camera frame, as a perfect calibration would find it.
+  GroundPlane floorPlane() const;
+
+  const SimulationTruth& truth() const { return truth_; }
+  double timeS() const { return time_s_; }
+  const World& world() const { return world_; }
+  const RobotParams& robotParams() const { return robot_; }
+  std::vector<Eigen::Vector2d> peoplePositions() const;
+
+  // Geometry, for tests: the robot's body at `state` against the world's obstacles (people included).
+  bool bodyCollides(const RobotState& state) const;
+  double bodyClearance(const RobotState& state) const;
+
+ private:
+  struct PersonState {
+    Eigen::Vector2d position;
+    int next_waypoint = 0;
+    enum class Phase { kWalking, kWaiting, kStepping, kDwelling, kReturning } phase = Phase::kWalking;
+    Eigen::Vector2d target{0.0, 0.0};
+    double phase_time_s = 0.0;
+  };
+  void movePeople(double dt_s);
+  bool personFits(std::size_t index, const Eigen::Vector2d& position) const;
+
+  World world_;
+  RobotParams robot_;
+  DepthRenderer renderer_;
+  std::uint64_t seed_;
+  double time_s_ = 0.0;
+  SimulationTruth truth_;
+  bool contact_ = false;  // the last substep pushed against an obstacle
+  std::vector<PersonState> people_;
+};
+
+// Distance in the plane between the robot's footprint at `state` and an axis-aligned rectangle or a
+// circle; 0 when they overlap.
+double footprintDistanceToRectangle(const RobotParams& robot, const RobotState& state, const Eigen::Vector2d& lo,
+                                    const Eigen::Vector2d& hi);
+double footprintDistanceToCircle(const RobotParams& robot, const RobotState& state, const Eigen::Vector2d& centre,
+                                 double radius);
+
+}  // namespace poleguard

@@ -1,0 +1,245 @@
+#include "poleguard/simulator/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "poleguard/detector/ground_plane.hpp"
+
+namespace poleguard {
+
+namespace {
+
+constexpr double kMaxSubstepS = 1.0 / 240.0;
+constexpr double kPersonMarginM = 0.05;  // people keep this far from the robot's body
+constexpr double kRearmExtraM = 0.8;     // someone who stepped in waits for the robot to leave first
+
+double pointToBox(const Eigen::Vector2d& p, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
+  const double dx = std::max({lo.x() - p.x(), 0.0, p.x() - hi.x()});
+  const double dy = std::max({lo.y() - p.y(), 0.0, p.y() - hi.y()});
+  return std::hypot(dx, dy);
+}
+
+struct Footprint {
+  Eigen::Vector2d centre, forward, left;
+  double half_length, half_width;
+  Eigen::Vector2d toLocal(const Eigen::Vector2d& p) const {
+    const Eigen::Vector2d d = p - centre;
+    return {d.dot(forward), d.dot(left)};
+  }
+  Eigen::Vector2d corner(int i) const {
+    const double sx = (i & 1) ? 1.0 : -1.0, sy = (i & 2) ? 1.0 : -1.0;
+    return centre + forward * (sx * half_length) + left * (sy * half_width);
+  }
+};
+
+Footprint footprintOf(const RobotParams& robot, const RobotState& s) {
+  const Eigen::Vector2d forward(std::cos(s.theta), std::sin(s.theta));
+  return {{s.x, s.y}, forward, {-forward.y(), forward.x()}, robot.length_m / 2, robot.width_m / 2};
+}
+
+bool overlapsHeight(double z_min, double z_max, double robot_height) { return z_min < robot_height && z_max > 0.0; }
+
+double approach(double from, double to, double up, double down, double dt) {
+  // Speeding up (away from zero) is limited by `up`, slowing down by `down`.
+  const bool speeding_up = std::abs(to) > std::abs(from) && (from == 0.0 || (from > 0) == (to > 0));
+  const double step = (speeding_up ? up : down) * dt;
+  return from + std::clamp(to - from, -step, step);
+}
+
+}  // namespace
+
+double footprintDistanceToRectangle(const RobotParams& robot, const RobotState& state, const Eigen::Vector2d& lo,
+                                    const Eigen::Vector2d& hi) {
+  const Footprint f = footprintOf(robot, state);
+  // Separating axes: the world's x and y, the robot's forward and left.
+  auto separated = [&](const Eigen::Vector2d& axis) {
+    double a_min = 1e18, a_max = -1e18, b_min = 1e18, b_max = -1e18;
+    for (int i = 0; i < 4; ++i) {
+      const double a = f.corner(i).dot(axis);
+      const Eigen::Vector2d c((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y());
+      const double b = c.dot(axis);
+      a_min = std::min(a_min, a);
+      a_max = std::max(a_max, a);
+      b_min = std::min(b_min, b);
+      b_max = std::max(b_max, b);
+    }
+    return a_max < b_min || b_max < a_min;
+  };
+  if (!separated({1, 0}) && !separated({0, 1}) && !separated(f.forward) && !separated(f.left)) return 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 4; ++i) {
+    best = std::min(best, pointToBox(f.corner(i), lo, hi));
+    const Eigen::Vector2d c((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y());
+    best = std::min(best, pointToBox(f.toLocal(c), {-f.half_length, -f.half_width}, {f.half_length, f.half_width}));
+  }
+  return best;
+}
+
+double footprintDistanceToCircle(const RobotParams& robot, const RobotState& state, const Eigen::Vector2d& centre,
+                                 double radius) {
+  const Footprint f = footprintOf(robot, state);
+  const double d = pointToBox(f.toLocal(centre), {-f.half_length, -f.half_width}, {f.half_length, f.half_width});
+  return std::max(0.0, d - radius);
+}
+
+Simulation::Simulation(World world, RobotParams robot, SensorModel sensor, std::uint64_t seed)
+    : world_(std::move(world)), robot_(robot), renderer_(sensor), seed_(seed) {
+  truth_.robot.x = world_.robot_start.x();
+  truth_.robot.y = world_.robot_start.y();
+  truth_.robot.theta = world_.robot_start.z();
+  for (const Person& p : world_.people) {
+    PersonState s;
+    s.position = p.start;
+    s.phase = p.step_in ? PersonState::Phase::kWaiting : PersonState::Phase::kWalking;
+    people_.push_back(s);
+  }
+  truth_.clearance_m = bodyClearance(truth_.robot);
+}
+
+Scene Simulation::scene() const {
+  Scene s{world_.boxes, world_.cylinders, world_.floor_dropout};
+  for (std::size_t i = 0; i < people_.size(); ++i) {
+    const Person& p = world_.people[i];
+    s.cylinders.push_back({people_[i].position, p.radius_m, 0.0, p.height_m, false});
+  }
+  return s;
+}
+
+std::vector<Eigen::Vector2d> Simulation::peoplePositions() const {
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& p : people_) out.push_back(p.position);
+  return out;
+}
+
+CameraPose Simulation::cameraPose() const {
+  const auto& r = truth_.robot;
+  CameraPose pose;
+  pose.position = {r.x + std::cos(r.theta) * robot_.sensor_forward_m, r.y + std::sin(r.theta) * robot_.sensor_forward_m,
+                   robot_.sensor_height_m};
+  pose.yaw = r.theta;
+  pose.pitch = robot_.sensor_pitch_rad;
+  return pose;
+}
+
+void Simulation::renderFrame(std::int64_t utime, std::int64_t seq, DepthImage& frame) const {
+  renderer_.renderInto(scene(), cameraPose(), seed_, utime, seq, frame);
+}
+
+GroundPlane Simulation::floorPlane() const { return floorInCameraFrame(cameraPose()); }
+
+bool Simulation::bodyCollides(const RobotState& state) const { return bodyClearance(state) <= 0.0; }
+
+double Simulation::bodyClearance(const RobotState& state) const {
+  double best = std::numeric_limits<double>::infinity();
+  const double h = robot_.height_m;
+  for (const Box& b : world_.boxes)
+    if (overlapsHeight(b.min_corner.z(), b.max_corner.z(), h))
+      best = std::min(best, footprintDistanceToRectangle(robot_, state, b.min_corner.head<2>(), b.max_corner.head<2>()));
+  for (const Cylinder& c : world_.cylinders)
+    if (overlapsHeight(c.z_min, c.z_max, h))
+      best = std::min(best, footprintDistanceToCircle(robot_, state, c.centre, c.radius));
+  for (std::size_t i = 0; i < people_.size(); ++i)
+    best = std::min(best, footprintDistanceToCircle(robot_, state, people_[i].position, world_.people[i].radius_m));
+  return best;
+}
+
+bool Simulation::personFits(std::size_t index, const Eigen::Vector2d& position) const {
+  return footprintDistanceToCircle(robot_, truth_.robot, position, world_.people[index].radius_m) >= kPersonMarginM;
+}
+
+void Simulation::movePeople(double dt) {
+  const auto& r = truth_.robot;
+  const Eigen::Vector2d heading(std::cos(r.theta), std::sin(r.theta));
+  const Eigen::Vector2d front = Eigen::Vector2d(r.x, r.y) + heading * (robot_.length_m / 2);
+  for (std::size_t i = 0; i < people_.size(); ++i) {
+    const Person& p = world_.people[i];
+    PersonState& s = people_[i];
+    s.phase_time_s += dt;
+    auto walkToward = [&](const Eigen::Vector2d& target, double speed) {
+      const Eigen::Vector2d d = target - s.position;
+      const double n = d.norm();
+      const double step = speed * dt;
+      const Eigen::Vector2d next = n <= step ? target : Eigen::Vector2d(s.position + d * (step / n));
+      if (personFits(i, next)) s.position = next;  // people do not walk into the robot
+      return (s.position - target).norm() < 1e-6;
+    };
+    using Phase = PersonState::Phase;
+    switch (s.phase) {
+      case Phase::kWalking:
+        if (p.path.empty()) break;
+        if (walkToward(p.path[s.next_waypoint], p.speed_mps))
+          s.next_waypoint = (s.next_waypoint + 1) % static_cast<int>(p.path.size());
+        break;
+      case Phase::kWaiting:
+        if ((s.position - front).norm() < p.step_in->trigger_m) {
+          s.target = front + heading * (p.step_in->gap_m + p.radius_m);
+          s.phase = Phase::kStepping;
+          s.phase_time_s = 0.0;
+        }
+        break;
+      case Phase::kStepping:
+        if (walkToward(s.target, p.step_in->speed_mps) || s.phase_time_s > 5.0) {
+          s.phase = Phase::kDwelling;
+          s.phase_time_s = 0.0;
+        }
+        break;
+      case Phase::kDwelling:
+        if (s.phase_time_s >= p.step_in->dwell_s) {
+          s.phase = Phase::kReturning;
+          s.phase_time_s = 0.0;
+        }
+        break;
+      case Phase::kReturning:
+        if (walkToward(p.start, p.step_in->speed_mps * 0.5) &&
+            (s.position - front).norm() > p.step_in->trigger_m + kRearmExtraM) {
+          s.phase = Phase::kWaiting;
+          s.phase_time_s = 0.0;
+        }
+        break;
+    }
+  }
+}
+
+void Simulation::advance(double commanded_linear, double commanded_angular, double dt_s) {
+  if (!std::isfinite(commanded_linear) || !std::isfinite(commanded_angular)) commanded_linear = commanded_angular = 0.0;
+  const double want_v = std::clamp(commanded_linear, -robot_.max_linear_mps, robot_.max_linear_mps);
+  const double want_w = std::clamp(commanded_angular, -robot_.max_angular_radps, robot_.max_angular_radps);
+  const int steps = std::max(1, static_cast<int>(std::ceil(dt_s / kMaxSubstepS - 1e-9)));
+  const double dt = dt_s / steps;
+  bool blocked_any = false;
+  for (int i = 0; i < steps; ++i) {
+    RobotState next = truth_.robot;
+    next.linear_mps = approach(next.linear_mps, want_v, robot_.linear_accel_mps2, robot_.linear_decel_mps2, dt);
+    next.angular_radps =
+        approach(next.angular_radps, want_w, robot_.angular_accel_radps2, robot_.angular_accel_radps2, dt);
+    const double mid = next.theta + next.angular_radps * dt / 2;
+    next.x += next.linear_mps * std::cos(mid) * dt;
+    next.y += next.linear_mps * std::sin(mid) * dt;
+    next.theta = std::remainder(next.theta + next.angular_radps * dt, 2 * M_PI);
+    const bool moved = next.linear_mps != 0.0 || next.angular_radps != 0.0;
+    const bool blocked = moved && bodyCollides(next);
+    if (blocked) {
+      // It pushes against the obstacle and stops there; pushing on is the same contact.
+      if (!contact_) ++truth_.collisions_total;
+      blocked_any = true;
+      truth_.robot.linear_mps = truth_.robot.angular_radps = 0.0;
+    } else {
+      truth_.distance_travelled_m += std::hypot(next.x - truth_.robot.x, next.y - truth_.robot.y);
+      truth_.robot = next;
+    }
+    contact_ = blocked;
+    movePeople(dt);
+  }
+  time_s_ += dt_s;
+  truth_.in_collision = blocked_any;
+  truth_.clearance_m = bodyClearance(truth_.robot);
+  // Under something the robot could not pass if it were taller.
+  truth_.under_passable = false;
+  for (const Box& b : world_.boxes)
+    if (b.min_corner.z() >= robot_.height_m &&
+        footprintDistanceToRectangle(robot_, truth_.robot, b.min_corner.head<2>(), b.max_corner.head<2>()) <= 0.0)
+      truth_.under_passable = true;
+}
+
+}  // namespace poleguard
