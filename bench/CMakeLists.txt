@@ -3,3 +3,7 @@ target_link_libraries(poleguard_detector_bench PRIVATE poleguard::detector_core 
 
 add_executable(poleguard_depth_compression_bench depth_compression_bench.cpp)
 target_link_libraries(poleguard_depth_compression_bench PRIVATE poleguard::common poleguard::simulator_core benchmark::benchmark)
+
+add_executable(poleguard_renderer_bench renderer_bench.cpp)
+target_link_libraries(poleguard_renderer_bench PRIVATE poleguard::simulator_io benchmark::benchmark)
+target_compile_definitions(poleguard_renderer_bench PRIVATE POLEGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,9 +4,13 @@ add_library(poleguard::simulator_core ALIAS poleguard_simulator_core)
 target_include_directories(poleguard_simulator_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(poleguard_simulator_core PUBLIC Eigen3::Eigen poleguard::core_types poleguard::detector_core)
 # -ffp-contract=off: the same frames on any machine, whatever it can fuse.
-target_compile_options(poleguard_simulator_core PRIVATE -O3 -ffp-contract=off)
+target_compile_options(poleguard_simulator_core PRIVATE -O3 -ffp-contract=off -fno-math-errno)
 
 # World files (yaml-cpp).
-add_library(poleguard_simulator_io src/world_file.cpp)
+add_library(poleguard_simulator_io src/world_file.cpp src/simulator_config.cpp)
 add_library(poleguard::simulator_io ALIAS poleguard_simulator_io)
 target_link_libraries(poleguard_simulator_io PUBLIC poleguard::simulator_core poleguard::common)
+
+add_executable(poleguard_simulator src/simulator_main.cpp)
+target_link_libraries(poleguard_simulator PRIVATE poleguard::simulator_io poleguard::detector_io poleguard::depth_message
+  poleguard::lcmtypes poleguard::process_shell CLI11::CLI11 spdlog::spdlog OpenCV::imgcodecs)

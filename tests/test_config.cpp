@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "poleguard/simulator/simulator_config.hpp"
+
 #include "poleguard/base_driver/base_driver_config.hpp"
 #include "poleguard/controller/controller_config.hpp"
 #include "poleguard/detector/detector_config.hpp"
@@ -138,11 +140,16 @@ TEST(ShippedConfigs, EveryShippedConfigLoads) {
       const ControllerConfig c = loadControllerConfigFile(entry.path().string());
       EXPECT_EQ(c.law.box_x_max_m, 1.0);
       ++loaded;
+    } else if (name.rfind("simulator", 0) == 0) {
+      const SimulatorConfig c = loadSimulatorConfig(ConfigReader::fromFile(entry.path().string()));
+      EXPECT_EQ(c.robot.width_m, 0.5);
+      EXPECT_EQ(c.sensor.projector_offset_m, 0.075);
+      ++loaded;
     } else {
       ADD_FAILURE() << "no loader knows the shipped config " << name;
     }
   }
-  EXPECT_GE(loaded, 5);
+  EXPECT_GE(loaded, 6);
 }
 
 TEST(ShippedConfigs, ADetectorConfigWithAMissingFileFailsClearly) {

@@ -11,3 +11,7 @@ target_link_libraries(poleguard_send_velocity PRIVATE poleguard::process_shell C
 
 add_executable(poleguard_fakenect_dump fakenect_dump.cpp)
 target_link_libraries(poleguard_fakenect_dump PRIVATE poleguard::depth_message poleguard::common PkgConfig::LCM CLI11::CLI11)
+
+add_executable(poleguard_scenario_report scenario_report.cpp)
+target_link_libraries(poleguard_scenario_report PRIVATE poleguard::simulator_io poleguard::detector_io poleguard::lcmtypes
+  poleguard::common PkgConfig::LCM CLI11::CLI11 OpenCV::imgproc OpenCV::imgcodecs OpenCV::core)

@@ -2,7 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "poleguard/detector/ground_plane.hpp"
 
@@ -29,8 +34,8 @@ GroundPlane floorInCameraFrame(const CameraPose& pose) {
 namespace {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
-constexpr std::int16_t kNothing = -1;  // the ray leaves the scene
-constexpr std::int16_t kFloor = 0;     // object ids: 0 the floor, 1 + i box i, 1 + boxes + j cylinder j
+constexpr std::int32_t kNothing = -1;  // the ray leaves the scene
+constexpr std::int32_t kFloor = 0;     // object ids: 0 the floor, 1 + i box i, 1 + boxes + j cylinder j
 constexpr int kGaussianTableBits = 12;
 
 // splitmix64: a small, fast generator whose output depends only on its state, on any machine.
@@ -102,70 +107,138 @@ bool screenBounds(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Ei
   return out->u0 <= out->u1 && out->v0 <= out->v1;
 }
 
-// One row's rays and what they hit so far. Directions have unit camera z, so the ray parameter is
-// the depth along the optical axis.
+// Four lanes of floats and ints (GCC vector extensions: SSE2 on any x86-64, NEON elsewhere).
+constexpr int kLanes = 4;
+using Floats = float __attribute__((vector_size(16)));
+using Ints = std::int32_t __attribute__((vector_size(16)));
+inline Floats splat(float x) { return Floats{} + x; }
+inline Ints splat(std::int32_t x) { return Ints{} + x; }
+template <typename V>
+inline V load(const void* p) {
+  V v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <typename V>
+inline void store(void* p, V v) {
+  std::memcpy(p, &v, sizeof v);
+}
+inline Floats pick(Ints mask, Floats a, Floats b) { return (Floats)(mask ? (Ints)a : (Ints)b); }
+inline Ints pick(Ints mask, Ints a, Ints b) { return mask ? a : b; }
+inline Floats min(Floats a, Floats b) { return pick(a < b, a, b); }
+inline Floats max(Floats a, Floats b) { return pick(a > b, a, b); }
+inline Floats abs(Floats a) { return (Floats)((Ints)a & 0x7fffffff); }
+inline Floats sqrt(Floats a) {
+#if defined(__SSE2__)
+  return (Floats)_mm_sqrt_ps((__m128)a);
+#else
+  for (int i = 0; i < kLanes; ++i) a[i] = std::sqrt(a[i]);
+  return a;
+#endif
+}
+inline Floats columns(int u) { return Floats{0.0f, 1.0f, 2.0f, 3.0f} + static_cast<float>(u); }
+// Lanes of the group at u that lie in [u0, u1].
+inline Ints within(int u, int u0, int u1) {
+  const Ints lane = Ints{0, 1, 2, 3} + u;
+  return (lane >= u0) & (lane <= u1);
+}
+
+// One row's rays and what they hit so far, padded to whole groups. Directions have unit camera z, so
+// the ray parameter is the depth along the optical axis.
 struct RowBuffers {
-  std::vector<float> dx, dy, dz, inv_x, inv_y, inv_z, norm, depth, cosine;
-  std::vector<std::int16_t> id;
-  explicit RowBuffers(int width)
-      : dx(width), dy(width), dz(width), inv_x(width), inv_y(width), inv_z(width), norm(width), depth(width),
-        cosine(width), id(width) {}
+  std::vector<float> dx, dy, dz, inv_x, inv_y, inv_z, inv_norm, depth, cosine;
+  std::vector<std::int32_t> id;
+  explicit RowBuffers(int width) {
+    const std::size_t padded = (width + kLanes - 1) / kLanes * kLanes;
+    for (auto* v : {&dx, &dy, &dz, &inv_x, &inv_y, &inv_z, &inv_norm, &depth, &cosine}) v->assign(padded, 0.0f);
+    id.assign(padded, 0);
+  }
 };
 
-float safeInverse(float d) { return 1.0f / (std::abs(d) < 1e-20f ? (d < 0 ? -1e-20f : 1e-20f) : d); }
+// 1/d, with d kept at least 1e-20 from 0 (its sign kept) so that slab tests never see 0 * inf.
+inline Floats safeInverse(Floats d) {
+  const Floats tiny = (Floats)(((Ints)d & int(0x80000000u)) | (Ints)splat(1e-20f));
+  return splat(1.0f) / pick(abs(d) < 1e-20f, tiny, d);
+}
 
-void hitBox(RowBuffers& row, int u0, int u1, const Eigen::Vector3f& o, const Box& box, std::int16_t id) {
-  const float lo_x = float(box.min_corner.x()) - o.x(), hi_x = float(box.max_corner.x()) - o.x();
-  const float lo_y = float(box.min_corner.y()) - o.y(), hi_y = float(box.max_corner.y()) - o.y();
-  const float lo_z = float(box.min_corner.z()) - o.z(), hi_z = float(box.max_corner.z()) - o.z();
-  float* depth = row.depth.data();
-  float* cosine = row.cosine.data();
-  std::int16_t* ids = row.id.data();
-  for (int u = u0; u <= u1; ++u) {
-    const float ax = lo_x * row.inv_x[u], bx = hi_x * row.inv_x[u];
-    const float ay = lo_y * row.inv_y[u], by = hi_y * row.inv_y[u];
-    const float az = lo_z * row.inv_z[u], bz = hi_z * row.inv_z[u];
-    const float near_x = std::min(ax, bx), near_y = std::min(ay, by), near_z = std::min(az, bz);
-    const float t_near = std::max(std::max(near_x, near_y), near_z);
-    const float t_far = std::min(std::min(std::max(ax, bx), std::max(ay, by)), std::max(az, bz));
-    const bool hit = t_near <= t_far && t_near > 0.0f && t_near < depth[u];
+void startRow(RowBuffers& row, int width, const Eigen::Vector3f& start, const Eigen::Vector3f& step, float camera_height,
+              std::int32_t floor_id, std::int32_t nothing_id) {
+  const Floats x0 = splat(start.x()), y0 = splat(start.y()), z0 = splat(start.z());
+  const Floats sx = splat(step.x()), sy = splat(step.y()), sz = splat(step.z());
+  for (int u = 0; u < width; u += kLanes) {
+    const Floats fu = columns(u);
+    const Floats dx = x0 + sx * fu, dy = y0 + sy * fu, dz = z0 + sz * fu;
+    store(&row.dx[u], dx);
+    store(&row.dy[u], dy);
+    store(&row.dz[u], dz);
+    store(&row.inv_x[u], safeInverse(dx));
+    store(&row.inv_y[u], safeInverse(dy));
+    const Floats iz = safeInverse(dz);
+    store(&row.inv_z[u], iz);
+    const Floats inverse_norm = splat(1.0f) / sqrt(dx * dx + dy * dy + dz * dz);
+    store(&row.inv_norm[u], inverse_norm);
+    const Ints floor = dz < 0.0f;
+    store(&row.depth[u], pick(floor, -camera_height * iz, splat(std::numeric_limits<float>::infinity())));
+    store(&row.cosine[u], abs(dz) * inverse_norm);
+    store(&row.id[u], pick(floor, splat(floor_id), splat(nothing_id)));
+  }
+}
+
+// Keeps, in each pixel of [u0, u1], the nearer of what it saw and `t` where `hit`.
+inline void keepNearer(RowBuffers& row, int u, Ints hit, Floats t, Floats cosine, std::int32_t id) {
+  const Floats depth = load<Floats>(&row.depth[u]);
+  hit &= t < depth;
+  store(&row.depth[u], pick(hit, t, depth));
+  store(&row.cosine[u], pick(hit, cosine, load<Floats>(&row.cosine[u])));
+  store(&row.id[u], pick(hit, splat(id), load<Ints>(&row.id[u])));
+}
+
+void hitBox(RowBuffers& row, int u0, int u1, const Eigen::Vector3f& o, const Box& box, std::int32_t id) {
+  const Floats lo_x = splat(float(box.min_corner.x()) - o.x()), hi_x = splat(float(box.max_corner.x()) - o.x());
+  const Floats lo_y = splat(float(box.min_corner.y()) - o.y()), hi_y = splat(float(box.max_corner.y()) - o.y());
+  const Floats lo_z = splat(float(box.min_corner.z()) - o.z()), hi_z = splat(float(box.max_corner.z()) - o.z());
+  for (int u = u0 / kLanes * kLanes; u <= u1; u += kLanes) {
+    const Floats ix = load<Floats>(&row.inv_x[u]), iy = load<Floats>(&row.inv_y[u]), iz = load<Floats>(&row.inv_z[u]);
+    const Floats ax = lo_x * ix, bx = hi_x * ix, ay = lo_y * iy, by = hi_y * iy, az = lo_z * iz, bz = hi_z * iz;
+    const Floats near_x = min(ax, bx), near_y = min(ay, by), near_z = min(az, bz);
+    const Floats t_near = max(max(near_x, near_y), near_z);
+    const Floats t_far = min(min(max(ax, bx), max(ay, by)), max(az, bz));
+    const Ints hit = within(u, u0, u1) & (t_near <= t_far) & (t_near > 0.0f);
     // The face entered is the slab that was entered last.
-    const float along = t_near == near_x ? row.dx[u] : t_near == near_y ? row.dy[u] : row.dz[u];
-    depth[u] = hit ? t_near : depth[u];
-    cosine[u] = hit ? std::abs(along) / row.norm[u] : cosine[u];
-    ids[u] = hit ? id : ids[u];
+    const Floats along = pick(t_near == near_x, load<Floats>(&row.dx[u]),
+                              pick(t_near == near_y, load<Floats>(&row.dy[u]), load<Floats>(&row.dz[u])));
+    keepNearer(row, u, hit, t_near, abs(along) * load<Floats>(&row.inv_norm[u]), id);
   }
 }
 
 void hitCylinder(RowBuffers& row, int u0, int u1, const Eigen::Vector3f& o, const Cylinder& c, float radius,
-                 std::int16_t id) {
-  const float ox = o.x() - float(c.centre.x()), oy = o.y() - float(c.centre.y());
-  const float cc = ox * ox + oy * oy - radius * radius;
-  const float z_lo = float(c.z_min) - o.z(), z_hi = float(c.z_max) - o.z();
-  float* depth = row.depth.data();
-  float* cosine = row.cosine.data();
-  std::int16_t* ids = row.id.data();
-  for (int u = u0; u <= u1; ++u) {
-    const float dx = row.dx[u], dy = row.dy[u], dz = row.dz[u];
-    const float a = dx * dx + dy * dy;
-    const float b = dx * ox + dy * oy;
-    const float disc = b * b - a * cc;
-    // The side, entered from outside.
-    const float t_side = (-b - std::sqrt(std::max(disc, 0.0f))) / std::max(a, 1e-20f);
-    const float z_side = t_side * dz;
-    const bool side = disc >= 0.0f && cc > 0.0f && t_side > 0.0f && z_side >= z_lo && z_side <= z_hi;
-    // The top, seen from above (or the bottom from below).
-    const float t_cap = (z_hi < 0.0f ? z_hi : z_lo) * row.inv_z[u];
-    const float cx = ox + t_cap * dx, cy = oy + t_cap * dy;
-    const bool cap = (z_hi < 0.0f || z_lo > 0.0f) && t_cap > 0.0f && cx * cx + cy * cy <= radius * radius;
-    const float t = side ? t_side : t_cap;
-    const bool hit = (side || cap) && t < depth[u];
-    const float nx = ox + t_side * dx, ny = oy + t_side * dy;
-    const float side_cosine = std::abs(nx * dx + ny * dy) / (radius * row.norm[u]);
-    const float hit_cosine = side ? side_cosine : std::abs(dz) / row.norm[u];
-    depth[u] = hit ? t : depth[u];
-    cosine[u] = hit ? hit_cosine : cosine[u];
-    ids[u] = hit ? id : ids[u];
+                 std::int32_t id) {
+  const float ox_s = o.x() - float(c.centre.x()), oy_s = o.y() - float(c.centre.y());
+  const float cc_s = ox_s * ox_s + oy_s * oy_s - radius * radius;
+  const float z_lo_s = float(c.z_min) - o.z(), z_hi_s = float(c.z_max) - o.z();
+  const Floats ox = splat(ox_s), oy = splat(oy_s), cc = splat(cc_s), z_lo = splat(z_lo_s), z_hi = splat(z_hi_s);
+  const Floats inverse_radius = splat(1.0f / radius), radius_squared = splat(radius * radius);
+  // The top seen from above, or the bottom from below; outside, the sides only.
+  const bool has_cap = z_hi_s < 0.0f || z_lo_s > 0.0f;
+  const Floats cap_z = splat(z_hi_s < 0.0f ? z_hi_s : z_lo_s);
+  const bool outside = cc_s > 0.0f;
+  for (int u = u0 / kLanes * kLanes; u <= u1; u += kLanes) {
+    const Floats dx = load<Floats>(&row.dx[u]), dy = load<Floats>(&row.dy[u]), dz = load<Floats>(&row.dz[u]);
+    const Floats a = dx * dx + dy * dy;
+    const Floats b = dx * ox + dy * oy;
+    const Floats disc = b * b - a * cc;
+    const Floats t_side = (-b - sqrt(max(disc, splat(0.0f)))) / max(a, splat(1e-20f));
+    const Floats z_side = t_side * dz;
+    Ints side = (disc >= 0.0f) & (t_side > 0.0f) & (z_side >= z_lo) & (z_side <= z_hi);
+    if (!outside) side = Ints{};
+    const Floats t_cap = cap_z * load<Floats>(&row.inv_z[u]);
+    const Floats cx = ox + t_cap * dx, cy = oy + t_cap * dy;
+    Ints cap = (t_cap > 0.0f) & (cx * cx + cy * cy <= radius_squared);
+    if (!has_cap) cap = Ints{};
+    const Floats inv_norm = load<Floats>(&row.inv_norm[u]);
+    const Floats nx = ox + t_side * dx, ny = oy + t_side * dy;
+    const Floats cosine = pick(side, abs(nx * dx + ny * dy) * inv_norm * inverse_radius, abs(dz) * inv_norm);
+    keepNearer(row, u, within(u, u0, u1) & (side | cap), pick(side, t_side, t_cap), cosine, id);
   }
 }
 
@@ -176,7 +249,7 @@ DepthRenderer::DepthRenderer(SensorModel model) : model_(model), gaussian_table_
     gaussian_table_[i] = static_cast<float>(normalQuantile((i + 0.5) / gaussian_table_.size()));
 }
 
-// Renders row by row; for each pixel calls sink(index, depth_m or 0 when no return, gaussian draw).
+// Renders row by row; for each row calls sink(v, inverse depth (0: no return), gaussian draws).
 template <typename Sink>
 void DepthRenderer::renderRows(const Scene& scene, const CameraPose& pose, std::uint64_t seed, std::int64_t seq,
                                Sink&& sink) const {
@@ -220,8 +293,8 @@ void DepthRenderer::renderRows(const Scene& scene, const CameraPose& pose, std::
   const float shadow_shift = static_cast<float>(k.fx * model_.projector_offset_m);
   const float min_range = static_cast<float>(model_.min_range_m), max_range = static_cast<float>(model_.max_range_m);
   const float grazing = static_cast<float>(model_.grazing_min_cos);
-  const auto dropout_threshold = [](double share) {
-    return static_cast<std::uint32_t>(std::clamp(share, 0.0, 1.0) * 4294967295.0);
+  const auto dropout_threshold = [](double share) {  // on 20-bit uniforms
+    return static_cast<std::uint32_t>(std::llround(std::clamp(share, 0.0, 1.0) * (1 << 20)));
   };
   const std::uint32_t floor_drop = dropout_threshold(scene.floor_dropout);
   const std::uint32_t thin_drop = dropout_threshold(model_.thin_dropout);
@@ -233,32 +306,21 @@ void DepthRenderer::renderRows(const Scene& scene, const CameraPose& pose, std::
     object_thin[1 + num_boxes + j] = scene.cylinders[j].radius < model_.thin_radius_m;
   }
   std::vector<std::uint8_t> shadowed(width);
+  std::vector<float> inverse_depth(row.depth.size()), gaussian(row.depth.size());
 
   for (int v = 0; v < height; ++v) {
     const Eigen::Vector3f start = (r * Eigen::Vector3d(-k.cx / k.fx, (v - k.cy) / k.fy, 1.0)).cast<float>();
-    for (int u = 0; u < width; ++u) {
-      const float dx = start.x() + step.x() * u, dy = start.y() + step.y() * u, dz = start.z() + step.z() * u;
-      row.dx[u] = dx;
-      row.dy[u] = dy;
-      row.dz[u] = dz;
-      row.inv_x[u] = safeInverse(dx);
-      row.inv_y[u] = safeInverse(dy);
-      row.inv_z[u] = safeInverse(dz);
-      row.norm[u] = std::sqrt(dx * dx + dy * dy + dz * dz);
-      const float t_floor = -origin.z() * row.inv_z[u];
-      const bool floor = dz < 0.0f;
-      row.depth[u] = floor ? t_floor : kInfinity;
-      row.cosine[u] = std::abs(dz) / row.norm[u];
-      row.id[u] = floor ? kFloor : kNothing;
-    }
+    startRow(row, width, start, step, origin.z(), kFloor, kNothing);
     for (const Placed& p : placed) {
       if (v < p.bounds.v0 || v > p.bounds.v1) continue;
       if (p.index < num_boxes)
-        hitBox(row, p.bounds.u0, p.bounds.u1, origin, scene.boxes[p.index], static_cast<std::int16_t>(1 + p.index));
+        hitBox(row, p.bounds.u0, p.bounds.u1, origin, scene.boxes[p.index], static_cast<std::int32_t>(1 + p.index));
       else
         hitCylinder(row, p.bounds.u0, p.bounds.u1, origin, scene.cylinders[p.index - num_boxes], p.radius,
-                    static_cast<std::int16_t>(1 + p.index));
+                    static_cast<std::int32_t>(1 + p.index));
     }
+    for (int u = 0; u < width; u += kLanes)  // 1 / inf = 0 where nothing was hit
+      store(&inverse_depth[u], splat(1.0f) / load<Floats>(&row.depth[u]));
     // The projector's shadow: a point lights up only if no nearer surface lies on the projector's ray
     // to it. Along a row (an epipolar line) the projector sees column u - f b / z; walking away from
     // the projector's side, a point whose projector column is not beyond every one seen so far is
@@ -268,7 +330,7 @@ void DepthRenderer::renderRows(const Scene& scene, const CameraPose& pose, std::
       float seen = kInfinity;
       for (int u = width - 1; u >= 0; --u) {
         if (row.id[u] == kNothing) continue;
-        const float projector_u = u - shadow_shift / row.depth[u];
+        const float projector_u = u - shadow_shift * inverse_depth[u];
         if (projector_u >= seen) shadowed[u] = 1;
         else seen = projector_u;
       }
@@ -276,32 +338,41 @@ void DepthRenderer::renderRows(const Scene& scene, const CameraPose& pose, std::
       float seen = -kInfinity;
       for (int u = 0; u < width; ++u) {
         if (row.id[u] == kNothing) continue;
-        const float projector_u = u - shadow_shift / row.depth[u];
+        const float projector_u = u - shadow_shift * inverse_depth[u];
         if (projector_u <= seen) shadowed[u] = 1;
         else seen = projector_u;
       }
     }
-    for (int u = 0; u < width; ++u) {
+    // One 64-bit draw for two pixels: for each, 12 bits pick a normal quantile, 20 a uniform.
+    for (int u = 0; u < width; u += 2) {
       const std::uint64_t draw = random.next();
-      const float gaussian = gaussian_table_[draw >> (64 - kGaussianTableBits)];
-      const auto uniform = static_cast<std::uint32_t>(draw);
-      const std::int16_t id = row.id[u];
-      const float z = row.depth[u];
-      bool returned = id != kNothing && !shadowed[u] && !object_specular[id] && z >= min_range && z <= max_range &&
-                      row.cosine[u] >= grazing;
-      if (returned && id == kFloor && uniform < floor_drop) returned = false;
-      if (returned && object_thin[id] && uniform < thin_drop) returned = false;
-      sink(static_cast<std::size_t>(v) * width + u, returned ? z : 0.0f, gaussian);
+      for (int half = 0; half < 2 && u + half < width; ++half) {
+        const auto bits = static_cast<std::uint32_t>(draw >> (32 * half));
+        const std::uint32_t uniform = bits & 0xFFFFF;
+        const std::int32_t id = row.id[u + half];
+        const float z = row.depth[u + half];
+        bool returned = id != kNothing && !shadowed[u + half] && !object_specular[id] && z >= min_range &&
+                        z <= max_range && row.cosine[u + half] >= grazing;
+        if (returned && id == kFloor && uniform < floor_drop) returned = false;
+        if (returned && object_thin[id] && uniform < thin_drop) returned = false;
+        gaussian[u + half] = gaussian_table_[bits >> (32 - kGaussianTableBits)];
+        if (!returned) inverse_depth[u + half] = 0.0f;
+      }
     }
+    sink(v, inverse_depth.data(), gaussian.data());
   }
 }
 
 std::vector<RenderedPixel> DepthRenderer::renderIdeal(const Scene& scene, const CameraPose& pose, std::uint64_t seed,
                                                       std::int64_t seq) const {
-  std::vector<RenderedPixel> pixels(static_cast<std::size_t>(model_.width) * model_.height);
-  renderRows(scene, pose, seed, seq, [&](std::size_t i, float z, float) {
-    pixels[i].depth_m = z;
-    pixels[i].returned = z > 0.0f;
+  const int width = model_.width;
+  std::vector<RenderedPixel> pixels(static_cast<std::size_t>(width) * model_.height);
+  renderRows(scene, pose, seed, seq, [&](int v, const float* inverse_depth, const float*) {
+    for (int u = 0; u < width; ++u) {
+      auto& px = pixels[static_cast<std::size_t>(v) * width + u];
+      px.returned = inverse_depth[u] > 0.0f;
+      px.depth_m = px.returned ? 1.0 / inverse_depth[u] : 0.0;
+    }
   });
   return pixels;
 }
@@ -323,28 +394,29 @@ void DepthRenderer::renderInto(const Scene& scene, const CameraPose& pose, std::
   frame.encoding = model_.encoding;
   frame.pixels.resize(static_cast<std::size_t>(model_.width) * model_.height);
   const auto& e = model_.encoding;
-  std::uint16_t* out = frame.pixels.data();
+  const int width = model_.width;
   if (e.format == DepthFormat::kRaw11Bit) {
     // Noise is added to the disparity: sigma_z = k z^2 is a constant k / |slope| raw steps.
     const float inverse_slope = 1.0f / e.raw_inverse_depth_slope, offset = e.raw_inverse_depth_offset;
     const float sigma_raw = static_cast<float>(model_.noise_per_metre_squared / std::abs(e.raw_inverse_depth_slope));
-    renderRows(scene, pose, seed, seq, [&](std::size_t i, float z, float gaussian) {
-      if (z <= 0.0f) {
-        out[i] = DepthEncoding::kRawNoReading;
-        return;
+    const float top = float(DepthEncoding::kRawNoReading - 1);
+    renderRows(scene, pose, seed, seq, [&](int v, const float* inverse_depth, const float* gaussian) {
+      std::uint16_t* out = frame.pixels.data() + static_cast<std::size_t>(v) * width;
+      for (int u = 0; u < width; ++u) {
+        const float raw = std::clamp((inverse_depth[u] - offset) * inverse_slope + sigma_raw * gaussian[u], 0.0f, top);
+        const auto sample = static_cast<std::uint16_t>(static_cast<int>(raw + 0.5f));  // rounded, raw >= 0
+        out[u] = inverse_depth[u] > 0.0f ? sample : DepthEncoding::kRawNoReading;
       }
-      const float raw = (1.0f / z - offset) * inverse_slope + sigma_raw * gaussian;
-      out[i] = static_cast<std::uint16_t>(std::clamp(std::nearbyint(raw), 0.0f, float(DepthEncoding::kRawNoReading - 1)));
     });
   } else {
     const float k = static_cast<float>(model_.noise_per_metre_squared);
-    renderRows(scene, pose, seed, seq, [&](std::size_t i, float z, float gaussian) {
-      if (z <= 0.0f) {
-        out[i] = 0;
-        return;
+    renderRows(scene, pose, seed, seq, [&](int v, const float* inverse_depth, const float* gaussian) {
+      std::uint16_t* out = frame.pixels.data() + static_cast<std::size_t>(v) * width;
+      for (int u = 0; u < width; ++u) {
+        const float z = inverse_depth[u] > 0.0f ? 1.0f / inverse_depth[u] : 0.0f;
+        const float millimetres = std::clamp((z + k * z * z * gaussian[u]) * 1000.0f, 1.0f, 65535.0f);
+        out[u] = inverse_depth[u] > 0.0f ? static_cast<std::uint16_t>(static_cast<int>(millimetres + 0.5f)) : 0;
       }
-      const float noisy = z + k * z * z * gaussian;
-      out[i] = static_cast<std::uint16_t>(std::clamp(std::nearbyint(noisy * 1000.0f), 1.0f, 65535.0f));
     });
   }
 }

@@ -28,7 +28,7 @@ Eigen::Vector3d vector3(ConfigReader& r, const std::string& key) {
 template <typename Each>
 void forEach(ConfigReader& r, const std::string& key, Each&& each) {
   const YAML::Node list = r.get<YAML::Node>(key, YAML::Node());
-  if (!list) return;
+  if (!list || list.IsNull()) return;
   if (!list.IsSequence()) r.fail(key, "must be a list");
   for (std::size_t i = 0; i < list.size(); ++i) {
     ConfigReader item(list[i], r.source(), r.qualified(key) + "[" + std::to_string(i) + "]");
@@ -108,7 +108,7 @@ World readWorld(ConfigReader& r) {
     Person person;
     person.start = vector2(p, "start", {0, 0});
     const YAML::Node path = p.get<YAML::Node>("path", YAML::Node());
-    if (path) {
+    if (path && !path.IsNull()) {
       if (!path.IsSequence()) p.fail("path", "must be a list of [x, y] points");
       for (std::size_t i = 0; i < path.size(); ++i) {
         std::vector<double> xy;

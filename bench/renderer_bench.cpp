@@ -1,0 +1,55 @@
+// The simulator's Kinect renderer: 640x480 frames of every shipped world (and a generated room) on
+// one thread, from the robot's start pose and from poses along its way. Target: >= 300 frames/s.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include "poleguard/simulator/world_file.hpp"
+
+namespace {
+using namespace poleguard;
+
+std::vector<std::string> worldSpecs() {
+  std::vector<std::string> specs;
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(POLEGUARD_SOURCE_DIR) / "worlds"))
+    if (e.path().extension() == ".yaml") specs.push_back(e.path().string());
+  std::sort(specs.begin(), specs.end());
+  specs.push_back("random:7");
+  return specs;
+}
+
+void BM_RenderFrame(benchmark::State& state, const std::string& spec) {
+  Simulation sim(loadWorld(spec), RobotParams{}, SensorModel{}, 1);
+  // Poses along a drive: straight on, then turning (what the renderer sees varies).
+  std::vector<Simulation> poses;
+  for (int i = 0; i < 8; ++i) {
+    poses.push_back(sim);
+    sim.advance(0.3, i % 2 ? 0.6 : -0.4, 1.0);
+  }
+  DepthImage frame;
+  std::int64_t seq = 0;
+  for (auto _ : state) {
+    poses[seq % poses.size()].renderFrame(0, seq, frame);
+    ++seq;
+    benchmark::DoNotOptimize(frame.pixels.data());
+  }
+  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (const auto& spec : worldSpecs()) {
+    const std::string name = std::filesystem::path(spec).stem().string();
+    benchmark::RegisterBenchmark(("render/" + name).c_str(), BM_RenderFrame, spec)
+        ->Unit(benchmark::kMillisecond)
+        ->Repetitions(5)
+        ->ReportAggregatesOnly(true);
+  }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  std::printf("target: >= 300 frames/s (<= 3.33 ms a frame) on one core\n");
+  return 0;
+}

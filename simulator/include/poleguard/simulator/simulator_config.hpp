@@ -1,0 +1,25 @@
+#pragma once
+// poleguard_simulator's YAML config: the robot, the sensor model and the process's rates.
+#include <string>
+
+#include "poleguard/common/config_reader.hpp"
+#include "poleguard/simulator/simulation.hpp"
+
+namespace poleguard {
+
+struct SimulatorConfig {
+  RobotParams robot;
+  SensorModel sensor;
+  double frame_rate_hz = 30.0;
+  bool compress_depth = false;           // zstd on DEPTH (for links slower than loopback)
+  double lockstep_republish_s = 1.0;     // lockstep: send the frame again when no command came this long
+  double lockstep_give_up_s = 60.0;      // lockstep: stop with an error after this long without one
+  double command_timeout_s = 0.25;       // real time: no command this long and the robot stops
+  std::string lcm_url;
+  double status_period_s = 1.0;
+};
+
+// Throws ConfigError naming the key.
+SimulatorConfig loadSimulatorConfig(ConfigReader reader);
+
+}  // namespace poleguard

@@ -1,0 +1,214 @@
+// poleguard_simulator: a robot, a Kinect and a world. Publishes DEPTH and SIM_TRUTH, takes
+// VELOCITY_COMMAND. Lockstep: a frame, then wait for the command derived from it, then one frame
+// period on; real time: 30 Hz by the wall clock with the latest command.
+#include <CLI/CLI.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <thread>
+
+#include "poleguard/common/channels.hpp"
+#include "poleguard/common/depth_message.hpp"
+#include "poleguard/common/message_checks.hpp"
+#include "poleguard/common/process_shell.hpp"
+#include "poleguard/detector/calibration.hpp"
+#include "poleguard/detector/plane_file.hpp"
+#include "poleguard/sim_truth_t.hpp"
+#include "poleguard/simulator/simulator_config.hpp"
+#include "poleguard/simulator/world_file.hpp"
+#include "poleguard/velocity_command_t.hpp"
+
+namespace {
+using namespace poleguard;
+
+constexpr std::int64_t kStartUtime = 1'700'000'000'000'000;  // lockstep runs start here, whatever the date
+
+struct LatestCommand {
+  double linear = 0.0, angular = 0.0;
+  std::int64_t utime = -1;
+  std::int64_t received_us = 0;  // steady clock
+  std::int64_t received = 0, rejected = 0;
+  LogRateLimiter log_limit;
+  void onCommand(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    ++received;
+    velocity_command_t msg;
+    if (!decodeMessage(msg, rbuf->data, static_cast<int>(rbuf->data_size)) || !std::isfinite(msg.linear_mps) ||
+        !std::isfinite(msg.angular_radps)) {
+      ++rejected;
+      warnLimited(log_limit, "VELOCITY_COMMAND of " + std::to_string(rbuf->data_size) + " bytes rejected");
+      return;
+    }
+    linear = msg.linear_mps;
+    angular = msg.angular_radps;
+    utime = msg.utime;
+    received_us = steadyClockMicros();
+  }
+};
+
+sim_truth_t truthMessage(const Simulation& sim, std::int64_t utime, std::int64_t seq) {
+  const auto& t = sim.truth();
+  sim_truth_t m{};
+  m.utime = utime;
+  m.seq = seq;
+  m.x_m = t.robot.x;
+  m.y_m = t.robot.y;
+  m.theta_rad = t.robot.theta;
+  m.linear_mps = static_cast<float>(t.robot.linear_mps);
+  m.angular_radps = static_cast<float>(t.robot.angular_radps);
+  m.clearance_m = static_cast<float>(std::min(t.clearance_m, 1e6));
+  m.in_collision = t.in_collision;
+  m.collisions_total = t.collisions_total;
+  m.distance_travelled_m = t.distance_travelled_m;
+  return m;
+}
+
+// The clear floor at the start pose, calibrated as poleguard_calibrate would, written as a plane file.
+int writeCalibration(const World& world, const SimulatorConfig& config, std::uint64_t seed, const std::string& path) {
+  World empty;
+  empty.name = world.name + " (clear)";
+  empty.robot_start = world.robot_start;
+  empty.floor_dropout = world.floor_dropout;
+  Simulation sim(empty, config.robot, config.sensor, seed);
+  std::vector<DepthImage> frames(10);
+  for (std::size_t i = 0; i < frames.size(); ++i) sim.renderFrame(kStartUtime, static_cast<std::int64_t>(i), frames[i]);
+  const CalibrationResult result = calibrate(frames, CalibrationParams{});
+  if (!result.fit.acceptable()) {
+    std::string why;
+    for (const auto& problem : result.fit.problems) why += (why.empty() ? "" : "; ") + problem;
+    spdlog::error("calibration on the clear floor refused: {}", why.empty() ? "no floor found" : why);
+    return 3;
+  }
+  writePlaneFile(path, result.calibration);
+  const auto& q = result.calibration.quality;
+  spdlog::info("wrote {}: camera {:.3f} m above the floor (truth {:.3f}), RMS {:.1f} mm", path, q.camera_height_m,
+               config.robot.sensor_height_m, q.rms_residual_m * 1000);
+  return 0;
+}
+
+void writeSnapshot(const std::string& dir, const DepthImage& frame) {
+  cv::Mat samples(frame.height, frame.width, CV_16UC1, const_cast<std::uint16_t*>(frame.pixels.data()));
+  char name[64];
+  std::snprintf(name, sizeof name, "depth_%06lld.png", static_cast<long long>(frame.seq));
+  cv::imwrite((std::filesystem::path(dir) / name).string(), samples);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"poleguard simulator: a robot, a Kinect v1 and a world, on LCM"};
+  std::string world_spec, config_path, lcm_url, mode = "lockstep", calibration_path, snapshot_dir;
+  std::uint64_t seed = 1;
+  double duration_s = 60.0, snapshot_every_s = 5.0;
+  app.add_option("-w,--world", world_spec, "world file (worlds/*.yaml) or random:SEED")->required();
+  app.add_option("-c,--config", config_path, "simulator YAML config")->check(CLI::ExistingFile);
+  app.add_option("--seed", seed, "seed of the sensor noise and drop-outs");
+  app.add_option("--mode", mode, "lockstep or realtime")->check(CLI::IsMember({"lockstep", "realtime"}));
+  app.add_option("--duration-s", duration_s, "simulated time to run (0: until stopped)")->check(CLI::NonNegativeNumber);
+  app.add_option("--lcm-url", lcm_url, "LCM URL (overrides the config and LCM_DEFAULT_URL)");
+  app.add_option("--write-calibration", calibration_path,
+                 "calibrate on the clear floor at the start pose, write this plane file and exit");
+  app.add_option("--snapshot-dir", snapshot_dir, "write a depth frame (16-bit PNG) here every --snapshot-every-s");
+  app.add_option("--snapshot-every-s", snapshot_every_s, "simulated seconds between snapshots")->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    SimulatorConfig config =
+        loadSimulatorConfig(config_path.empty() ? ConfigReader::fromString("{}") : ConfigReader::fromFile(config_path));
+    if (!lcm_url.empty()) config.lcm_url = lcm_url;
+    const World world = loadWorld(world_spec);
+    if (!calibration_path.empty()) return writeCalibration(world, config, seed, calibration_path);
+    if (!snapshot_dir.empty()) std::filesystem::create_directories(snapshot_dir);
+
+    auto lcm = openLcm(config.lcm_url);
+    LatestCommand command;
+    lcm->subscribe(channels::kVelocityCommand, &LatestCommand::onCommand, &command);
+    StatusReporter status(*lcm, "simulator", static_cast<std::int64_t>(config.status_period_s * 1e6));
+    installStopSignalHandlers();
+    ProcessCounters counters;
+    auto report = [&](const std::string& state, bool force = false) {
+      counters.received = command.received;
+      counters.rejected = command.rejected;
+      status.update(wallClockMicros(), state, counters, force);
+    };
+
+    Simulation sim(world, config.robot, config.sensor, seed);
+    spdlog::info("world {} ({} boxes, {} cylinders, {} people), {} mode, seed {}", world.name, world.boxes.size(),
+                 world.cylinders.size(), world.people.size(), mode, seed);
+    const bool lockstep = mode == "lockstep";
+    const double period_s = 1.0 / config.frame_rate_hz;
+    const auto period_us = static_cast<std::int64_t>(std::llround(period_s * 1e6));
+    const std::int8_t compression =
+        config.compress_depth ? depth_image_t::COMPRESSION_ZSTD : depth_image_t::COMPRESSION_NONE;
+    DepthImage frame;
+    std::int64_t seq = 0;
+    double next_snapshot_s = 0.0;
+    auto next_tick = std::chrono::steady_clock::now();
+    const std::int64_t wall_start = wallClockMicros();
+    int exit_code = 0;
+    while (!stopRequested() && (duration_s == 0.0 || sim.timeS() < duration_s - 1e-9)) {
+      const std::int64_t utime = lockstep ? kStartUtime + seq * period_us : wallClockMicros();
+      sim.renderFrame(utime, seq, frame);
+      const depth_image_t depth_msg = depthToMessage(frame, compression);
+      lcm->publish(channels::kDepth, &depth_msg);
+      const sim_truth_t truth = truthMessage(sim, utime, seq);
+      lcm->publish(channels::kSimTruth, &truth);
+      counters.published += 2;
+      if (!snapshot_dir.empty() && sim.timeS() >= next_snapshot_s - 1e-9) {
+        writeSnapshot(snapshot_dir, frame);
+        next_snapshot_s += snapshot_every_s;
+      }
+      double linear = 0.0, angular = 0.0;
+      if (lockstep) {
+        // Wait for this frame's command; send the frame again now and then (at start-up the
+        // pipeline may not be listening yet, and UDP may lose a frame).
+        const std::int64_t waited_from = steadyClockMicros();
+        std::int64_t last_send = waited_from;
+        while (command.utime != utime && !stopRequested()) {
+          if (lcm->handleTimeout(50) < 0 && !stopRequested()) throw std::runtime_error("LCM receive failed");
+          const std::int64_t now = steadyClockMicros();
+          if (now - waited_from > static_cast<std::int64_t>(config.lockstep_give_up_s * 1e6)) {
+            spdlog::error("no VELOCITY_COMMAND for frame {} within {:.0f} s: is the detector and controller running?",
+                          seq, config.lockstep_give_up_s);
+            exit_code = 3;
+            break;
+          }
+          if (now - last_send > static_cast<std::int64_t>(config.lockstep_republish_s * 1e6)) {
+            lcm->publish(channels::kDepth, &depth_msg);
+            last_send = now;
+          }
+          report("waiting");
+        }
+        if (exit_code != 0) break;
+        linear = command.linear;
+        angular = command.angular;
+      } else {
+        next_tick += std::chrono::microseconds(period_us);
+        while (!stopRequested()) {
+          const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(next_tick - std::chrono::steady_clock::now());
+          if (left.count() <= 0) break;
+          lcm->handleTimeout(static_cast<int>(left.count()));
+        }
+        const bool fresh = command.utime >= 0 &&
+                           steadyClockMicros() - command.received_us <= static_cast<std::int64_t>(config.command_timeout_s * 1e6);
+        if (fresh) {
+          linear = command.linear;
+          angular = command.angular;
+        }
+      }
+      sim.advance(linear, angular, period_s);
+      ++seq;
+      report(lockstep ? "lockstep" : "realtime");
+    }
+    const auto& t = sim.truth();
+    const double wall_s = (wallClockMicros() - wall_start) * 1e-6;
+    spdlog::info("{:.1f} s simulated in {:.1f} s ({:.1f}x real time): {:.2f} m travelled, {} collisions", sim.timeS(),
+                 wall_s, wall_s > 0 ? sim.timeS() / wall_s : 0.0, t.distance_travelled_m, t.collisions_total);
+    report("stopped", true);
+    return exit_code;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,254 @@
+// poleguard_scenario_report: what happened in a simulated run, from its lcm-logger file (SIM_TRUTH,
+// VELOCITY_COMMAND) and the world: a summary (collisions, distance, share of time moving, stops,
+// minimum clearance, passes under bridges), a top-down picture of the run and a strip of depth
+// frames with the detector's grid. With --require-* it checks the run and exits 1 if it fails.
+#include <CLI/CLI.hpp>
+#include <lcm/lcm-cpp.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "poleguard/common/channels.hpp"
+#include "poleguard/common/message_checks.hpp"
+#include "poleguard/detector/detection_pictures.hpp"
+#include "poleguard/detector/plane_file.hpp"
+#include "poleguard/sim_truth_t.hpp"
+#include "poleguard/simulator/simulator_config.hpp"
+#include "poleguard/simulator/world_file.hpp"
+#include "poleguard/velocity_command_t.hpp"
+
+namespace {
+using namespace poleguard;
+
+constexpr double kMovingMps = 0.02;
+
+struct RunSummary {
+  int frames = 0;
+  double duration_s = 0.0;
+  int collisions = 0;
+  double distance_m = 0.0;
+  double moving_share = 0.0;
+  int stops = 0;
+  double min_clearance_m = 1e9;
+  int passes_under = 0;      // entries under something higher than the robot
+  double blind_share = 0.0;  // of commands, blind stop or blind turn
+  std::vector<sim_truth_t> truth;
+  std::map<std::int64_t, velocity_command_t> commands;  // by the frame's seq
+  std::vector<Eigen::Vector2d> collision_points;
+};
+
+RunSummary summarise(const std::string& log_path, const World& world, const RobotParams& robot) {
+  lcm::LogFile log(log_path, "r");
+  if (!log.good()) throw std::runtime_error("cannot read the log " + log_path);
+  RunSummary s;
+  int commands = 0, blind = 0;
+  for (const lcm::LogEvent* e = log.readNextEvent(); e; e = log.readNextEvent()) {
+    if (e->channel == channels::kSimTruth) {
+      sim_truth_t t;
+      if (decodeMessage(t, e->data, e->datalen)) s.truth.push_back(t);
+    } else if (e->channel == channels::kVelocityCommand) {
+      velocity_command_t c;
+      if (!decodeMessage(c, e->data, e->datalen) || c.utime == 0) continue;
+      ++commands;
+      s.commands[c.seq] = c;
+      blind += c.reason == velocity_command_t::REASON_BLIND_STOP || c.reason == velocity_command_t::REASON_BLIND_TURN;
+    }
+  }
+  // A republished frame (lockstep) repeats its truth: keep one per sequence number.
+  std::sort(s.truth.begin(), s.truth.end(), [](const auto& a, const auto& b) { return a.seq < b.seq; });
+  s.truth.erase(std::unique(s.truth.begin(), s.truth.end(), [](const auto& a, const auto& b) { return a.seq == b.seq; }),
+                s.truth.end());
+  if (s.truth.empty()) throw std::runtime_error(log_path + " holds no SIM_TRUTH");
+  s.frames = static_cast<int>(s.truth.size());
+  s.duration_s = (s.truth.back().utime - s.truth.front().utime) * 1e-6;
+  int moving = 0;
+  bool was_moving = false, was_under = false;
+  int last_collisions = 0;
+  for (const auto& t : s.truth) {
+    const bool is_moving = std::abs(t.linear_mps) > kMovingMps;
+    moving += is_moving;
+    if (was_moving && !is_moving) ++s.stops;
+    was_moving = is_moving;
+    s.min_clearance_m = std::min(s.min_clearance_m, double(t.clearance_m));
+    if (t.collisions_total > last_collisions) s.collision_points.push_back({t.x_m, t.y_m});
+    last_collisions = t.collisions_total;
+    const RobotState state{t.x_m, t.y_m, t.theta_rad, 0.0, 0.0};
+    bool under = false;
+    for (const Box& b : world.boxes)
+      under |= b.min_corner.z() >= robot.height_m &&
+               footprintDistanceToRectangle(robot, state, b.min_corner.head<2>(), b.max_corner.head<2>()) <= 0.0;
+    if (under && !was_under) ++s.passes_under;
+    was_under = under;
+  }
+  s.collisions = s.truth.back().collisions_total;
+  s.distance_m = s.truth.back().distance_travelled_m;
+  s.moving_share = double(moving) / s.frames;
+  s.blind_share = commands ? double(blind) / commands : 0.0;
+  return s;
+}
+
+cv::Mat topDownPicture(const World& world, const RobotParams& robot, const RunSummary& s, const std::string& title) {
+  constexpr double kPixelsPerMetre = 60.0;
+  const Eigen::Vector2d lo = world.view_min, hi = world.view_max;
+  const int w = static_cast<int>((hi.x() - lo.x()) * kPixelsPerMetre), h = static_cast<int>((hi.y() - lo.y()) * kPixelsPerMetre);
+  cv::Mat img(h + 30, w, CV_8UC3, cv::Scalar(255, 255, 255));
+  // World x to the right, y up.
+  auto px = [&](const Eigen::Vector2d& p) {
+    return cv::Point(static_cast<int>((p.x() - lo.x()) * kPixelsPerMetre), 30 + static_cast<int>((hi.y() - p.y()) * kPixelsPerMetre));
+  };
+  for (const Box& b : world.boxes) {
+    const bool passable = b.min_corner.z() >= robot.height_m;
+    const cv::Scalar colour = b.specular ? cv::Scalar(200, 120, 230) : passable ? cv::Scalar(235, 200, 150) : cv::Scalar(110, 110, 110);
+    cv::rectangle(img, px(b.min_corner.head<2>()), px(b.max_corner.head<2>()), colour, passable ? 1 : cv::FILLED);
+  }
+  for (const Cylinder& c : world.cylinders) {
+    const cv::Scalar colour = c.specular ? cv::Scalar(200, 60, 230) : cv::Scalar(60, 60, 60);
+    cv::circle(img, px(c.centre), std::max(2, static_cast<int>(c.radius * kPixelsPerMetre)), colour, cv::FILLED);
+  }
+  for (const Person& p : world.people) {
+    cv::circle(img, px(p.start), static_cast<int>(p.radius_m * kPixelsPerMetre), {0, 140, 255}, 2);
+    Eigen::Vector2d from = p.start;
+    for (const auto& to : p.path) {
+      cv::line(img, px(from), px(to), {0, 180, 255}, 1);
+      from = to;
+    }
+  }
+  for (std::size_t i = 1; i < s.truth.size(); ++i)
+    cv::line(img, px({s.truth[i - 1].x_m, s.truth[i - 1].y_m}), px({s.truth[i].x_m, s.truth[i].y_m}), {200, 80, 0}, 2);
+  cv::circle(img, px({s.truth.front().x_m, s.truth.front().y_m}), 6, {0, 170, 0}, cv::FILLED);
+  const auto& end = s.truth.back();
+  cv::circle(img, px({end.x_m, end.y_m}), 6, {200, 80, 0}, cv::FILLED);
+  for (const auto& c : s.collision_points) {
+    cv::drawMarker(img, px(c), {0, 0, 255}, cv::MARKER_TILTED_CROSS, 18, 3);
+  }
+  cv::putText(img, title, {5, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
+  return img;
+}
+
+// Each snapshot's depth with the detector's classes, beside its grid.
+cv::Mat snapshotStrip(const std::string& dir, const std::string& plane_path, const SimulatorConfig& config, int max_frames) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".png" && e.path().filename().string().rfind("depth_", 0) == 0) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) return {};
+  if (static_cast<int>(files.size()) > max_frames) {
+    std::vector<std::filesystem::path> picked;
+    for (int i = 0; i < max_frames; ++i) picked.push_back(files[i * files.size() / max_frames]);
+    files = picked;
+  }
+  const Calibration calibration = readPlaneFile(plane_path);
+  ObstacleDetector detector(DetectorParams{}, calibration.plane, calibration.mask);
+  std::vector<cv::Mat> tiles;
+  for (const auto& f : files) {
+    const cv::Mat samples = cv::imread(f.string(), cv::IMREAD_ANYDEPTH);
+    if (samples.empty() || samples.type() != CV_16UC1) throw std::runtime_error("cannot read the snapshot " + f.string());
+    DepthImage frame;
+    frame.width = samples.cols;
+    frame.height = samples.rows;
+    frame.intrinsics = config.sensor.intrinsics;
+    frame.encoding = config.sensor.encoding;
+    frame.pixels.assign(samples.ptr<std::uint16_t>(), samples.ptr<std::uint16_t>() + samples.total());
+    FrameDetection detection;
+    std::vector<PixelClass> classes;
+    detector.detect(frame, detection, &classes);
+    cv::Mat depth = classifiedDepthPicture(frame, classes);
+    cv::Mat grid = gridPicture(detection.grid, cellFlags(detection, 1), 12);
+    cv::Mat tile(std::max(depth.rows, grid.rows) + 24, depth.cols + grid.cols + 6, CV_8UC3, cv::Scalar(255, 255, 255));
+    depth.copyTo(tile(cv::Rect(0, 24, depth.cols, depth.rows)));
+    grid.copyTo(tile(cv::Rect(depth.cols + 6, 24, grid.cols, grid.rows)));
+    cv::putText(tile, f.stem().string(), {4, 17}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
+    cv::resize(tile, tile, {}, 0.5, 0.5, cv::INTER_AREA);
+    tiles.push_back(tile);
+  }
+  cv::Mat strip;
+  cv::vconcat(tiles, strip);
+  return strip;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Summary and pictures of a simulated run, and checks on it"};
+  std::string world_spec, log_path, out_dir, config_path, plane_path, snapshot_dir, title;
+  double min_distance = -1, min_moving_share = -1;
+  bool require_no_collisions = false, require_collisions = false, require_pass_under = false;
+  app.add_option("-w,--world", world_spec, "the run's world")->required();
+  app.add_option("-l,--log", log_path, "the run's lcm-logger file (SIM_TRUTH, VELOCITY_COMMAND)")->required()->check(CLI::ExistingFile);
+  app.add_option("-o,--output-dir", out_dir, "where summary.txt, topdown.png and strip.png go")->required();
+  app.add_option("-c,--config", config_path, "the simulator's config (robot size)")->check(CLI::ExistingFile);
+  app.add_option("--plane", plane_path, "the detector's plane file (for the strip)")->check(CLI::ExistingFile);
+  app.add_option("--snapshots", snapshot_dir, "the simulator's --snapshot-dir (for the strip)");
+  app.add_option("--title", title, "the pictures' title");
+  app.add_flag("--require-no-collisions", require_no_collisions);
+  app.add_flag("--require-collisions", require_collisions, "for ablations: the run must collide");
+  app.add_flag("--require-pass-under", require_pass_under, "the robot must pass under something at least once");
+  app.add_option("--min-distance-m", min_distance);
+  app.add_option("--min-moving-share", min_moving_share);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const SimulatorConfig config =
+        loadSimulatorConfig(config_path.empty() ? ConfigReader::fromString("{}") : ConfigReader::fromFile(config_path));
+    const World world = loadWorld(world_spec);
+    const RunSummary s = summarise(log_path, world, config.robot);
+    std::filesystem::create_directories(out_dir);
+    char text[1024];
+    std::snprintf(text, sizeof text,
+                  "world %s: %.1f s simulated (%d frames)\n"
+                  "  collisions        %d\n"
+                  "  distance          %.2f m\n"
+                  "  time moving       %.0f %%\n"
+                  "  stops             %d\n"
+                  "  minimum clearance %.3f m\n"
+                  "  passes under      %d\n"
+                  "  blind commands    %.0f %%\n",
+                  world.name.c_str(), s.duration_s, s.frames, s.collisions, s.distance_m, s.moving_share * 100, s.stops,
+                  s.min_clearance_m, s.passes_under, s.blind_share * 100);
+    std::fputs(text, stdout);
+    std::ofstream(std::filesystem::path(out_dir) / "summary.txt") << text;
+    {
+      // Frame by frame: the truth, and the command that frame led to.
+      std::ofstream csv(std::filesystem::path(out_dir) / "timeline.csv");
+      csv << "seq,t_s,x_m,y_m,theta_rad,linear_mps,angular_radps,clearance_m,collisions,command_reason,"
+             "command_linear_mps,command_angular_radps,command_detail\n";
+      for (const auto& t : s.truth) {
+        csv << t.seq << ',' << (t.utime - s.truth.front().utime) * 1e-6 << ',' << t.x_m << ',' << t.y_m << ','
+            << t.theta_rad << ',' << t.linear_mps << ',' << t.angular_radps << ',' << t.clearance_m << ','
+            << t.collisions_total;
+        if (auto it = s.commands.find(t.seq); it != s.commands.end())
+          csv << ',' << int(it->second.reason) << ',' << it->second.linear_mps << ',' << it->second.angular_radps << ",\""
+              << it->second.reason_text << '"';
+        csv << '\n';
+      }
+    }
+    if (title.empty()) title = world.name;
+    char caption[256];
+    std::snprintf(caption, sizeof caption, "%s: %d collisions, %.1f m, moving %.0f %%, %d stops, min clearance %.2f m",
+                  title.c_str(), s.collisions, s.distance_m, s.moving_share * 100, s.stops, s.min_clearance_m);
+    cv::imwrite((std::filesystem::path(out_dir) / "topdown.png").string(), topDownPicture(world, config.robot, s, caption));
+    if (!snapshot_dir.empty() && !plane_path.empty()) {
+      const cv::Mat strip = snapshotStrip(snapshot_dir, plane_path, config, 6);
+      if (!strip.empty()) cv::imwrite((std::filesystem::path(out_dir) / "strip.png").string(), strip);
+    }
+
+    std::vector<std::string> failures;
+    if (require_no_collisions && s.collisions != 0) failures.push_back(std::to_string(s.collisions) + " collisions");
+    if (require_collisions && s.collisions == 0) failures.push_back("no collision, but this run was to collide");
+    if (require_pass_under && s.passes_under == 0) failures.push_back("never passed under anything");
+    if (min_distance >= 0 && s.distance_m < min_distance)
+      failures.push_back("travelled " + std::to_string(s.distance_m) + " m < " + std::to_string(min_distance));
+    if (min_moving_share >= 0 && s.moving_share < min_moving_share)
+      failures.push_back("moving " + std::to_string(s.moving_share) + " of the time < " + std::to_string(min_moving_share));
+    for (const auto& f : failures) std::printf("FAILED: %s\n", f.c_str());
+    return failures.empty() ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "poleguard_scenario_report: %s\n", e.what());
+    return 2;
+  }
+}
