@@ -58,7 +58,9 @@ TEST(ControlLaw, ClearBoxCruisesAtFullSpeedWithTheSourceFrame) {
 }
 
 TEST(ControlLaw, SpeedIsTheGainTimesTheDistanceToTheNearestOccupiedCell) {
-  Controller c(unlimited());
+  ControllerParams paper = unlimited();
+  paper.stop_distance_m = 0.0;  // the paper's v = c1 d
+  Controller c(paper);
   Step step{c};
   GridView g = emptyGrid(1);
   occupy(g, 0.55, 0.01);  // cell x [0.5, 0.625), y [0, 0.125): nearest point 0.5 m ahead
@@ -73,6 +75,13 @@ TEST(ControlLaw, SpeedIsTheGainTimesTheDistanceToTheNearestOccupiedCell) {
   EXPECT_NEAR(box.centroid_angle_rad, std::atan2(0.0625, 0.6875), 1e-12);
   // |w| = c2 * angle = 6 * 0.0906 = 0.544, above the 0.5 minimum; turning right, away from it.
   EXPECT_NEAR(cmd.angular_radps, -6.0 * std::atan2(0.0625, 0.6875), 1e-12);
+
+  // With the default stop distance of 0.3 m: v = c1 (d - 0.3), and 0 at or inside it.
+  Controller with_stop(unlimited());
+  EXPECT_NEAR(Step{with_stop}(g).linear_mps, 0.2 * (0.5 - 0.3), 1e-12);
+  GridView near = emptyGrid(2);
+  occupy(near, 0.30, 0.01);  // nearest point 0.25 m ahead
+  EXPECT_EQ(Step{with_stop}(near).linear_mps, 0.0);
 }
 
 TEST(ControlLaw, TurnsAwayFromTheObstacleSide) {
@@ -98,8 +107,10 @@ TEST(ControlLaw, TurnsAwayFromTheObstacleSide) {
     EXPECT_NEAR(std::abs(Step{c}(g).angular_radps), 0.5, 1e-12);
   }
   {
-    // Poles count like obstacles; cells outside the box do not count.
-    Controller c(unlimited());
+    // Poles count like obstacles; cells outside the box do not count (the paper's rule for the side).
+    ControllerParams paper = unlimited();
+    paper.turn_side_look_m = 0.0;
+    Controller c(paper);
     GridView g = emptyGrid(1);
     occupy(g, 0.6, 0.1, /*pole*/ 2);
     occupy(g, 0.6, -0.4);  // beyond y = -0.25
@@ -109,6 +120,20 @@ TEST(ControlLaw, TurnsAwayFromTheObstacleSide) {
     EXPECT_EQ(occupancyInBox(g, c.params()).occupied_cells, 1);
     EXPECT_LT(cmd.angular_radps, 0.0);
   }
+}
+
+// Driving along a wall on the right, an obstacle ahead and a little to the left: the paper's rule
+// turns right, into the wall, which is outside the box; looking 1.5 m around turns left.
+TEST(ControlLaw, ATurnDoesNotGoIntoAWallBesideTheBox) {
+  GridView g = emptyGrid(1);
+  occupy(g, 0.6, 0.1);
+  for (double x = 0.6; x < 1.5; x += 0.125) occupy(g, x, -0.45);
+  ControllerParams paper = unlimited();
+  paper.turn_side_look_m = 0.0;
+  Controller by_box(paper);
+  EXPECT_LT(Step{by_box}(g).angular_radps, 0.0);
+  Controller looking_around(unlimited());
+  EXPECT_GT(Step{looking_around}(g).angular_radps, 0.0);
 }
 
 TEST(ControlLaw, TheTurningBitHoldsItsDirectionUntilTheBoxIsClear) {
@@ -193,6 +218,7 @@ TEST(ControlLaw, RateLimitsBoundTheChangeOfTheCommand) {
   fast.max_linear_mps = 0.8;
   fast.max_angular_radps = 5.6;
   fast.linear_gain_per_s = 0.8;
+  fast.stop_distance_m = 0.0;
   Controller f(fast);
   GridView g = emptyGrid(1);
   occupy(g, 0.1, 0.2);  // centre (0.0625, 0.1875): 71 deg to the left, so 6 * 1.25 rad saturates

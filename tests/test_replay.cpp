@@ -64,10 +64,11 @@ TEST(DetectorReplay, TheSceneObjectsAreWhereTheyAre) {
   EXPECT_TRUE(flagsAt(4.25, -1.0) & obstacle_grid_t::CELL_OBSTACLE);
   // Open floor between the robot and the box.
   EXPECT_EQ(flagsAt(1.0, -0.5), obstacle_grid_t::CELL_FLOOR);
-  // The validity ratio: the leg and the far wall's top are the only pixels without a reading.
+  // The validity ratio: the leg, the projector's shadows left of the box and the leg, and the far
+  // wall's top are the only pixels without a reading (5-7 % as the robot nears them).
   for (const auto& out : result.outputs) {
     EXPECT_GT(out.validity.invalid_ratio, 0.0f);
-    EXPECT_LT(out.validity.invalid_ratio, 0.05f);
+    EXPECT_LT(out.validity.invalid_ratio, 0.10f);
   }
 }
 

@@ -6,8 +6,8 @@ room: {min: [0.0, -3.0], max: [10.0, 3.0]}
 robot_start: [1.0, 0.0, 0.0]
 people:
   # Step in front of the robot as it comes by.
-  - {start: [3.2, 1.2], step_in: {trigger_m: 1.4, gap_m: 0.25, speed_mps: 1.5, dwell_s: 2.5}}
-  - {start: [6.0, -1.0], step_in: {trigger_m: 1.4, gap_m: 0.25, speed_mps: 1.5, dwell_s: 2.5}}
-  - {start: [8.3, 1.0], step_in: {trigger_m: 1.4, gap_m: 0.25, speed_mps: 1.5, dwell_s: 2.5}}
+  - {start: [3.2, 1.2], step_in: {trigger_m: 1.4, gap_m: 0.35, speed_mps: 1.5, dwell_s: 2.5}}
+  - {start: [6.0, -1.0], step_in: {trigger_m: 1.4, gap_m: 0.35, speed_mps: 1.5, dwell_s: 2.5}}
+  - {start: [8.3, 1.0], step_in: {trigger_m: 1.4, gap_m: 0.35, speed_mps: 1.5, dwell_s: 2.5}}
   # Walks up and down along the far wall.
   - {start: [9.2, -2.4], path: [[9.2, 2.4], [9.2, -2.4]], speed_mps: 0.6}

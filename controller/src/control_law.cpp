@@ -115,7 +115,7 @@ VelocityCommand Controller::lawFor(const GridView& grid, const ValidityView& val
       last_update_us_ = now_us;
       return wanted;
     }
-    if (turn_direction_ == 0) turn_direction_ = +1;
+    if (turn_direction_ == 0) turn_direction_ = turnSide(grid, std::nullopt);
     wanted.reason = CommandReason::kBlindTurn;
     wanted.angular_radps = turn_direction_ * params_.blind_turn_radps;
     return rateLimited(wanted, now_us);
@@ -130,9 +130,10 @@ VelocityCommand Controller::lawFor(const GridView& grid, const ValidityView& val
     return rateLimited(wanted, now_us);
   }
   // Turn away from the centroid; once turning, keep the direction until the box is clear.
-  if (turn_direction_ == 0) turn_direction_ = box.centroid_angle_rad > 0.0 ? -1 : +1;
+  if (turn_direction_ == 0) turn_direction_ = turnSide(grid, box);
   wanted.reason = CommandReason::kAvoid;
-  wanted.linear_mps = std::clamp(params_.linear_gain_per_s * box.nearest_m, 0.0, params_.max_linear_mps);
+  wanted.linear_mps =
+      std::clamp(params_.linear_gain_per_s * (box.nearest_m - params_.stop_distance_m), 0.0, params_.max_linear_mps);
   const double turn = std::clamp(params_.angular_gain_per_s * std::abs(box.centroid_angle_rad),
                                  params_.min_avoid_angular_radps, params_.max_angular_radps);
   wanted.angular_radps = turn_direction_ * turn;
@@ -141,6 +142,19 @@ VelocityCommand Controller::lawFor(const GridView& grid, const ValidityView& val
                 box.nearest_m, box.centroid_angle_rad * 180.0 / M_PI);
   wanted.detail = detail;
   return rateLimited(wanted, now_us);
+}
+
+int Controller::turnSide(const GridView& grid, const std::optional<BoxOccupancy>& box) const {
+  auto away = [](const BoxOccupancy& b) { return b.centroid_angle_rad > 0.0 ? -1 : +1; };
+  if (params_.turn_side_look_m > 0.0) {
+    ControllerParams wide = params_;
+    wide.box_x_max_m = std::max(params_.box_x_max_m, params_.turn_side_look_m);
+    wide.box_y_min_m = std::min(params_.box_y_min_m, -params_.turn_side_look_m);
+    wide.box_y_max_m = std::max(params_.box_y_max_m, params_.turn_side_look_m);
+    const BoxOccupancy around = occupancyInBox(grid, wide);
+    if (around.occupied_cells > 0) return away(around);
+  }
+  return box && box->occupied_cells > 0 ? away(*box) : +1;
 }
 
 VelocityCommand Controller::rateLimited(VelocityCommand wanted, std::int64_t now_us) {

@@ -172,13 +172,15 @@ void Simulation::movePeople(double dt) {
           s.next_waypoint = (s.next_waypoint + 1) % static_cast<int>(p.path.size());
         break;
       case Phase::kWaiting:
-        if ((s.position - front).norm() < p.step_in->trigger_m) {
-          s.target = front + heading * (p.step_in->gap_m + p.radius_m);
+        // Someone ahead of the robot (not beside it), close enough.
+        if ((s.position - front).norm() < p.step_in->trigger_m && (s.position - front).dot(heading) > p.radius_m) {
           s.phase = Phase::kStepping;
           s.phase_time_s = 0.0;
         }
         break;
       case Phase::kStepping:
+        // To the spot in front of the robot, wherever it has got to meanwhile.
+        s.target = front + heading * (p.step_in->gap_m + p.radius_m);
         if (walkToward(s.target, p.step_in->speed_mps) || s.phase_time_s > 5.0) {
           s.phase = Phase::kDwelling;
           s.phase_time_s = 0.0;

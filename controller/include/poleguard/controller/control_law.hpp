@@ -50,9 +50,16 @@ struct ControllerParams {
   double box_x_min_m = 0.0, box_x_max_m = 1.0, box_y_min_m = -0.25, box_y_max_m = 0.25;
   double max_linear_mps = 0.2;       // the paper's normal speed (high-speed test: 0.8)
   double max_angular_radps = 2.8;    // (high-speed test: 5.6)
-  double linear_gain_per_s = 0.2;    // c1: v = c1 * distance to the nearest occupied cell
+  double linear_gain_per_s = 0.2;    // c1: v = c1 * (distance to the nearest occupied cell - stop_distance_m)
+  // Where v reaches 0: the nearest cells the camera still sees are about 0.4 m off, and a robot still
+  // doing c1 * 0.4 there (0.32 m/s at high speed) cannot turn away in time. 0: the paper's v = c1 d.
+  double stop_distance_m = 0.3;
   double angular_gain_per_s = 6.0;   // c2: |w| = c2 * |angle of the occupied cells' centroid|
   double min_avoid_angular_radps = 0.5;  // an obstacle dead ahead still turns the robot
+  // Which way to turn, when a turn starts: away from the centroid of the occupied cells up to this far
+  // ahead and to each side (the box included), so that the robot does not turn into a wall it drives
+  // along; 0: away from the box's centroid only (the paper).
+  double turn_side_look_m = 1.5;
   double linear_accel_mps2 = 0.6;    // rate limits on the command
   double angular_accel_radps2 = 6.0;
   double blind_invalid_ratio = 0.4;  // tau_v
@@ -107,6 +114,8 @@ class Controller {
   // Blind-spot handling: when the ratio first went above tau_v.
   std::optional<std::int64_t> blind_since_us_;
   double last_linear_ = 0.0, last_angular_ = 0.0;
+  // +1 (left) or -1: the way a turn starting now goes.
+  int turnSide(const GridView& grid, const std::optional<BoxOccupancy>& box) const;
   std::optional<std::int64_t> last_update_us_;
 };
 
