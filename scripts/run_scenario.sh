@@ -30,6 +30,7 @@ done
 [ -n "$world" ] || { echo "run_scenario.sh: --world is required" >&2; exit 2; }
 name=$(basename "${world%.yaml}" | tr ':' '_')
 [ -n "$out" ] || out=$root/out/scenario/$name-$profile-seed$seed
+out=$(realpath -m "$out")
 rm -rf "$out"
 mkdir -p "$out/snapshots"
 
@@ -62,6 +63,10 @@ pids+=($!)
 pids+=($!)
 "$build/controller/poleguard_controller" -c "$out/controller.yaml" > "$out/controller.log" 2>&1 &
 pids+=($!)
+sleep 0.5
+for pid in "${pids[@]}"; do
+  kill -0 "$pid" 2>/dev/null || { echo "a process of the stack did not start:"; cat "$out"/detector.log "$out"/controller.log; exit 1; }
+done
 status=0
 "$build/simulator/poleguard_simulator" --world "$world" --seed "$seed" --mode "$mode" --duration-s "$duration" \
   --snapshot-dir "$out/snapshots" --snapshot-every-s "$(awk -v d="$duration" 'BEGIN { print (d > 12 ? d / 6 : 2) }')" \

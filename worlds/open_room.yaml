@@ -5,9 +5,11 @@ description: >-
 room: {min: [0.0, -3.0], max: [10.0, 3.0]}
 robot_start: [1.0, 0.0, 0.0]
 people:
-  # Step in front of the robot as it comes by.
-  - {start: [3.2, 1.2], step_in: {trigger_m: 1.4, gap_m: 0.35, speed_mps: 1.5, dwell_s: 2.5}}
-  - {start: [6.0, -1.0], step_in: {trigger_m: 1.4, gap_m: 0.35, speed_mps: 1.5, dwell_s: 2.5}}
-  - {start: [8.3, 1.0], step_in: {trigger_m: 1.4, gap_m: 0.35, speed_mps: 1.5, dwell_s: 2.5}}
+  # Step in front of the robot from just beside its path as it comes by, out of the camera's view
+  # until they are too close for it to measure.
+  - {start: [3.0, 0.75], step_in: {trigger_m: 0.85, gap_m: 0.12, speed_mps: 2.0, dwell_s: 2.5}}
+  - {start: [6.0, -0.75], step_in: {trigger_m: 0.85, gap_m: 0.12, speed_mps: 2.0, dwell_s: 2.5}}
+  - {start: [7.5, 1.5], step_in: {trigger_m: 0.85, gap_m: 0.12, speed_mps: 2.0, dwell_s: 2.5}}
+  - {start: [4.5, -2.0], step_in: {trigger_m: 0.85, gap_m: 0.12, speed_mps: 2.0, dwell_s: 2.5}}
   # Walks up and down along the far wall.
   - {start: [9.2, -2.4], path: [[9.2, 2.4], [9.2, -2.4]], speed_mps: 0.6}

@@ -13,6 +13,7 @@ namespace {
 constexpr double kMaxSubstepS = 1.0 / 240.0;
 constexpr double kPersonMarginM = 0.05;  // people keep this far from the robot's body
 constexpr double kRearmExtraM = 0.8;     // someone who stepped in waits for the robot to leave first
+constexpr double kReactionS = 1.0 / 30.0;  // a frame: what a robot needs to notice someone stepping in
 
 double pointToBox(const Eigen::Vector2d& p, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
   const double dx = std::max({lo.x() - p.x(), 0.0, p.x() - hi.x()});
@@ -179,8 +180,14 @@ void Simulation::movePeople(double dt) {
         }
         break;
       case Phase::kStepping:
-        // To the spot in front of the robot, wherever it has got to meanwhile.
-        s.target = front + heading * (p.step_in->gap_m + p.radius_m);
+        // To the spot in front of the robot, wherever it has got to meanwhile: gap_m beyond where it
+        // would come to rest if it braked now (a frame late), so that a robot that stops at once
+        // does not hit them and one that does not stop does.
+        {
+          const double v = std::max(0.0, r.linear_mps);
+          const double stopping = v * kReactionS + v * v / (2.0 * robot_.linear_decel_mps2);
+          s.target = front + heading * (p.step_in->gap_m + stopping + p.radius_m);
+        }
         if (walkToward(s.target, p.step_in->speed_mps) || s.phase_time_s > 5.0) {
           s.phase = Phase::kDwelling;
           s.phase_time_s = 0.0;

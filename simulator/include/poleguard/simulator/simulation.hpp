@@ -11,8 +11,9 @@
 
 namespace poleguard {
 
-// Someone who waits at `start` until the robot comes within trigger_m, then steps in front of it:
-// to gap_m ahead of its front, at speed_mps; stays dwell_s, then walks back.
+// Someone who waits at `start` until the robot comes within trigger_m (with them ahead of it), then
+// steps in front of it: gap_m beyond where it would stop if it braked at once, at speed_mps; stays
+// dwell_s, then walks back. People never walk into the robot.
 struct StepIn {
   double trigger_m = 1.2;
   double gap_m = 0.3;
