@@ -11,7 +11,8 @@ add_executable(poleguard_unit_tests
   test_plane_fit.cpp
   test_real_frames.cpp
   test_replay.cpp
-  test_sensor_driver_core.cpp)
+  test_sensor_driver_core.cpp
+  test_simulator.cpp)
 target_link_libraries(poleguard_unit_tests PRIVATE
   poleguard::detector_node poleguard::simulator_io poleguard::common poleguard::base_driver_config poleguard::controller_node poleguard::sensor_driver_core GTest::gtest_main)
 target_compile_definitions(poleguard_unit_tests PRIVATE
@@ -66,3 +67,43 @@ add_test(NAME system.sensor_driver_under_fakenect
           ${POLEGUARD_REAL_DATA_DIR}/open3d_testdata/examples/TestData/RGBD/other_formats/NYU_depth.pgm
           $<TARGET_FILE:poleguard_fakenect_dump> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/detector_replay_input.lcmlog)
 set_tests_properties(system.sensor_driver_under_fakenect PROPERTIES TIMEOUT 120)
+
+# The closed-loop scenario suite: the simulator, the detector and the controller as processes on a
+# private bus, lockstep, 40 simulated seconds each. A robot that stands still has avoided nothing,
+# so every run must also travel at least 40 % of (top speed x time) and move for 60 % of the time.
+set(POLEGUARD_SCENARIO_SECONDS 40)
+foreach(world open_room hanging_cables bridges specular_table)
+  foreach(profile normal high_speed)
+    if(profile STREQUAL "normal")
+      set(min_distance 3.2)   # 0.4 x 0.2 m/s x 40 s
+    else()
+      set(min_distance 12.8)  # 0.4 x 0.8 m/s x 40 s
+    endif()
+    set(extra "")
+    if(world STREQUAL "bridges")
+      set(extra --require-pass-under)
+    endif()
+    add_test(NAME scenario.${world}.${profile}
+      COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_scenario.sh --world ${PROJECT_SOURCE_DIR}/worlds/${world}.yaml
+              --profile ${profile} --duration-s ${POLEGUARD_SCENARIO_SECONDS}
+              --out ${CMAKE_BINARY_DIR}/scenarios/${world}-${profile}
+              --require-no-collisions --min-distance-m ${min_distance} --min-moving-share 0.6 ${extra})
+    set_tests_properties(scenario.${world}.${profile} PROPERTIES TIMEOUT 300
+      ENVIRONMENT POLEGUARD_BUILD_DIR=${CMAKE_BINARY_DIR})
+  endforeach()
+endforeach()
+# Ablations: without the idea, the world must defeat the robot, or it does not test the idea.
+add_test(NAME scenario.ablation.no_infinite_poles_hits_the_specular_legs
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_scenario.sh --world ${PROJECT_SOURCE_DIR}/worlds/specular_table.yaml
+          --duration-s ${POLEGUARD_SCENARIO_SECONDS} --no-poles --out ${CMAKE_BINARY_DIR}/scenarios/ablation-no-poles
+          --require-collisions)
+add_test(NAME scenario.ablation.no_blind_rule_hits_people_in_the_blind_spot
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_scenario.sh --world ${PROJECT_SOURCE_DIR}/worlds/open_room.yaml
+          --duration-s ${POLEGUARD_SCENARIO_SECONDS} --no-blind-rule --out ${CMAKE_BINARY_DIR}/scenarios/ablation-no-blind-rule
+          --require-collisions)
+set_tests_properties(scenario.ablation.no_infinite_poles_hits_the_specular_legs
+  scenario.ablation.no_blind_rule_hits_people_in_the_blind_spot PROPERTIES TIMEOUT 300
+  ENVIRONMENT POLEGUARD_BUILD_DIR=${CMAKE_BINARY_DIR})
+add_test(NAME scenario.lockstep_runs_are_deterministic COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/scenario_determinism_test.sh)
+set_tests_properties(scenario.lockstep_runs_are_deterministic PROPERTIES TIMEOUT 300
+  ENVIRONMENT POLEGUARD_BUILD_DIR=${CMAKE_BINARY_DIR})

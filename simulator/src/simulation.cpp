@@ -11,7 +11,8 @@ namespace poleguard {
 namespace {
 
 constexpr double kMaxSubstepS = 1.0 / 240.0;
-constexpr double kPersonMarginM = 0.05;  // people keep this far from the robot's body
+constexpr double kPersonMarginM = 0.05;
+constexpr double kContactClearM = 0.01;  // a contact ends when the robot is this far off again  // people keep this far from the robot's body
 constexpr double kRearmExtraM = 0.8;     // someone who stepped in waits for the robot to leave first
 constexpr double kReactionS = 1.0 / 30.0;  // a frame: what a robot needs to notice someone stepping in
 
@@ -237,7 +238,8 @@ void Simulation::advance(double commanded_linear, double commanded_angular, doub
       truth_.distance_travelled_m += std::hypot(next.x - truth_.robot.x, next.y - truth_.robot.y);
       truth_.robot = next;
     }
-    contact_ = blocked;
+    // A contact lasts until the robot has got clear (pushing on, it creeps against the obstacle).
+    contact_ = blocked || (contact_ && bodyClearance(truth_.robot) < kContactClearM);
     movePeople(dt);
   }
   time_s_ += dt_s;

@@ -1,0 +1,298 @@
+// The simulator's sensor model, robot and worlds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "poleguard/common/config_reader.hpp"
+#include "poleguard/simulator/world_file.hpp"
+
+namespace poleguard {
+namespace {
+
+constexpr double kDegree = M_PI / 180.0;
+
+SensorModel noiseless() {
+  SensorModel m;
+  m.noise_per_metre_squared = 0.0;
+  return m;
+}
+
+CameraPose robotCamera(double height = 0.45, double pitch_deg = 15.0) {
+  CameraPose pose;
+  pose.position = {0.0, 0.0, height};
+  pose.pitch = pitch_deg * kDegree;
+  return pose;
+}
+
+std::uint16_t at(const DepthImage& f, int u, int v) { return f.pixels[static_cast<std::size_t>(v) * f.width + u]; }
+
+// The depth (along the optical axis) at which pixel (u, v)'s ray meets the floor.
+double floorDepth(const SensorModel& m, const CameraPose& pose, int u, int v) {
+  const Eigen::Vector3d ray((u - m.intrinsics.cx) / m.intrinsics.fx, (v - m.intrinsics.cy) / m.intrinsics.fy, 1.0);
+  const Eigen::Vector3d world = pose.cameraToWorldRotation() * ray;
+  return -pose.position.z() / world.z();
+}
+
+TEST(SensorModel, AFlatFloorRendersToItsDepthsWithinTheQuantisationStep) {
+  const SensorModel m = noiseless();
+  const CameraPose pose = robotCamera();
+  const DepthImage f = DepthRenderer(m).render(Scene{}, pose, 1, 0, 0);
+  int checked = 0;
+  for (int v = 200; v < 480; v += 20)
+    for (int u = 0; u < 640; u += 40) {
+      const double z = floorDepth(m, pose, u, v);
+      if (z > 4.0) continue;  // beyond, the floor is seen too edge-on and drops out
+      const std::uint16_t raw = at(f, u, v);
+      ASSERT_LT(raw, DepthEncoding::kRawNoReading) << u << "," << v;
+      // One raw step is about 0.0031 z^2; rounding to the nearest is within half a step.
+      const double step = 0.00307 * z * z;
+      EXPECT_NEAR(f.encoding.toMetres(raw), z, 0.5 * step + 1e-4) << u << "," << v << " z " << z;
+      ++checked;
+    }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(SensorModel, NoiseGrowsWithDistanceAndIsRepeatable) {
+  const SensorModel m;  // sigma_z = 1.4 mm z^2
+  const CameraPose pose = robotCamera();
+  const DepthRenderer renderer(m);
+  const DepthImage a = renderer.render(Scene{}, pose, 7, 0, 3), b = renderer.render(Scene{}, pose, 7, 0, 3);
+  EXPECT_EQ(a.pixels, b.pixels);  // same seed and frame: the same frame
+  const DepthImage c = renderer.render(Scene{}, pose, 7, 0, 4);
+  EXPECT_NE(a.pixels, c.pixels);
+  // Residual spread against the ideal floor in a near band and a far band of rows.
+  auto spread = [&](int v0, int v1) {
+    double sum = 0, sum2 = 0;
+    int n = 0;
+    for (int v = v0; v < v1; ++v)
+      for (int u = 100; u < 540; ++u) {
+        const std::uint16_t raw = at(a, u, v);
+        if (raw >= DepthEncoding::kRawNoReading) continue;
+        const double e = a.encoding.toMetres(raw) - floorDepth(m, pose, u, v);
+        sum += e;
+        sum2 += e * e;
+        ++n;
+      }
+    return std::sqrt(sum2 / n - (sum / n) * (sum / n));
+  };
+  const double near = spread(440, 460), far = spread(250, 260);
+  EXPECT_GT(far, 2.0 * near);
+}
+
+TEST(SensorModel, AWallCloserThanTheMinimumRangeIsInvalid) {
+  Scene scene;
+  scene.boxes.push_back({{0.3, -5, 0}, {0.4, 5, 3}, false});  // 0.3 m ahead of the camera
+  const DepthImage f = DepthRenderer(noiseless()).render(scene, robotCamera(0.45, 0.0), 1, 0, 0);
+  for (std::uint16_t s : f.pixels) ASSERT_EQ(s, DepthEncoding::kRawNoReading);
+}
+
+TEST(SensorModel, ASpecularBoxGivesNoReturnAndADullOneDoes) {
+  const CameraPose pose = robotCamera(0.45, 0.0);
+  auto centreOf = [&](bool specular) {
+    Scene scene;
+    scene.boxes.push_back({{2.0, -0.3, 0}, {2.3, 0.3, 0.9}, specular});
+    return at(DepthRenderer(noiseless()).render(scene, pose, 1, 0, 0), 339, 242);
+  };
+  EXPECT_EQ(centreOf(true), DepthEncoding::kRawNoReading);
+  const std::uint16_t dull = centreOf(false);
+  ASSERT_LT(dull, DepthEncoding::kRawNoReading);
+  EXPECT_NEAR(DepthEncoding::kinectRaw().toMetres(dull), 2.0, 0.01);
+}
+
+// A post 1 m ahead of a wall 2 m ahead, level camera: in the row through it, the projector's shadow
+// is a band of no reading beside the post, on the side away from the projector (which sits to the
+// camera's right, +x, so the band is left of the post). The band's width is f b (1/z_post - 1/z_wall)
+// = 594 * 0.075 * (1 - 0.5) = 22 px.
+int shadowColumnsBeside(double projector_offset_m, bool left) {
+  SensorModel m = noiseless();
+  m.projector_offset_m = projector_offset_m;
+  Scene scene;
+  // World y is the camera's -x: the post is centred on the optical axis, 10 cm wide.
+  scene.boxes.push_back({{1.0, -0.05, 0}, {1.1, 0.05, 2.0}, false});
+  scene.boxes.push_back({{2.0, -5, 0}, {2.1, 5, 3.0}, false});
+  const DepthImage f = DepthRenderer(m).render(scene, robotCamera(0.45, 0.0), 1, 0, 0);
+  const int v = 200;  // above the floor's horizon: only the post and the wall
+  // Find the post's columns (depth about 1 m), then count invalid columns next to it.
+  int first = -1, last = -1;
+  for (int u = 0; u < f.width; ++u) {
+    const std::uint16_t s = at(f, u, v);
+    if (s < DepthEncoding::kRawNoReading && std::abs(f.encoding.toMetres(s) - 1.0) < 0.05) {
+      if (first < 0) first = u;
+      last = u;
+    }
+  }
+  EXPECT_GT(first, 0);
+  int count = 0;
+  if (left)
+    for (int u = first - 1; u >= 0 && at(f, u, v) == DepthEncoding::kRawNoReading; --u) ++count;
+  else
+    for (int u = last + 1; u < f.width && at(f, u, v) == DepthEncoding::kRawNoReading; ++u) ++count;
+  return count;
+}
+
+TEST(SensorModel, TheProjectorsShadowIsABandBesideTheEdgeAwayFromTheProjector) {
+  EXPECT_NEAR(shadowColumnsBeside(0.075, true), 22, 2);
+  EXPECT_EQ(shadowColumnsBeside(0.075, false), 0);
+  // The projector on the other side: the band moves to the other side.
+  EXPECT_NEAR(shadowColumnsBeside(-0.075, false), 22, 2);
+  EXPECT_EQ(shadowColumnsBeside(-0.075, true), 0);
+  EXPECT_EQ(shadowColumnsBeside(0.0, true), 0);
+}
+
+TEST(SensorModel, TheFloorSeenEdgeOnDropsOut) {
+  const SensorModel m = noiseless();  // below cos 0.1: beyond 4.5 m for a camera 0.45 m up
+  const CameraPose pose = robotCamera();
+  const DepthImage f = DepthRenderer(m).render(Scene{}, pose, 1, 0, 0);
+  int far_valid = 0, far = 0;
+  for (int v = 0; v < 480; ++v) {
+    const double z = floorDepth(m, pose, 320, v);
+    if (z > 0 && z < 7.0 && z * std::cos(15 * kDegree) > 4.6) {  // horizontal distance well past 4.5 m
+      ++far;
+      far_valid += at(f, 320, v) < DepthEncoding::kRawNoReading;
+    }
+  }
+  EXPECT_GT(far, 3);
+  EXPECT_EQ(far_valid, 0);
+}
+
+TEST(SensorModel, ThinCablesAndAGlossyFloorDropOutInPart) {
+  const CameraPose pose = robotCamera(0.45, 0.0);
+  Scene scene;
+  scene.cylinders.push_back({{1.5, 0.0}, 0.0025, 0.0, 2.5, false});  // a 5 mm cable 1.5 m ahead
+  scene.floor_dropout = 0.05;
+  auto count = [&](double thin_dropout, int* floor_valid, int* floor_total) {
+    SensorModel m = noiseless();
+    m.thin_dropout = thin_dropout;
+    const DepthImage f = DepthRenderer(m).render(scene, pose, 3, 0, 0);
+    int cable = 0;
+    for (int v = 0; v < 240; ++v)  // above the horizon: only the cable and the far wall-less dark
+      for (int u = 330; u < 350; ++u) cable += at(f, u, v) < DepthEncoding::kRawNoReading;
+    *floor_valid = *floor_total = 0;
+    for (int v = 360; v < 480; ++v)  // floor nearer than 2.3 m, away from the cable and its shadow
+      for (int u = 0; u < 250; ++u) {
+        ++*floor_total;
+        *floor_valid += at(f, u, v) < DepthEncoding::kRawNoReading;
+      }
+    return cable;
+  };
+  int floor_valid, floor_total;
+  const int whole = count(0.0, &floor_valid, &floor_total);
+  // Seen at least a pixel wide in each of the 240 rows, whatever the distance.
+  EXPECT_GE(whole, 240);
+  const int half = count(0.5, &floor_valid, &floor_total);
+  EXPECT_NEAR(double(half) / whole, 0.5, 0.1);
+  EXPECT_NEAR(1.0 - double(floor_valid) / floor_total, 0.05, 0.01);
+}
+
+World emptyRoom() { return worldFromYaml("name: test\nroom: {min: [0, -3], max: [10, 3]}\nrobot_start: [1, 0, 0]\n"); }
+
+TEST(Simulation, TheRobotSpeedsUpWithinItsAcceleration) {
+  Simulation sim(emptyRoom(), RobotParams{}, noiseless(), 1);
+  sim.advance(1.0, 0.0, 0.1);  // 1 m/s^2 for 0.1 s
+  EXPECT_NEAR(sim.truth().robot.linear_mps, 0.1, 1e-9);
+  sim.advance(1.0, 0.0, 0.1);
+  EXPECT_NEAR(sim.truth().robot.linear_mps, 0.2, 1e-9);
+  EXPECT_NEAR(sim.truth().robot.x, 1.0 + 0.5 * 1.0 * 0.2 * 0.2, 1e-3);
+  sim.advance(0.0, 0.0, 0.1);  // 1.5 m/s^2 braking
+  EXPECT_NEAR(sim.truth().robot.linear_mps, 0.05, 1e-9);
+  EXPECT_NEAR(sim.truth().distance_travelled_m, sim.truth().robot.x - 1.0, 1e-9);
+}
+
+TEST(Simulation, DrivingIntoABoxIsOneCollisionAndStopsTheRobot) {
+  World w = emptyRoom();
+  w.boxes.push_back({{2.0, -0.5, 0.0}, {2.5, 0.5, 0.3}, false});
+  Simulation sim(w, RobotParams{}, noiseless(), 1);
+  EXPECT_NEAR(sim.truth().clearance_m, 2.0 - 1.25, 1e-9);
+  for (int i = 0; i < 90; ++i) sim.advance(0.5, 0.0, 1.0 / 30);
+  EXPECT_EQ(sim.truth().collisions_total, 1);
+  EXPECT_TRUE(sim.truth().in_collision);
+  EXPECT_NEAR(sim.truth().robot.x, 1.75, 0.01);  // its front against the box
+  EXPECT_LT(sim.truth().clearance_m, 0.01);
+  // Backing off ends the contact; driving in again is a second collision.
+  for (int i = 0; i < 15; ++i) sim.advance(-0.3, 0.0, 1.0 / 30);
+  EXPECT_FALSE(sim.truth().in_collision);
+  for (int i = 0; i < 60; ++i) sim.advance(0.3, 0.0, 1.0 / 30);
+  EXPECT_EQ(sim.truth().collisions_total, 2);
+}
+
+TEST(Simulation, TheRobotPassesUnderAHighBridgeAndNotUnderALowOne) {
+  for (double underside : {0.6, 0.3}) {
+    World w = emptyRoom();
+    w.boxes.push_back({{2.0, -3.0, underside}, {2.4, 3.0, underside + 0.1}, false});
+    Simulation sim(w, RobotParams{}, noiseless(), 1);
+    bool under = false;
+    for (int i = 0; i < 150; ++i) {
+      sim.advance(0.5, 0.0, 1.0 / 30);
+      under |= sim.truth().under_passable;
+    }
+    if (underside > RobotParams{}.height_m) {
+      EXPECT_EQ(sim.truth().collisions_total, 0);
+      EXPECT_TRUE(under);
+      EXPECT_GT(sim.truth().robot.x, 3.0);
+    } else {
+      EXPECT_EQ(sim.truth().collisions_total, 1);
+      EXPECT_FALSE(under);
+    }
+  }
+}
+
+TEST(Simulation, SomeoneSteppingInStopsInFrontOfTheRobotAndNeverWalksIntoIt) {
+  World w = emptyRoom();
+  Person p;
+  p.start = {3.0, 0.75};
+  p.step_in = StepIn{0.85, 0.12, 2.0, 2.5};
+  w.people.push_back(p);
+  Simulation sim(w, RobotParams{}, noiseless(), 1);
+  int steps = 0;
+  for (; steps < 300 && std::abs(sim.peoplePositions().front().y()) > 0.01; ++steps) {
+    sim.advance(0.2, 0.0, 1.0 / 30);
+    ASSERT_EQ(sim.truth().collisions_total, 0) << "they walked into the robot";
+  }
+  ASSERT_LT(steps, 300) << "they never stepped in";
+  // In front of the robot: 0.12 m beyond its stopping distance at 0.2 m/s (0.007 + 0.013 m).
+  const Eigen::Vector2d person = sim.peoplePositions().front();
+  EXPECT_NEAR(person.x() - 0.25 - (sim.truth().robot.x + 0.25), 0.12 + 0.02, 0.02);
+  // A robot that does not stop runs into them.
+  for (int i = 0; i < 60; ++i) sim.advance(0.2, 0.0, 1.0 / 30);
+  EXPECT_EQ(sim.truth().collisions_total, 1);
+}
+
+TEST(Worlds, EveryShippedWorldLoadsAndUnknownKeysAreNamed) {
+  int loaded = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(POLEGUARD_SOURCE_DIR) / "worlds")) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    const World w = loadWorldFile(e.path().string());
+    EXPECT_FALSE(w.name.empty());
+    EXPECT_FALSE(w.boxes.empty());  // every one has walls
+    Simulation sim(w, RobotParams{}, SensorModel{}, 1);
+    EXPECT_GT(sim.truth().clearance_m, 0.2) << "the robot starts clear";
+    ++loaded;
+  }
+  EXPECT_EQ(loaded, 5);
+  try {
+    worldFromYaml("name: x\nboxes:\n  - {min: [0, 0, 0], max: [1, 1, 1], shiny: true}\n", "bad.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("boxes[0].shiny"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(loadWorld("random:abc"), ConfigError);
+}
+
+TEST(Worlds, ARandomRoomIsTheSameForTheSameSeedAndKeepsTheStartClear) {
+  const World a = randomClutteredRoom(5), b = randomClutteredRoom(5), c = randomClutteredRoom(6);
+  ASSERT_EQ(a.boxes.size(), b.boxes.size());
+  for (std::size_t i = 0; i < a.boxes.size(); ++i) EXPECT_EQ(a.boxes[i].min_corner, b.boxes[i].min_corner);
+  EXPECT_GT(a.boxes.size() + a.cylinders.size(), 10u);
+  bool differs = a.boxes.size() != c.boxes.size() || a.cylinders.size() != c.cylinders.size();
+  for (std::size_t i = 0; !differs && i < a.boxes.size(); ++i) differs = a.boxes[i].min_corner != c.boxes[i].min_corner;
+  EXPECT_TRUE(differs);
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    Simulation sim(randomClutteredRoom(seed), RobotParams{}, SensorModel{}, 1);
+    EXPECT_GT(sim.truth().clearance_m, 0.3) << seed;
+  }
+}
+
+}  // namespace
+}  // namespace poleguard
