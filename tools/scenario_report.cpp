@@ -97,10 +97,11 @@ cv::Mat topDownPicture(const World& world, const RobotParams& robot, const RunSu
   constexpr double kPixelsPerMetre = 60.0;
   const Eigen::Vector2d lo = world.view_min, hi = world.view_max;
   const int w = static_cast<int>((hi.x() - lo.x()) * kPixelsPerMetre), h = static_cast<int>((hi.y() - lo.y()) * kPixelsPerMetre);
-  cv::Mat img(h + 30, w, CV_8UC3, cv::Scalar(255, 255, 255));
+  constexpr int kHeader = 44;
+  cv::Mat img(h + kHeader, w, CV_8UC3, cv::Scalar(255, 255, 255));
   // World x to the right, y up.
   auto px = [&](const Eigen::Vector2d& p) {
-    return cv::Point(static_cast<int>((p.x() - lo.x()) * kPixelsPerMetre), 30 + static_cast<int>((hi.y() - p.y()) * kPixelsPerMetre));
+    return cv::Point(static_cast<int>((p.x() - lo.x()) * kPixelsPerMetre), kHeader + static_cast<int>((hi.y() - p.y()) * kPixelsPerMetre));
   };
   for (const Box& b : world.boxes) {
     const bool passable = b.min_corner.z() >= robot.height_m;
@@ -127,7 +128,11 @@ cv::Mat topDownPicture(const World& world, const RobotParams& robot, const RunSu
   for (const auto& c : s.collision_points) {
     cv::drawMarker(img, px(c), {0, 0, 255}, cv::MARKER_TILTED_CROSS, 18, 3);
   }
-  cv::putText(img, title, {5, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
+  // The caption's two lines: the run, then its figures.
+  const auto split = title.find(": ");
+  cv::putText(img, title.substr(0, split), {5, 17}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
+  if (split != std::string::npos)
+    cv::putText(img, title.substr(split + 2), {5, 37}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
   return img;
 }
 
