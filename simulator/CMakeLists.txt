@@ -13,4 +13,5 @@ target_link_libraries(poleguard_simulator_io PUBLIC poleguard::simulator_core po
 
 add_executable(poleguard_simulator src/simulator_main.cpp)
 target_link_libraries(poleguard_simulator PRIVATE poleguard::simulator_io poleguard::detector_io poleguard::depth_message
+  poleguard::p2os poleguard::p2os_transport
   poleguard::lcmtypes poleguard::process_shell CLI11::CLI11 spdlog::spdlog OpenCV::imgcodecs)

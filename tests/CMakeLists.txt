@@ -107,3 +107,8 @@ set_tests_properties(scenario.ablation.no_infinite_poles_hits_the_specular_legs
 add_test(NAME scenario.lockstep_runs_are_deterministic COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/scenario_determinism_test.sh)
 set_tests_properties(scenario.lockstep_runs_are_deterministic PROPERTIES TIMEOUT 300
   ENVIRONMENT POLEGUARD_BUILD_DIR=${CMAKE_BINARY_DIR})
+add_test(NAME system.simulator_through_base_driver_over_p2os
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/simulator_p2os_system_test.sh
+          $<TARGET_FILE:poleguard_simulator> $<TARGET_FILE:poleguard_base_driver> $<TARGET_FILE:poleguard_send_velocity>
+          $<TARGET_FILE:poleguard_scenario_report> ${PROJECT_SOURCE_DIR}/worlds/bridges.yaml)
+set_tests_properties(system.simulator_through_base_driver_over_p2os PROPERTIES TIMEOUT 120)

@@ -8,8 +8,13 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <thread>
 
+#include <unistd.h>
+
+#include "poleguard/base_driver/emulated_pioneer.hpp"
+#include "poleguard/base_driver/transport.hpp"
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/depth_message.hpp"
 #include "poleguard/common/message_checks.hpp"
@@ -46,6 +51,51 @@ struct LatestCommand {
     utime = msg.utime;
     received_us = steadyClockMicros();
   }
+};
+
+// The robot's side of P2OS on loopback TCP, as MobileSim offers it: base_driver connects, and the
+// simulated robot moves as the emulated Pioneer's wheels do.
+class PioneerLink {
+ public:
+  PioneerLink(const std::string& host_port, p2os::EmulatorParams params) : robot_(params) {
+    const auto colon = host_port.rfind(':');
+    const std::string host = colon == std::string::npos ? "" : host_port.substr(0, colon);
+    if (host != "127.0.0.1" && host != "localhost")
+      throw std::invalid_argument("--p2os-tcp listens on loopback only: give 127.0.0.1:PORT, not '" + host_port + "'");
+    listener_ = p2os::listenTcp(host, std::stoi(host_port.substr(colon + 1)));
+  }
+  ~PioneerLink() {
+    if (client_ >= 0) close(client_);
+    if (listener_ >= 0) close(listener_);
+  }
+  // Reads what base_driver sent (waiting up to timeout_ms), answers, and sends a SIP when due.
+  void poll(int timeout_ms, std::int64_t now_us) {
+    if (client_ < 0) {
+      client_ = p2os::acceptClient(listener_);
+      if (client_ >= 0) spdlog::info("P2OS client connected");
+    }
+    if (client_ >= 0) {
+      std::uint8_t buffer[512];
+      const long n = p2os::readSome(client_, buffer, sizeof buffer, timeout_ms);
+      if (n < 0) {
+        spdlog::info("P2OS client gone");
+        close(client_);
+        client_ = -1;
+      } else if (n > 0) {
+        const p2os::Bytes reply = robot_.receive(buffer, static_cast<std::size_t>(n), now_us);
+        if (!reply.empty()) p2os::writeAll(client_, reply.data(), reply.size());
+      }
+    } else if (timeout_ms > 0) {
+      usleep(static_cast<useconds_t>(timeout_ms) * 1000);
+    }
+    const p2os::Bytes sip = robot_.advance(now_us);
+    if (!sip.empty() && client_ >= 0) p2os::writeAll(client_, sip.data(), sip.size());
+  }
+  p2os::EmulatedPioneer& robot() { return robot_; }
+
+ private:
+  p2os::EmulatedPioneer robot_;
+  int listener_ = -1, client_ = -1;
 };
 
 sim_truth_t truthMessage(const Simulation& sim, std::int64_t utime, std::int64_t seq) {
@@ -111,6 +161,9 @@ int main(int argc, char** argv) {
   app.add_option("--write-calibration", calibration_path,
                  "calibrate on the clear floor at the start pose, write this plane file and exit");
   app.add_option("--snapshot-dir", snapshot_dir, "write a depth frame (16-bit PNG) here every --snapshot-every-s");
+  std::string p2os_tcp;
+  app.add_option("--p2os-tcp", p2os_tcp,
+                 "real time: be the robot's side of P2OS on 127.0.0.1:PORT for base_driver (instead of VELOCITY_COMMAND)");
   app.add_option("--snapshot-every-s", snapshot_every_s, "simulated seconds between snapshots")->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   try {
@@ -134,6 +187,14 @@ int main(int argc, char** argv) {
     };
 
     Simulation sim(world, config.robot, config.sensor, seed);
+    std::unique_ptr<PioneerLink> pioneer;
+    if (!p2os_tcp.empty()) {
+      if (mode != "realtime") throw std::invalid_argument("--p2os-tcp needs --mode realtime (base_driver keeps wall-clock time)");
+      p2os::EmulatorParams params;
+      params.subclass = "p3at";
+      pioneer = std::make_unique<PioneerLink>(p2os_tcp, params);
+      spdlog::info("the robot's P2OS side listens on {}", p2os_tcp);
+    }
     spdlog::info("world {} ({} boxes, {} cylinders, {} people), {} mode, seed {}", world.name, world.boxes.size(),
                  world.cylinders.size(), world.people.size(), mode, seed);
     const bool lockstep = mode == "lockstep";
@@ -188,13 +249,26 @@ int main(int argc, char** argv) {
         while (!stopRequested()) {
           const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(next_tick - std::chrono::steady_clock::now());
           if (left.count() <= 0) break;
-          lcm->handleTimeout(static_cast<int>(left.count()));
+          if (pioneer) {
+            lcm->handleTimeout(0);
+            pioneer->poll(static_cast<int>(std::min<long>(left.count(), 5)), steadyClockMicros());
+          } else {
+            lcm->handleTimeout(static_cast<int>(left.count()));
+          }
         }
-        const bool fresh = command.utime >= 0 &&
-                           steadyClockMicros() - command.received_us <= static_cast<std::int64_t>(config.command_timeout_s * 1e6);
-        if (fresh) {
-          linear = command.linear;
-          angular = command.angular;
+        if (pioneer) {
+          // The wheels, as the emulated Pioneer turns them (its own limits and watchdog); they stall
+          // against an obstacle.
+          pioneer->robot().setStalled(sim.truth().in_collision);
+          linear = pioneer->robot().linearMps();
+          angular = pioneer->robot().angularRadps();
+        } else {
+          const bool fresh = command.utime >= 0 && steadyClockMicros() - command.received_us <=
+                                                       static_cast<std::int64_t>(config.command_timeout_s * 1e6);
+          if (fresh) {
+            linear = command.linear;
+            angular = command.angular;
+          }
         }
       }
       sim.advance(linear, angular, period_s);
