@@ -6,3 +6,4 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${POLEGUARD_BUILD_DIR:-$root/build}
 "$root/scripts/build.sh"
 taskset -c 0 "$build_dir/bench/poleguard_detector_bench" "$@"
+taskset -c 0 "$build_dir/bench/poleguard_renderer_bench"
