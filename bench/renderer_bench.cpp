@@ -20,8 +20,10 @@ std::vector<std::string> worldSpecs() {
   return specs;
 }
 
-void BM_RenderFrame(benchmark::State& state, const std::string& spec) {
-  Simulation sim(loadWorld(spec), RobotParams{}, SensorModel{}, 1);
+void BM_RenderFrame(benchmark::State& state, const std::string& spec, int threads) {
+  SensorModel sensor;
+  sensor.render_threads = threads;
+  Simulation sim(loadWorld(spec), RobotParams{}, sensor, 1);
   // Poses along a drive: straight on, then turning (what the renderer sees varies).
   std::vector<Simulation> poses;
   for (int i = 0; i < 8; ++i) {
@@ -43,11 +45,19 @@ void BM_RenderFrame(benchmark::State& state, const std::string& spec) {
 int main(int argc, char** argv) {
   for (const auto& spec : worldSpecs()) {
     const std::string name = std::filesystem::path(spec).stem().string();
-    benchmark::RegisterBenchmark(("render/" + name).c_str(), BM_RenderFrame, spec)
+    benchmark::RegisterBenchmark(("render/" + name).c_str(), BM_RenderFrame, spec, 1)
         ->Unit(benchmark::kMillisecond)
-        ->Repetitions(5)
+        ->Repetitions(15)
         ->ReportAggregatesOnly(true);
   }
+  // Rows shared by two threads (config/simulator.yaml: render_threads), for the lockstep stack; not
+  // the one-core target.
+  benchmark::RegisterBenchmark("render_2_threads/open_room", BM_RenderFrame,
+                               std::string(POLEGUARD_SOURCE_DIR) + "/worlds/open_room.yaml", 2)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime()
+      ->Repetitions(15)
+      ->ReportAggregatesOnly(true);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   std::printf("target: >= 300 frames/s (<= 3.33 ms a frame) on one core\n");

@@ -21,6 +21,7 @@ sensor:                        # Kinect v1 (shared/KINECT.md)
   grazing_min_cos: 0.1         # no return from surfaces seen more edge-on (about 84 deg)
   thin_radius_m: 0.01          # thinner cylinders are thin structures...
   thin_dropout: 0.5            # ...of which this share of pixels drop out
+  render_threads: 1            # the same frames with any number (2 gained nothing on this 2-core VM)
 frame_rate_hz: 30.0
 compress_depth: false          # zstd on DEPTH
 lockstep_republish_s: 1.0      # lockstep: send a frame again when its command has not come

@@ -80,6 +80,17 @@ TEST(SensorModel, NoiseGrowsWithDistanceAndIsRepeatable) {
   EXPECT_GT(far, 2.0 * near);
 }
 
+TEST(SensorModel, ThreadsShareTheRowsWithoutChangingTheFrame) {
+  const World world = loadWorldFile(std::string(POLEGUARD_SOURCE_DIR) + "/worlds/open_room.yaml");
+  Simulation sim(world, RobotParams{}, SensorModel{}, 1);
+  const Scene scene = sim.scene();
+  SensorModel one, three;
+  three.render_threads = 3;
+  const DepthImage a = DepthRenderer(one).render(scene, sim.cameraPose(), 9, 0, 5);
+  const DepthImage b = DepthRenderer(three).render(scene, sim.cameraPose(), 9, 0, 5);
+  EXPECT_EQ(a.pixels, b.pixels);
+}
+
 TEST(SensorModel, AWallCloserThanTheMinimumRangeIsInvalid) {
   Scene scene;
   scene.boxes.push_back({{0.3, -5, 0}, {0.4, 5, 3}, false});  // 0.3 m ahead of the camera

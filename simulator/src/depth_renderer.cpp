@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <thread>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -287,8 +288,6 @@ void DepthRenderer::renderRows(const Scene& scene, const CameraPose& pose, std::
       placed.push_back({s, num_boxes + static_cast<int>(j), static_cast<float>(radius)});
   }
 
-  RowBuffers row(width);
-  Random random{seed * 0x2545F4914F6CDD1Dull ^ static_cast<std::uint64_t>(seq) * 0x9E3779B97F4A7C15ull};
   const Eigen::Vector3f step = (r * Eigen::Vector3d(1.0 / k.fx, 0.0, 0.0)).cast<float>();
   const float shadow_shift = static_cast<float>(k.fx * model_.projector_offset_m);
   const float min_range = static_cast<float>(model_.min_range_m), max_range = static_cast<float>(model_.max_range_m);
@@ -305,10 +304,15 @@ void DepthRenderer::renderRows(const Scene& scene, const CameraPose& pose, std::
     object_specular[1 + num_boxes + j] = scene.cylinders[j].specular;
     object_thin[1 + num_boxes + j] = scene.cylinders[j].radius < model_.thin_radius_m;
   }
+  // Rows [v0, v1), with their own buffers; each row draws from its own stream (seed, frame, row), so
+  // the frame is the same however the rows are shared among threads.
+  auto renderRange = [&](int v0, int v1) {
+  RowBuffers row(width);
   std::vector<std::uint8_t> shadowed(width);
   std::vector<float> inverse_depth(row.depth.size()), gaussian(row.depth.size());
-
-  for (int v = 0; v < height; ++v) {
+  for (int v = v0; v < v1; ++v) {
+    Random random{(seed * 0x2545F4914F6CDD1Dull ^ static_cast<std::uint64_t>(seq) * 0x9E3779B97F4A7C15ull) +
+                  static_cast<std::uint64_t>(v) * 0xD1B54A32D192ED03ull};
     const Eigen::Vector3f start = (r * Eigen::Vector3d(-k.cx / k.fx, (v - k.cy) / k.fy, 1.0)).cast<float>();
     startRow(row, width, start, step, origin.z(), kFloor, kNothing);
     for (const Placed& p : placed) {
@@ -361,6 +365,16 @@ void DepthRenderer::renderRows(const Scene& scene, const CameraPose& pose, std::
     }
     sink(v, inverse_depth.data(), gaussian.data());
   }
+  };
+  const int threads = std::clamp(model_.render_threads, 1, 16);
+  if (threads == 1) {
+    renderRange(0, height);
+    return;
+  }
+  std::vector<std::thread> workers;
+  for (int t = 1; t < threads; ++t) workers.emplace_back(renderRange, height * t / threads, height * (t + 1) / threads);
+  renderRange(0, height / threads);
+  for (auto& w : workers) w.join();
 }
 
 std::vector<RenderedPixel> DepthRenderer::renderIdeal(const Scene& scene, const CameraPose& pose, std::uint64_t seed,

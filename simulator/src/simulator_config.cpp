@@ -40,6 +40,7 @@ SimulatorConfig loadSimulatorConfig(ConfigReader r) {
     s.grazing_min_cos = sensor.getInRange("grazing_min_cos", s.grazing_min_cos, 0.0, 1.0);
     s.thin_radius_m = sensor.getInRange("thin_radius_m", s.thin_radius_m, 0.0, 0.5);
     s.thin_dropout = sensor.getInRange("thin_dropout", s.thin_dropout, 0.0, 1.0);
+    s.render_threads = sensor.getIntInRange("render_threads", s.render_threads, 1, 16);
     sensor.finish();
   }
   c.frame_rate_hz = r.getInRange("frame_rate_hz", c.frame_rate_hz, 1.0, 120.0);

@@ -208,11 +208,16 @@ int main(int argc, char** argv) {
     auto next_tick = std::chrono::steady_clock::now();
     const std::int64_t wall_start = wallClockMicros();
     int exit_code = 0;
+    std::int64_t render_us = 0, publish_us = 0, wait_us = 0;  // where a frame's time goes
     while (!stopRequested() && (duration_s == 0.0 || sim.timeS() < duration_s - 1e-9)) {
       const std::int64_t utime = lockstep ? kStartUtime + seq * period_us : wallClockMicros();
+      const std::int64_t t0 = steadyClockMicros();
       sim.renderFrame(utime, seq, frame);
+      const std::int64_t t1 = steadyClockMicros();
       const depth_image_t depth_msg = depthToMessage(frame, compression);
       lcm->publish(channels::kDepth, &depth_msg);
+      render_us += t1 - t0;
+      publish_us += steadyClockMicros() - t1;
       const sim_truth_t truth = truthMessage(sim, utime, seq);
       lcm->publish(channels::kSimTruth, &truth);
       counters.published += 2;
@@ -242,6 +247,7 @@ int main(int argc, char** argv) {
           report("waiting");
         }
         if (exit_code != 0) break;
+        wait_us += steadyClockMicros() - waited_from;
         linear = command.linear;
         angular = command.angular;
       } else {
@@ -279,6 +285,9 @@ int main(int argc, char** argv) {
     const double wall_s = (wallClockMicros() - wall_start) * 1e-6;
     spdlog::info("{:.1f} s simulated in {:.1f} s ({:.1f}x real time): {:.2f} m travelled, {} collisions", sim.timeS(),
                  wall_s, wall_s > 0 ? sim.timeS() / wall_s : 0.0, t.distance_travelled_m, t.collisions_total);
+    if (seq > 0)
+      spdlog::info("per frame: {:.2f} ms rendering, {:.2f} ms publishing DEPTH, {:.2f} ms waiting for the command",
+                   render_us * 1e-3 / seq, publish_us * 1e-3 / seq, wait_us * 1e-3 / seq);
     report("stopped", true);
     return exit_code;
   } catch (const std::exception& e) {

@@ -60,6 +60,7 @@ struct SensorModel {
   double grazing_min_cos = 0.1;   // surfaces seen more edge-on than this (about 84 deg) return nothing
   double thin_radius_m = 0.01;    // cylinders thinner than this are thin structures:
   double thin_dropout = 0.5;      // seen at least half a pixel wide, and this share of their pixels drop out
+  int render_threads = 1;         // rows shared among this many threads; the frame is the same for any number
 };
 
 // What each pixel saw, before encoding: the depth along the optical axis and whether it returned.
