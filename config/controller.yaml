@@ -3,8 +3,8 @@ profile: normal                # normal: 0.2 m/s, 2.8 rad/s; high_speed: 0.8 m/s
 box:                           # the box looked at, ground frame (x forward, y left)
   x_min_m: 0.0
   x_max_m: 1.0
-  y_min_m: -0.25
-  y_max_m: 0.25
+  y_min_m: -0.35               # the paper: -0.25, the robot's width exactly (it then brushes what is beside it)
+  y_max_m: 0.35
 # The profile sets these; a key given here overrides it.
 # max_linear_mps: 0.2
 # max_angular_radps: 2.8

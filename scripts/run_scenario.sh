@@ -45,7 +45,6 @@ cat > "$out/controller.yaml" <<YAML
 profile: $profile
 blind_invalid_ratio: $blind_ratio
 clock: $clock
-box: {x_min_m: 0.0, x_max_m: 1.0, y_min_m: -0.35, y_max_m: 0.35}
 YAML
 
 "$build/simulator/poleguard_simulator" --world "$world" --seed "$seed" --write-calibration "$out/plane.yaml" \

@@ -47,7 +47,9 @@ struct VelocityCommand {
 
 struct ControllerParams {
   // The box looked at, ground frame (x forward, y left), metres.
-  double box_x_min_m = 0.0, box_x_max_m = 1.0, box_y_min_m = -0.25, box_y_max_m = 0.25;
+  // The paper's box is y in [-0.25, 0.25]: exactly the robot's width, so that an object just beside
+  // its path is never in it and the robot brushes it; 10 cm of margin on each side.
+  double box_x_min_m = 0.0, box_x_max_m = 1.0, box_y_min_m = -0.35, box_y_max_m = 0.35;
   double max_linear_mps = 0.2;       // the paper's normal speed (high-speed test: 0.8)
   double max_angular_radps = 2.8;    // (high-speed test: 5.6)
   double linear_gain_per_s = 0.2;    // c1: v = c1 * (distance to the nearest occupied cell - stop_distance_m)
