@@ -269,6 +269,19 @@ TEST(Simulation, SomeoneSteppingInStopsInFrontOfTheRobotAndNeverWalksIntoIt) {
   EXPECT_EQ(sim.truth().collisions_total, 1);
 }
 
+TEST(Simulation, AMovingBoxIsRenderedAndCollidedWithAsABox) {
+  World w = worldFromYaml(
+      "name: t\nroom: {min: [-5, -3], max: [10, 3]}\nrobot_start: [1, 0, 0]\n"
+      "movers:\n  - {start: [3.0, 0.0], path: [[3.0, 2.0]], speed_mps: 0.5, size_m: [0.6, 0.4, 0.9]}\n");
+  Simulation sim(w, RobotParams{}, noiseless(), 1);
+  EXPECT_NEAR(sim.truth().clearance_m, (3.0 - 0.3) - 1.25, 1e-9);  // its near face 1.45 m from the robot's front
+  const Scene scene = sim.scene();
+  ASSERT_EQ(scene.boxes.size(), 5u);  // four walls and the cart
+  EXPECT_NEAR(scene.boxes.back().max_corner.z(), 0.9, 1e-12);
+  sim.advance(0.0, 0.0, 2.0);  // it moves 1 m along its path
+  EXPECT_NEAR(sim.peoplePositions().front().y(), 1.0, 1e-6);
+}
+
 TEST(Worlds, EveryShippedWorldLoadsAndUnknownKeysAreNamed) {
   int loaded = 0;
   for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(POLEGUARD_SOURCE_DIR) / "worlds")) {

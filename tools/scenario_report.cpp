@@ -113,7 +113,10 @@ cv::Mat topDownPicture(const World& world, const RobotParams& robot, const RunSu
     cv::circle(img, px(c.centre), std::max(2, static_cast<int>(c.radius * kPixelsPerMetre)), colour, cv::FILLED);
   }
   for (const Person& p : world.people) {
-    cv::circle(img, px(p.start), static_cast<int>(p.radius_m * kPixelsPerMetre), {0, 140, 255}, 2);
+    if (p.box_size_m)
+      cv::rectangle(img, px(p.start - *p.box_size_m / 2), px(p.start + *p.box_size_m / 2), {0, 140, 255}, 2);
+    else
+      cv::circle(img, px(p.start), static_cast<int>(p.radius_m * kPixelsPerMetre), {0, 140, 255}, 2);
     Eigen::Vector2d from = p.start;
     for (const auto& to : p.path) {
       cv::line(img, px(from), px(to), {0, 180, 255}, 1);

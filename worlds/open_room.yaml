@@ -13,3 +13,6 @@ people:
   - {start: [4.5, -2.0], step_in: {trigger_m: 0.85, gap_m: 0.12, speed_mps: 2.0, dwell_s: 2.5}}
   # Walks up and down along the far wall.
   - {start: [9.2, -2.4], path: [[9.2, 2.4], [9.2, -2.4]], speed_mps: 0.6}
+movers:
+  # A cart pushed up and down the room.
+  - {start: [2.5, -2.2], path: [[8.0, -2.2], [2.5, -2.2]], speed_mps: 0.5, size_m: [0.6, 0.4, 0.9]}

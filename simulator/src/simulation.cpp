@@ -103,7 +103,12 @@ Scene Simulation::scene() const {
   Scene s{world_.boxes, world_.cylinders, world_.floor_dropout};
   for (std::size_t i = 0; i < people_.size(); ++i) {
     const Person& p = world_.people[i];
-    s.cylinders.push_back({people_[i].position, p.radius_m, 0.0, p.height_m, false});
+    if (p.box_size_m) {
+      const Eigen::Vector2d lo = people_[i].position - *p.box_size_m / 2, hi = people_[i].position + *p.box_size_m / 2;
+      s.boxes.push_back({{lo.x(), lo.y(), 0.0}, {hi.x(), hi.y(), p.height_m}, false});
+    } else {
+      s.cylinders.push_back({people_[i].position, p.radius_m, 0.0, p.height_m, false});
+    }
   }
   return s;
 }
@@ -141,13 +146,18 @@ double Simulation::bodyClearance(const RobotState& state) const {
   for (const Cylinder& c : world_.cylinders)
     if (overlapsHeight(c.z_min, c.z_max, h))
       best = std::min(best, footprintDistanceToCircle(robot_, state, c.centre, c.radius));
-  for (std::size_t i = 0; i < people_.size(); ++i)
-    best = std::min(best, footprintDistanceToCircle(robot_, state, people_[i].position, world_.people[i].radius_m));
+  for (std::size_t i = 0; i < people_.size(); ++i) best = std::min(best, distanceToMover(i, state, people_[i].position));
   return best;
 }
 
+double Simulation::distanceToMover(std::size_t index, const RobotState& state, const Eigen::Vector2d& position) const {
+  const Person& p = world_.people[index];
+  if (p.box_size_m) return footprintDistanceToRectangle(robot_, state, position - *p.box_size_m / 2, position + *p.box_size_m / 2);
+  return footprintDistanceToCircle(robot_, state, position, p.radius_m);
+}
+
 bool Simulation::personFits(std::size_t index, const Eigen::Vector2d& position) const {
-  return footprintDistanceToCircle(robot_, truth_.robot, position, world_.people[index].radius_m) >= kPersonMarginM;
+  return distanceToMover(index, truth_.robot, position) >= kPersonMarginM;
 }
 
 void Simulation::movePeople(double dt) {

@@ -104,8 +104,15 @@ World readWorld(ConfigReader& r) {
              t.getInRange("top_thickness_m", 0.04, 0.005, 0.5), t.getInRange("leg_m", 0.04, 0.005, 0.5),
              t.get<bool>("specular_legs", true));
   });
-  forEach(r, "people", [&](ConfigReader& p) {
+  auto readMover = [&](ConfigReader& p, bool is_box) {
     Person person;
+    if (is_box) {
+      const auto size = p.get<std::vector<double>>("size_m", {0.6, 0.4, 0.9});
+      if (size.size() != 3 || !(size[0] > 0 && size[1] > 0 && size[2] > 0))
+        p.fail("size_m", "needs [x, y, height], all above 0");
+      person.box_size_m = Eigen::Vector2d(size[0], size[1]);
+      person.height_m = size[2];
+    }
     person.start = vector2(p, "start", {0, 0});
     const YAML::Node path = p.get<YAML::Node>("path", YAML::Node());
     if (path && !path.IsNull()) {
@@ -121,8 +128,10 @@ World readWorld(ConfigReader& r) {
       }
     }
     person.speed_mps = p.getInRange("speed_mps", 1.0, 0.0, 3.0);
-    person.radius_m = p.getInRange("radius_m", 0.25, 0.05, 1.0);
-    person.height_m = p.getInRange("height_m", 1.7, 0.2, 2.5);
+    if (!is_box) {
+      person.radius_m = p.getInRange("radius_m", 0.25, 0.05, 1.0);
+      person.height_m = p.getInRange("height_m", 1.7, 0.2, 2.5);
+    }
     if (p.has("step_in")) {
       ConfigReader s = p.child("step_in");
       StepIn step;
@@ -135,7 +144,9 @@ World readWorld(ConfigReader& r) {
       if (!person.path.empty()) p.fail("step_in", "a person either walks a path or steps in, not both");
     }
     w.people.push_back(person);
-  });
+  };
+  forEach(r, "people", [&](ConfigReader& p) { readMover(p, false); });
+  forEach(r, "movers", [&](ConfigReader& p) { readMover(p, true); });
   r.finish();
   return w;
 }

@@ -28,6 +28,9 @@ struct Person {
   double radius_m = 0.25;
   double height_m = 1.7;
   std::optional<StepIn> step_in;
+  // A moving object other than a person (a cart, a box on wheels): this footprint (x, y extent, axis
+  // aligned) instead of a radius.
+  std::optional<Eigen::Vector2d> box_size_m;
 };
 
 struct World {
@@ -106,6 +109,7 @@ class Simulation {
   };
   void movePeople(double dt_s);
   bool personFits(std::size_t index, const Eigen::Vector2d& position) const;
+  double distanceToMover(std::size_t index, const RobotState& state, const Eigen::Vector2d& position) const;
 
   World world_;
   RobotParams robot_;
