@@ -39,6 +39,7 @@ add_subdirectory(simulator)
 add_subdirectory(base_driver)
 add_subdirectory(controller)
 add_subdirectory(sensor_driver)
+add_subdirectory(logplayer)
 add_subdirectory(tools)
 
 if(POLEGUARD_BUILD_TESTS)

@@ -12,9 +12,10 @@ add_executable(poleguard_unit_tests
   test_real_frames.cpp
   test_replay.cpp
   test_sensor_driver_core.cpp
-  test_simulator.cpp)
+  test_simulator.cpp
+  test_logplayer.cpp)
 target_link_libraries(poleguard_unit_tests PRIVATE
-  poleguard::detector_node poleguard::simulator_io poleguard::common poleguard::base_driver_config poleguard::controller_node poleguard::sensor_driver_core GTest::gtest_main)
+  poleguard::detector_node poleguard::simulator_io poleguard::common poleguard::base_driver_config poleguard::controller_node poleguard::sensor_driver_core poleguard::logplayer_core GTest::gtest_main)
 target_compile_definitions(poleguard_unit_tests PRIVATE
   POLEGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   POLEGUARD_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
@@ -112,3 +113,11 @@ add_test(NAME system.simulator_through_base_driver_over_p2os
           $<TARGET_FILE:poleguard_simulator> $<TARGET_FILE:poleguard_base_driver> $<TARGET_FILE:poleguard_send_velocity>
           $<TARGET_FILE:poleguard_scenario_report> ${PROJECT_SOURCE_DIR}/worlds/bridges.yaml)
 set_tests_properties(system.simulator_through_base_driver_over_p2os PROPERTIES TIMEOUT 120)
+
+add_executable(poleguard_check_replay_timing check_replay_timing.cpp)
+target_link_libraries(poleguard_check_replay_timing PRIVATE PkgConfig::LCM)
+add_test(NAME system.logplayer_on_private_bus
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/logplayer_system_test.sh
+          $<TARGET_FILE:poleguard_logplayer> $<TARGET_FILE:poleguard_check_replay_timing> $<TARGET_FILE:poleguard_detector>
+          ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+set_tests_properties(system.logplayer_on_private_bus PROPERTIES TIMEOUT 120)
