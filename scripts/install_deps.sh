@@ -12,6 +12,7 @@ packages=(
   libfreenect-dev freenect
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
   iproute2 util-linux procps
+  default-jre libjchart2d-java xvfb x11-apps netpbm
 )
 
 missing=()

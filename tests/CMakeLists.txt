@@ -121,3 +121,7 @@ add_test(NAME system.logplayer_on_private_bus
           $<TARGET_FILE:poleguard_logplayer> $<TARGET_FILE:poleguard_check_replay_timing> $<TARGET_FILE:poleguard_detector>
           ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 set_tests_properties(system.logplayer_on_private_bus PROPERTIES TIMEOUT 120)
+add_test(NAME system.lcm_spy_under_xvfb_decodes_a_live_run
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/lcm_spy_screenshot_test.sh ${CMAKE_BINARY_DIR}
+          ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${CMAKE_BINARY_DIR}/screenshots/lcm_spy.png)
+set_tests_properties(system.lcm_spy_under_xvfb_decodes_a_live_run PROPERTIES TIMEOUT 120)

@@ -52,6 +52,17 @@ TEST(Playback, FiltersWholeChannelNamesAndRenames) {
   EXPECT_EQ(planPass(someLog(), o).size(), 10u);
 }
 
+TEST(Playback, APassLastsTheWindowsSpanWhateverTheFilter) {
+  PlaybackOptions o;
+  EXPECT_EQ(passDurationUs(someLog(), o), 900'000);
+  o.channel_regex = "DEPTH";
+  o.speed = 3.0;
+  EXPECT_EQ(passDurationUs(someLog(), o), 300'000);
+  o.start_s = 0.5;
+  EXPECT_EQ(passDurationUs(someLog(), o), 133'333);
+  EXPECT_EQ(passDurationUs({{5, "ONE"}}, PlaybackOptions{}), 1'000'000);  // one event: a second
+}
+
 TEST(Playback, BadOptionsAreNamed) {
   auto message = [](PlaybackOptions o) {
     try {

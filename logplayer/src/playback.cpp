@@ -1,5 +1,6 @@
 #include "poleguard/logplayer/playback.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -35,6 +36,16 @@ std::vector<PlannedEvent> planPass(const std::vector<LoggedEvent>& events, const
   }
   for (auto& p : plan) p.due_us = static_cast<std::int64_t>(std::llround(p.due_us / o.speed));
   return plan;
+}
+
+std::int64_t passDurationUs(const std::vector<LoggedEvent>& events, const PlaybackOptions& o) {
+  if (events.empty()) return 0;
+  const std::int64_t log_start = events.front().timestamp_us, log_end = events.back().timestamp_us;
+  const std::int64_t from = log_start + (o.start_s ? static_cast<std::int64_t>(std::llround(*o.start_s * 1e6)) : 0);
+  const std::int64_t to =
+      std::min(log_end, o.end_s ? log_start + static_cast<std::int64_t>(std::llround(*o.end_s * 1e6)) : log_end);
+  const std::int64_t span = to > from ? to - from : 1'000'000;
+  return static_cast<std::int64_t>(std::llround(span / o.speed));
 }
 
 void addRename(std::map<std::string, std::string>& rename, const std::string& spec) {

@@ -36,6 +36,9 @@ void validate(const PlaybackOptions& options);
 // One pass through the window: the events to send and when, from the first one in the window, at
 // the log's pace divided by the speed. (Each loop is planned again from its own start.)
 std::vector<PlannedEvent> planPass(const std::vector<LoggedEvent>& events, const PlaybackOptions& options);
+// How long a pass lasts: the window's span in the log (whatever the channel filter lets through),
+// divided by the speed; a loop's next pass starts then. A log of one event spans 1 s.
+std::int64_t passDurationUs(const std::vector<LoggedEvent>& events, const PlaybackOptions& options);
 
 // "FROM=TO" into the map; throws std::invalid_argument for anything else.
 void addRename(std::map<std::string, std::string>& rename, const std::string& spec);

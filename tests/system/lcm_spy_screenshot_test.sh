@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# lcm-spy, with poleguard's types, under Xvfb, watching a live run: the simulator (real time, the
+# robot's side of P2OS), base_driver, the detector, the controller and GROUND_PLANE from a log, on a
+# private bus. Writes the screenshot to OUT_PNG and checks that lcm-spy found all 8 types, that all 8
+# channels were live while it watched, and that the picture is a window, not a blank screen.
+#   lcm_spy_screenshot_test.sh BUILD_DIR FIXTURES OUT_PNG
+set -euo pipefail
+source "$(dirname "$0")/../../scripts/private_bus.sh" "$@"
+source "$(dirname "$0")/lib.sh"
+build=$1 fixtures=$2 out_png=$3
+root=$(cd "$(dirname "$0")/../.." && pwd)
+world=$root/worlds/open_room.yaml
+
+Xvfb :87 -screen 0 1280x900x24 -nolisten tcp > "$work/xvfb.log" 2>&1 &
+sleep 1
+"$build/simulator/poleguard_simulator" --world "$world" --write-calibration "$work/plane.yaml" > /dev/null
+"$build/simulator/poleguard_simulator" --world "$world" --mode realtime --duration-s 0 --p2os-tcp 127.0.0.1:8103 \
+  > "$work/simulator.log" 2>&1 &
+sleep 0.5
+"$build/base_driver/poleguard_base_driver" --tcp 127.0.0.1:8103 > "$work/base_driver.log" 2>&1 &
+"$build/detector/poleguard_detector" --plane "$work/plane.yaml" > "$work/detector.log" 2>&1 &
+"$build/controller/poleguard_controller" > "$work/controller.log" 2>&1 &
+"$build/logplayer/poleguard_logplayer" -q --loop 0 --channels GROUND_PLANE "$fixtures/detector_replay_input.lcmlog" \
+  > "$work/logplayer.log" 2>&1 &
+# The lone GROUND_PLANE of the log every time round: about once a second.
+DISPLAY=:87 POLEGUARD_BUILD_DIR=$build "$root/scripts/run_lcm_spy.sh" > "$work/spy.log" 2>&1 &
+spy_pid=$!
+sleep 4
+start_logger "$work/live.lcmlog"
+sleep 4
+stop_logger
+mkdir -p "$(dirname "$out_png")"
+xwd -root -display :87 -silent | xwdtopnm 2> /dev/null | pnmtopng > "$out_png"
+kill "$spy_pid" 2> /dev/null || true
+cat "$work/spy.log"
+grep -q "Found 8 LCM types" "$work/spy.log" || fail "lcm-spy did not find poleguard's 8 types"
+for channel in DEPTH GROUND_PLANE OBSTACLE_GRID DEPTH_VALIDITY VELOCITY_COMMAND BASE_STATE SIM_TRUTH PROCESS_STATUS; do
+  "$build/tests/poleguard_check_replay_timing" "$work/live.lcmlog" "$work/live.lcmlog" "$channel" "$channel" 0 0 \
+    > /dev/null && fail "no $channel on the bus while lcm-spy watched"
+done
+colours=$(pngtopnm "$out_png" | ppmhist -noheader | wc -l)
+[ "$colours" -gt 20 ] || fail "the screenshot has $colours colours: no window"
+echo "lcm-spy screenshot: $out_png ($colours colours), 8 types, 8 live channels"
