@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   liblcm-dev liblcm-bin liblcm-java default-jdk-headless libglib2.0-dev
   libeigen3-dev
-  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-highgui-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev libzstd-dev
   libfreenect-dev freenect
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev

@@ -13,9 +13,10 @@ add_executable(poleguard_unit_tests
   test_replay.cpp
   test_sensor_driver_core.cpp
   test_simulator.cpp
-  test_logplayer.cpp)
+  test_logplayer.cpp
+  test_viewer.cpp)
 target_link_libraries(poleguard_unit_tests PRIVATE
-  poleguard::detector_node poleguard::simulator_io poleguard::common poleguard::base_driver_config poleguard::controller_node poleguard::sensor_driver_core poleguard::logplayer_core GTest::gtest_main)
+  poleguard::detector_node poleguard::simulator_io poleguard::common poleguard::base_driver_config poleguard::controller_node poleguard::sensor_driver_core poleguard::logplayer_core poleguard::viewer_core GTest::gtest_main)
 target_compile_definitions(poleguard_unit_tests PRIVATE
   POLEGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   POLEGUARD_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
@@ -121,7 +122,7 @@ add_test(NAME system.logplayer_on_private_bus
           $<TARGET_FILE:poleguard_logplayer> $<TARGET_FILE:poleguard_check_replay_timing> $<TARGET_FILE:poleguard_detector>
           ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 set_tests_properties(system.logplayer_on_private_bus PROPERTIES TIMEOUT 120)
-add_test(NAME system.lcm_spy_under_xvfb_decodes_a_live_run
+add_test(NAME system.live_run_watched_by_lcm_spy_and_viewer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/lcm_spy_screenshot_test.sh ${CMAKE_BINARY_DIR}
           ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${CMAKE_BINARY_DIR}/screenshots/lcm_spy.png)
-set_tests_properties(system.lcm_spy_under_xvfb_decodes_a_live_run PROPERTIES TIMEOUT 120)
+set_tests_properties(system.live_run_watched_by_lcm_spy_and_viewer PROPERTIES TIMEOUT 120)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# lcm-spy, with poleguard's types, under Xvfb, watching a live run: the simulator (real time, the
+# lcm-spy, with poleguard's types, under Xvfb, and the viewer (headless, PNG snapshots) watching a live run: the simulator (real time, the
 # robot's side of P2OS), base_driver, the detector, the controller and GROUND_PLANE from a log, on a
 # private bus. Writes the screenshot to OUT_PNG and checks that lcm-spy found all 8 types, that all 8
 # channels were live while it watched, and that the picture is a window, not a blank screen.
@@ -25,6 +25,9 @@ sleep 0.5
 # The lone GROUND_PLANE of the log every time round: about once a second.
 DISPLAY=:87 POLEGUARD_BUILD_DIR=$build "$root/scripts/run_lcm_spy.sh" > "$work/spy.log" 2>&1 &
 spy_pid=$!
+"$build/viewer/poleguard_viewer" --headless --plane "$work/plane.yaml" --snapshot-dir "$work/viewer" --every-s 1 \
+  --duration-s 7 > "$work/viewer.log" 2>&1 &
+viewer_pid=$!
 sleep 4
 start_logger "$work/live.lcmlog"
 sleep 4
@@ -32,7 +35,8 @@ stop_logger
 mkdir -p "$(dirname "$out_png")"
 xwd -root -display :87 -silent | xwdtopnm 2> /dev/null | pnmtopng > "$out_png"
 kill "$spy_pid" 2> /dev/null || true
-cat "$work/spy.log"
+wait "$viewer_pid" || { cat "$work/viewer.log"; fail "the viewer failed"; }
+cat "$work/spy.log" "$work/viewer.log"
 grep -q "Found 8 LCM types" "$work/spy.log" || fail "lcm-spy did not find poleguard's 8 types"
 for channel in DEPTH GROUND_PLANE OBSTACLE_GRID DEPTH_VALIDITY VELOCITY_COMMAND BASE_STATE SIM_TRUTH PROCESS_STATUS; do
   "$build/tests/poleguard_check_replay_timing" "$work/live.lcmlog" "$work/live.lcmlog" "$channel" "$channel" 0 0 \
@@ -40,4 +44,11 @@ for channel in DEPTH GROUND_PLANE OBSTACLE_GRID DEPTH_VALIDITY VELOCITY_COMMAND 
 done
 colours=$(pngtopnm "$out_png" | ppmhist -noheader | wc -l)
 [ "$colours" -gt 20 ] || fail "the screenshot has $colours colours: no window"
-echo "lcm-spy screenshot: $out_png ($colours colours), 8 types, 8 live channels"
+# The viewer's snapshots: depth beside the grid and a text line, 1128 x 508.
+snapshots=("$work"/viewer/viewer_*.png)
+[ "${#snapshots[@]}" -ge 4 ] || fail "the viewer wrote ${#snapshots[@]} snapshots in 7 s"
+pngtopnm "${snapshots[-1]}" > "$work/snapshot.pnm"
+size=$(pnmfile "$work/snapshot.pnm" | grep -o '[0-9]* by [0-9]*')
+[ "$size" = "1128 by 508" ] || fail "a viewer snapshot is $size, not 1128 by 508"
+cp "${snapshots[-1]}" "$(dirname "$out_png")/viewer.png"
+echo "lcm-spy screenshot: $out_png ($colours colours), 8 types, 8 live channels; viewer: ${#snapshots[@]} snapshots"

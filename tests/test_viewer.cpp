@@ -1,0 +1,73 @@
+// The viewer's picture: the expected colours at known cells, the control box, the depth panel.
+#include <gtest/gtest.h>
+
+#include "poleguard/detector/detection_pictures.hpp"
+#include "poleguard/viewer/viewer_picture.hpp"
+
+namespace poleguard {
+namespace {
+
+cv::Vec3b pixel(const cv::Mat& m, cv::Point p) { return m.at<cv::Vec3b>(p); }
+
+TEST(ViewerPicture, CellsBoxDepthAndTextAreWhereAndWhatTheyShouldBe) {
+  ViewerInputs in;
+  in.grid = GridGeometry{};  // 40 x 40 cells of 12.5 cm, x 0..5 m, y -2.5..2.5 m
+  in.cell_flags.assign(1600, 0);
+  in.cell_flags[4 * 40 + 20] = kCellObstacle | kCellFloor;
+  in.cell_flags[6 * 40 + 10] = kCellPole | kCellFloor;
+  in.cell_flags[2 * 40 + 20] = kCellFloor;
+  in.cell_flags[8 * 40 + 30] = kCellPole | kCellObstacle;  // a pole shows as a pole
+  DepthImage f;
+  f.width = 640;
+  f.height = 480;
+  f.encoding = DepthEncoding::millimetres();
+  f.pixels.assign(640 * 480, 2000);
+  f.pixels[100 * 640 + 50] = 0;  // no reading
+  in.depth = f;
+  in.classes.assign(640 * 480, PixelClass::kFloor);
+  in.classes[100 * 640 + 50] = PixelClass::kNoReading;
+  in.classes[300 * 640 + 400] = PixelClass::kPoleFloor;
+  in.linear_mps = 0.2;
+  in.angular_radps = -0.5;
+  in.command_reason = "avoid";
+  in.invalid_ratio = 0.12;
+
+  const cv::Mat m = viewerPicture(in);
+  ASSERT_EQ(m.cols, 640 + 8 + 40 * kViewerPixelsPerCell);
+  ASSERT_EQ(m.rows, 480 + kViewerTextHeight);
+  namespace c = picture_colours;
+  EXPECT_EQ(pixel(m, viewerCellCentre(in, 4, 20)), c::kObstacle);
+  EXPECT_EQ(pixel(m, viewerCellCentre(in, 6, 10)), c::kPole);
+  EXPECT_EQ(pixel(m, viewerCellCentre(in, 2, 20)), c::kFloorCell);
+  EXPECT_EQ(pixel(m, viewerCellCentre(in, 8, 30)), c::kPole);
+  EXPECT_EQ(pixel(m, viewerCellCentre(in, 30, 5)), c::kUnknownCell);
+  // Cell (4, 20) is x 0.5-0.625 m, y 0-0.125 m: 4 cells from the bottom, 19 from the right.
+  EXPECT_EQ(viewerCellCentre(in, 4, 20), cv::Point(640 + 8 + 19 * 12 + 6, 35 * 12 + 6));
+  // The control box's far edge (x = 1 m) crosses the grid 4 m below its top, from y 0.35 to -0.35.
+  const int far_row = static_cast<int>((5.0 - 1.0) / 0.125 * kViewerPixelsPerCell);
+  EXPECT_EQ(pixel(m, {640 + 8 + 20 * 12, far_row}), viewer_colours::kControlBox);
+  EXPECT_NE(pixel(m, {640 + 8 + 5 * 12, far_row}), viewer_colours::kControlBox);  // y = 1.9 m: outside it
+  // Depth: invalid black, floor tinted green, a pole pixel in the pole colour.
+  EXPECT_EQ(pixel(m, {50, 100}), c::kNoReading);
+  const cv::Vec3b floor = pixel(m, {10, 10});
+  EXPECT_GT(floor[1], floor[2]);
+  EXPECT_GT(floor[1], floor[0]);
+  EXPECT_EQ(pixel(m, {400, 300}), c::kPole);
+  // The text line: light (anti-aliased white) letters in the bottom strip.
+  int light = 0;
+  for (int x = 0; x < m.cols; ++x)
+    for (int y = 480; y < m.rows; ++y) {
+      const cv::Vec3b p = pixel(m, {x, y});
+      light += p[0] > 150 && p[1] > 150 && p[2] > 150;
+    }
+  EXPECT_GT(light, 300);
+}
+
+TEST(ViewerPicture, WithoutInputsItStillDrawsAndSaysSo) {
+  const cv::Mat m = viewerPicture(ViewerInputs{});
+  EXPECT_EQ(m.rows, 480 + kViewerTextHeight);
+  EXPECT_EQ(pixel(m, viewerCellCentre(ViewerInputs{}, 10, 10)), picture_colours::kUnknownCell);
+}
+
+}  // namespace
+}  // namespace poleguard
