@@ -126,3 +126,5 @@ add_test(NAME system.live_run_watched_by_lcm_spy_and_viewer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/lcm_spy_screenshot_test.sh ${CMAKE_BINARY_DIR}
           ${CMAKE_CURRENT_SOURCE_DIR}/fixtures ${CMAKE_BINARY_DIR}/screenshots/lcm_spy.png)
 set_tests_properties(system.live_run_watched_by_lcm_spy_and_viewer PROPERTIES TIMEOUT 120)
+add_test(NAME system.two_hosts_over_a_veth_pair COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/two_hosts_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(system.two_hosts_over_a_veth_pair PROPERTIES TIMEOUT 120)

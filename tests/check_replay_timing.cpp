@@ -1,7 +1,7 @@
 // Compares a replay, as lcm-logger recorded it, with the log it replayed, by the log's clock: the
 // gaps between successive messages of CHANNEL must be the original gaps divided by SPEED. With
 // SPEED 0 it only counts RECORDED_CHANNEL's messages.
-//   poleguard_check_replay_timing ORIGINAL RECORDED CHANNEL RECORDED_CHANNEL SPEED EXPECTED_COUNT
+//   poleguard_check_replay_timing ORIGINAL RECORDED CHANNEL RECORDED_CHANNEL SPEED EXPECTED_COUNT|any
 #include <lcm/lcm-cpp.hpp>
 
 #include <algorithm>
@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   const auto original = stamps(argv[1], argv[3]);
   const auto recorded = stamps(argv[2], argv[4]);
   const double speed = std::stod(argv[5]);
-  const std::size_t expected = std::stoul(argv[6]);
+  const bool any_count = std::string(argv[6]) == "any";  // with SPEED 0: just print the count
+  const std::size_t expected = any_count ? recorded.size() : std::stoul(argv[6]);
   if (recorded.size() != expected || (speed != 0.0 && original.size() < expected)) {
     std::printf("FAILED: %zu messages recorded on %s, expected %zu (the log has %zu on %s)\n", recorded.size(), argv[4],
                 expected, original.size(), argv[3]);
