@@ -41,6 +41,7 @@ add_subdirectory(controller)
 add_subdirectory(sensor_driver)
 add_subdirectory(logplayer)
 add_subdirectory(viewer)
+add_subdirectory(launch)
 add_subdirectory(tools)
 
 if(POLEGUARD_BUILD_TESTS)

@@ -16,7 +16,7 @@ add_executable(poleguard_unit_tests
   test_logplayer.cpp
   test_viewer.cpp)
 target_link_libraries(poleguard_unit_tests PRIVATE
-  poleguard::detector_node poleguard::simulator_io poleguard::common poleguard::base_driver_config poleguard::controller_node poleguard::sensor_driver_core poleguard::logplayer_core poleguard::viewer_core GTest::gtest_main)
+  poleguard::detector_node poleguard::simulator_io poleguard::common poleguard::base_driver_config poleguard::controller_node poleguard::sensor_driver_core poleguard::logplayer_core poleguard::viewer_core poleguard::launch_core GTest::gtest_main)
 target_compile_definitions(poleguard_unit_tests PRIVATE
   POLEGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   POLEGUARD_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
@@ -128,3 +128,5 @@ add_test(NAME system.live_run_watched_by_lcm_spy_and_viewer
 set_tests_properties(system.live_run_watched_by_lcm_spy_and_viewer PROPERTIES TIMEOUT 120)
 add_test(NAME system.two_hosts_over_a_veth_pair COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/two_hosts_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(system.two_hosts_over_a_veth_pair PROPERTIES TIMEOUT 120)
+add_test(NAME system.launch_restarts_and_stops_the_stack COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/launch_system_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(system.launch_restarts_and_stops_the_stack PROPERTIES TIMEOUT 120)

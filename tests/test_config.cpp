@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "poleguard/launch/launch_config.hpp"
 #include "poleguard/simulator/simulator_config.hpp"
 
 #include "poleguard/base_driver/base_driver_config.hpp"
@@ -140,6 +141,11 @@ TEST(ShippedConfigs, EveryShippedConfigLoads) {
       const ControllerConfig c = loadControllerConfigFile(entry.path().string());
       EXPECT_EQ(c.law.box_x_max_m, 1.0);
       ++loaded;
+    } else if (name.rfind("launch", 0) == 0) {
+      const LaunchConfig c = loadLaunchConfig(ConfigReader::fromFile(entry.path().string()));
+      EXPECT_GE(c.processes.size(), 4u);
+      EXPECT_EQ(c.processes.back().name, "controller");
+      ++loaded;
     } else if (name.rfind("simulator", 0) == 0) {
       const SimulatorConfig c = loadSimulatorConfig(ConfigReader::fromFile(entry.path().string()));
       EXPECT_EQ(c.robot.width_m, 0.5);
@@ -149,7 +155,7 @@ TEST(ShippedConfigs, EveryShippedConfigLoads) {
       ADD_FAILURE() << "no loader knows the shipped config " << name;
     }
   }
-  EXPECT_GE(loaded, 6);
+  EXPECT_GE(loaded, 8);
 }
 
 TEST(ShippedConfigs, ADetectorConfigWithAMissingFileFailsClearly) {
@@ -159,6 +165,33 @@ TEST(ShippedConfigs, ADetectorConfigWithAMissingFileFailsClearly) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/detector.yaml: cannot open the configuration file");
   }
+}
+
+TEST(LaunchConfig, BadProcessListsAreNamed) {
+  auto error = [](const std::string& yaml) {
+    try {
+      loadLaunchConfig(ConfigReader::fromString(yaml, "launch.yaml"));
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(error("log_dir: x\n").find("processes"), std::string::npos);
+  EXPECT_NE(error("processes:\n  - {name: a, command: [x]}\n  - {name: a, command: [y]}\n").find("used twice"),
+            std::string::npos);
+  EXPECT_NE(error("processes:\n  - {name: a, command: []}\n").find("processes[0].command"), std::string::npos);
+  EXPECT_NE(error("processes:\n  - {name: a, command: [x], respawn: true}\n").find("processes[0].respawn"),
+            std::string::npos);
+  EXPECT_EQ(error("processes:\n  - {name: a, command: [x], once: true}\n"), "accepted");
+}
+
+TEST(RestartPolicy, RestartsAfterTheDelayUntilItCrashesTooOften) {
+  RestartPolicy p(1.0, 3, 60.0);
+  EXPECT_EQ(p.onExit(0), 1'000'000);
+  EXPECT_EQ(p.onExit(5'000'000), 6'000'000);
+  EXPECT_EQ(p.onExit(10'000'000), 11'000'000);
+  EXPECT_EQ(p.onExit(20'000'000), -1);  // a fourth crash within 60 s
+  EXPECT_EQ(p.onExit(61'000'000), 62'000'000);  // the first has aged out of the window
 }
 
 }  // namespace

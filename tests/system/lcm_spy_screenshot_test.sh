@@ -12,6 +12,7 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 world=$root/worlds/open_room.yaml
 
 Xvfb :87 -screen 0 1280x900x24 -nolisten tcp > "$work/xvfb.log" 2>&1 &
+Xvfb :88 -screen 0 1280x900x24 -nolisten tcp > "$work/xvfb2.log" 2>&1 &
 sleep 1
 "$build/simulator/poleguard_simulator" --world "$world" --write-calibration "$work/plane.yaml" > /dev/null
 "$build/simulator/poleguard_simulator" --world "$world" --mode realtime --duration-s 0 --p2os-tcp 127.0.0.1:8103 \
@@ -28,6 +29,9 @@ spy_pid=$!
 "$build/viewer/poleguard_viewer" --headless --plane "$work/plane.yaml" --snapshot-dir "$work/viewer" --every-s 1 \
   --duration-s 7 > "$work/viewer.log" 2>&1 &
 viewer_pid=$!
+# The viewer with a window, on a display of its own.
+DISPLAY=:88 "$build/viewer/poleguard_viewer" --plane "$work/plane.yaml" --duration-s 30 > "$work/viewer_window.log" 2>&1 &
+window_pid=$!
 sleep 4
 start_logger "$work/live.lcmlog"
 sleep 4
@@ -35,7 +39,13 @@ stop_logger
 mkdir -p "$(dirname "$out_png")"
 xwd -root -display :87 -silent | xwdtopnm 2> /dev/null | pnmtopng > "$out_png"
 kill "$spy_pid" 2> /dev/null || true
+xwd -root -display :88 -silent | xwdtopnm 2> /dev/null | pnmtopng > "$(dirname "$out_png")/viewer_window.png"
+kill -TERM "$window_pid"
 wait "$viewer_pid" || { cat "$work/viewer.log"; fail "the viewer failed"; }
+wait "$window_pid" || { cat "$work/viewer_window.log"; fail "the viewer with a window failed"; }
+grep -q "viewer: a window" "$work/viewer_window.log" || fail "the viewer did not open a window on :88"
+window_colours=$(pngtopnm "$(dirname "$out_png")/viewer_window.png" | ppmhist -noheader | wc -l)
+[ "$window_colours" -gt 20 ] || fail "the viewer's window shows $window_colours colours: nothing drawn"
 cat "$work/spy.log" "$work/viewer.log"
 grep -q "Found 8 LCM types" "$work/spy.log" || fail "lcm-spy did not find poleguard's 8 types"
 for channel in DEPTH GROUND_PLANE OBSTACLE_GRID DEPTH_VALIDITY VELOCITY_COMMAND BASE_STATE SIM_TRUTH PROCESS_STATUS; do

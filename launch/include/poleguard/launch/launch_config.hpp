@@ -1,0 +1,51 @@
+#pragma once
+// poleguard_launch's config (one YAML file for the whole stack) and its restart policy.
+#include <cstdint>
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "poleguard/common/config_reader.hpp"
+
+namespace poleguard {
+
+struct LaunchedProcess {
+  std::string name;
+  std::vector<std::string> command;  // argv; paths relative to the working directory
+  bool restart = true;               // start it again when it dies
+  bool once = false;                 // run to completion (exit 0) before starting the next; never restarted
+};
+
+struct LaunchConfig {
+  std::vector<LaunchedProcess> processes;  // started in this order, stopped in the reverse
+  std::string log_dir = "out/launch";      // <log_dir>/<name>.log: each process's stdout and stderr
+  bool record = false;                     // lcm-logger into record_file
+  std::string record_file = "out/launch/bus.lcmlog";
+  std::string record_channels = ".*";
+  double restart_delay_s = 1.0;
+  int max_restarts = 5;                    // within restart_window_s; then it stays down
+  double restart_window_s = 60.0;
+  double stop_timeout_s = 3.0;             // SIGTERM, then SIGKILL after this long
+};
+
+// Throws ConfigError naming the key.
+LaunchConfig loadLaunchConfig(ConfigReader reader);
+
+// Whether a process that died at `now_us` is started again, and when.
+class RestartPolicy {
+ public:
+  RestartPolicy(double delay_s, int max_restarts, double window_s)
+      : delay_us_(static_cast<std::int64_t>(delay_s * 1e6)), max_(max_restarts),
+        window_us_(static_cast<std::int64_t>(window_s * 1e6)) {}
+  // The time to restart at, or -1 if it has crashed too often.
+  std::int64_t onExit(std::int64_t now_us);
+  int restarts() const { return static_cast<int>(recent_.size()); }
+
+ private:
+  std::int64_t delay_us_;
+  int max_;
+  std::int64_t window_us_;
+  std::deque<std::int64_t> recent_;
+};
+
+}  // namespace poleguard

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# poleguard_launch with the simulated stack on a private bus: everything starts from one config, a
+# controller killed with SIGKILL is started again and commands resume, and SIGINT stops every
+# process cleanly (exit 0, no process left).
+#   launch_system_test.sh BUILD_DIR
+set -euo pipefail
+source "$(dirname "$0")/../../scripts/private_bus.sh" "$@"
+source "$(dirname "$0")/lib.sh"
+build=$1
+root=$(cd "$(dirname "$0")/../.." && pwd)
+cat > "$work/launch.yaml" <<YAML
+log_dir: $work/logs
+record: {enabled: true, file: $work/bus.lcmlog, channels: "SIM_TRUTH|VELOCITY_COMMAND|BASE_STATE"}
+restart_delay_s: 1.5
+processes:
+  - {name: calibration, once: true,
+     command: [$build/simulator/poleguard_simulator, --world, $root/worlds/bridges.yaml, --write-calibration, $work/plane.yaml]}
+  - {name: simulator, command: [$build/simulator/poleguard_simulator, --world, $root/worlds/bridges.yaml, --mode, realtime,
+     --duration-s, "0", --p2os-tcp, "127.0.0.1:8105"]}
+  - {name: base_driver, command: [$build/base_driver/poleguard_base_driver, --tcp, "127.0.0.1:8105"]}
+  - {name: detector, command: [$build/detector/poleguard_detector, --plane, $work/plane.yaml]}
+  - {name: controller, command: [$build/controller/poleguard_controller]}
+YAML
+"$build/launch/poleguard_launch" "$work/launch.yaml" > "$work/launch.log" 2>&1 &
+launch_pid=$!
+sleep 3
+controller=$(grep -o 'controller started (pid [0-9]*' "$work/launch.log" | grep -o '[0-9]*$' | head -n 1)
+[ -n "$controller" ] || { cat "$work/launch.log"; fail "the controller never started"; }
+kill -KILL "$controller"
+sleep 4
+kill -INT "$launch_pid"
+status=0
+wait "$launch_pid" || status=$?
+cat "$work/launch.log"
+[ "$status" -eq 0 ] || fail "poleguard_launch exited with $status"
+grep -q "controller was killed by Killed; restarting" "$work/launch.log" || fail "the crash was not noticed"
+grep -q "controller started (pid [0-9]*, again)" "$work/launch.log" || fail "the controller was not restarted"
+for pid in $(grep -o 'started (pid [0-9]*' "$work/launch.log" | grep -o '[0-9]*$'); do
+  kill -0 "$pid" 2> /dev/null && fail "process $pid is still running after the stop"
+done
+[ -s "$work/logs/simulator.log" ] && [ -s "$work/logs/controller.log" ] || fail "the processes' logs are missing"
+# Commands after the restart: the recording's last VELOCITY_COMMANDs carry recent frames.
+commands=$("$build/tests/poleguard_check_replay_timing" "$work/bus.lcmlog" "$work/bus.lcmlog" VELOCITY_COMMAND \
+  VELOCITY_COMMAND 0 any | grep -o '^[0-9]*')
+[ "$commands" -gt 100 ] || fail "only $commands commands recorded in about 5 s"
+# The base stopped while the controller was down (base_driver's stale-command stop), and drove on.
+"$build/tools/poleguard_scenario_report" --world "$root/worlds/bridges.yaml" --log "$work/bus.lcmlog" \
+  --output-dir "$work/report" > /dev/null
+awk -F, 'NR > 1 { v = $6 + 0
+  if (phase == 0 && v > 0.1) phase = 1
+  else if (phase == 1 && v < 0.005) { rest++; if (rest >= 10) phase = 2 }
+  else if (phase == 1) rest = 0
+  else if (phase == 2 && v > 0.1) phase = 3 }
+  END { exit phase == 3 ? 0 : 1 }' "$work/report/timeline.csv" ||
+  fail "the robot did not come to rest while the controller was down, or did not drive on"
+echo "launch: controller restarted after SIGKILL (the robot at rest meanwhile, then driving on), $commands commands, all stopped on SIGINT"
