@@ -25,6 +25,17 @@ stop_logger
 "$check" "$log" "$work/window.lcmlog" GROUND_PLANE GROUND_PLANE 0 0 || fail "the filter let GROUND_PLANE through"
 "$check" "$log" "$work/window.lcmlog" DEPTH DEPTH_REPLAY 0 17 || fail "the window: 17 DEPTH from 0.3 s on"
 
+# Twice through the log; then step by step with three Enters: GROUND_PLANE and 3 DEPTH go out.
+start_logger "$work/loop.lcmlog"
+sleep 0.2
+"$logplayer" -q --speed 4 --loop 2 "$log"
+printf '\n\n\n' | "$logplayer" -q --step --rename DEPTH=DEPTH_STEP "$log" > "$work/step.log" 2>&1
+stop_logger
+"$check" "$log" "$work/loop.lcmlog" DEPTH DEPTH 0 52 || fail "--loop 2: not every DEPTH twice"
+# GROUND_PLANE: twice by the loop, once more by the stepped run (only DEPTH waits for Enter).
+"$check" "$log" "$work/loop.lcmlog" GROUND_PLANE GROUND_PLANE 0 3 || fail "GROUND_PLANE: twice looped and once stepped"
+"$check" "$log" "$work/loop.lcmlog" DEPTH DEPTH_STEP 0 3 || fail "--step: three Enters, three frames"
+
 # Lockstep with the detector: every well-formed frame is answered before the next goes out.
 "$detector" --plane "" > "$work/detector.log" 2>&1 &
 detector_pid=$!
