@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   app.add_option("--rename", renames, "FROM=TO: publish channel FROM as TO (repeatable)");
   app.add_flag("--step", step, "wait for Enter before each lockstep-channel message (DEPTH)");
   app.add_flag("--lockstep", lockstep, "send the next DEPTH only when the last one's DEPTH_VALIDITY came back");
-  app.add_option("--lockstep-channel", lockstep_channel, "the channel paced by --lockstep and --step (after renames)");
+  app.add_option("--lockstep-channel", lockstep_channel, "the channel paced by --lockstep and --step (its name in the log)");
   app.add_option("--answer-channel", answer_channel, "what --lockstep waits for, matched by utime");
   app.add_option("--lockstep-timeout-s", lockstep_timeout_s, "give up waiting for an answer after this long");
   app.add_flag("-q,--quiet", quiet, "no progress line");
@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
            e = log.readNextEvent(), ++position) {
         if (position != plan[next].index) continue;
         const PlannedEvent& p = plan[next++];
-        const bool paced = p.channel == lockstep_channel;
+        const bool paced = e->channel == lockstep_channel;  // by its name in the log
         if (step && paced) {
           std::fprintf(stderr, "\n%s at %.3f s: Enter to send ", p.channel.c_str(), p.due_us * 1e-6 * options.speed);
           std::string line;
