@@ -3,14 +3,14 @@
 # controller as separate processes, recorded by lcm-logger, then summarised with pictures.
 #   scripts/run_scenario.sh --world worlds/open_room.yaml [--seed 1] [--profile normal|high_speed]
 #       [--duration-s 60] [--mode lockstep|realtime] [--out out/scenario/NAME] [--no-poles]
-#       [--no-blind-rule] [report checks: --require-no-collisions --min-distance-m X ...]
+#       [--no-blind-rule] [--drop-depth SHARE] [report checks: --require-no-collisions --min-distance-m X ...]
 # Expects a built tree (scripts/build.sh); POLEGUARD_BUILD_DIR chooses it.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/scripts/private_bus.sh" "$@"
 build=${POLEGUARD_BUILD_DIR:-$root/build}
 
-world="" seed=1 profile=normal duration=60 mode=lockstep out="" poles=true blind_ratio=0.4
+world="" seed=1 profile=normal duration=60 mode=lockstep out="" poles=true blind_ratio=0.4 drop=0
 checks=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -22,6 +22,7 @@ while [ $# -gt 0 ]; do
     --out) out=$2; shift 2 ;;
     --no-poles) poles=false; shift ;;
     --no-blind-rule) blind_ratio=1.0; shift ;;
+    --drop-depth) drop=$2; shift 2 ;;
     --require-no-collisions|--require-collisions|--require-pass-under) checks+=("$1"); shift ;;
     --min-distance-m|--min-moving-share) checks+=("$1" "$2"); shift 2 ;;
     *) echo "run_scenario.sh: unknown argument $1" >&2; exit 2 ;;
@@ -67,7 +68,7 @@ for pid in "${pids[@]}"; do
   kill -0 "$pid" 2>/dev/null || { echo "a process of the stack did not start:"; cat "$out"/detector.log "$out"/controller.log; exit 1; }
 done
 status=0
-"$build/simulator/poleguard_simulator" --world "$world" --seed "$seed" --mode "$mode" --duration-s "$duration" \
+"$build/simulator/poleguard_simulator" --world "$world" --seed "$seed" --mode "$mode" --duration-s "$duration" --drop-depth "$drop" \
   --snapshot-dir "$out/snapshots" --snapshot-every-s "$(awk -v d="$duration" 'BEGIN { print (d > 12 ? d / 6 : 2) }')" \
   > "$out/simulator.log" 2>&1 || status=$?
 sleep 0.3

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <random>
 #include <thread>
 
 #include <unistd.h>
@@ -162,6 +163,9 @@ int main(int argc, char** argv) {
                  "calibrate on the clear floor at the start pose, write this plane file and exit");
   app.add_option("--snapshot-dir", snapshot_dir, "write a depth frame (16-bit PNG) here every --snapshot-every-s");
   std::string p2os_tcp;
+  double drop_depth = 0.0;
+  app.add_option("--drop-depth", drop_depth, "lose this share of DEPTH frames, at random (seeded), to test message loss")
+      ->check(CLI::Range(0.0, 0.9));
   app.add_option("--p2os-tcp", p2os_tcp,
                  "real time: be the robot's side of P2OS on 127.0.0.1:PORT for base_driver (instead of VELOCITY_COMMAND)");
   app.add_option("--snapshot-every-s", snapshot_every_s, "simulated seconds between snapshots")->check(CLI::PositiveNumber);
@@ -209,13 +213,19 @@ int main(int argc, char** argv) {
     const std::int64_t wall_start = wallClockMicros();
     int exit_code = 0;
     std::int64_t render_us = 0, publish_us = 0, wait_us = 0;  // where a frame's time goes
+    std::mt19937_64 drop_random(seed ^ 0x5DEECE66Dull);
+    std::int64_t dropped_frames = 0, last_command_seq = 0;
+    double last_linear = 0.0, last_angular = 0.0;
     while (!stopRequested() && (duration_s == 0.0 || sim.timeS() < duration_s - 1e-9)) {
       const std::int64_t utime = lockstep ? kStartUtime + seq * period_us : wallClockMicros();
       const std::int64_t t0 = steadyClockMicros();
       sim.renderFrame(utime, seq, frame);
       const std::int64_t t1 = steadyClockMicros();
       const depth_image_t depth_msg = depthToMessage(frame, compression);
-      lcm->publish(channels::kDepth, &depth_msg);
+      // Message loss, if asked for: the frame is rendered (the noise stream stays the same) but not sent.
+      const bool dropped = drop_depth > 0.0 && static_cast<double>(drop_random() >> 11) * 0x1.0p-53 < drop_depth;
+      if (!dropped) lcm->publish(channels::kDepth, &depth_msg);
+      dropped_frames += dropped;
       render_us += t1 - t0;
       publish_us += steadyClockMicros() - t1;
       const sim_truth_t truth = truthMessage(sim, utime, seq);
@@ -226,7 +236,12 @@ int main(int argc, char** argv) {
         next_snapshot_s += snapshot_every_s;
       }
       double linear = 0.0, angular = 0.0;
-      if (lockstep) {
+      if (lockstep && dropped) {
+        // No frame, no command: the base keeps the last one until it is stale, as base_driver does.
+        const bool fresh = (seq - last_command_seq) * period_s <= config.command_timeout_s;
+        linear = fresh ? last_linear : 0.0;
+        angular = fresh ? last_angular : 0.0;
+      } else if (lockstep) {
         // Wait for this frame's command; send the frame again now and then (at start-up the
         // pipeline may not be listening yet, and UDP may lose a frame).
         const std::int64_t waited_from = steadyClockMicros();
@@ -248,8 +263,9 @@ int main(int argc, char** argv) {
         }
         if (exit_code != 0) break;
         wait_us += steadyClockMicros() - waited_from;
-        linear = command.linear;
-        angular = command.angular;
+        linear = last_linear = command.linear;
+        angular = last_angular = command.angular;
+        last_command_seq = seq;
       } else {
         next_tick += std::chrono::microseconds(period_us);
         while (!stopRequested()) {
@@ -285,6 +301,7 @@ int main(int argc, char** argv) {
     const double wall_s = (wallClockMicros() - wall_start) * 1e-6;
     spdlog::info("{:.1f} s simulated in {:.1f} s ({:.1f}x real time): {:.2f} m travelled, {} collisions", sim.timeS(),
                  wall_s, wall_s > 0 ? sim.timeS() / wall_s : 0.0, t.distance_travelled_m, t.collisions_total);
+    if (drop_depth > 0.0) spdlog::info("{} of {} DEPTH frames dropped on purpose", dropped_frames, seq);
     if (seq > 0)
       spdlog::info("per frame: {:.2f} ms rendering, {:.2f} ms publishing DEPTH, {:.2f} ms waiting for the command",
                    render_us * 1e-3 / seq, publish_us * 1e-3 / seq, wait_us * 1e-3 / seq);
