@@ -15,3 +15,6 @@ target_link_libraries(poleguard_fakenect_dump PRIVATE poleguard::depth_message p
 add_executable(poleguard_scenario_report scenario_report.cpp)
 target_link_libraries(poleguard_scenario_report PRIVATE poleguard::simulator_io poleguard::detector_io poleguard::lcmtypes
   poleguard::common PkgConfig::LCM CLI11::CLI11 OpenCV::imgproc OpenCV::imgcodecs OpenCV::core)
+
+add_executable(poleguard_latency_report latency_report.cpp)
+target_link_libraries(poleguard_latency_report PRIVATE poleguard::lcmtypes poleguard::common PkgConfig::LCM)

@@ -217,10 +217,12 @@ int main(int argc, char** argv) {
     std::int64_t dropped_frames = 0, last_command_seq = 0;
     double last_linear = 0.0, last_angular = 0.0;
     while (!stopRequested() && (duration_s == 0.0 || sim.timeS() < duration_s - 1e-9)) {
-      const std::int64_t utime = lockstep ? kStartUtime + seq * period_us : wallClockMicros();
       const std::int64_t t0 = steadyClockMicros();
-      sim.renderFrame(utime, seq, frame);
+      sim.renderFrame(0, seq, frame);
       const std::int64_t t1 = steadyClockMicros();
+      // Real time: the frame is "captured" as it goes out, so that latency downstream starts at DEPTH.
+      const std::int64_t utime = lockstep ? kStartUtime + seq * period_us : wallClockMicros();
+      frame.utime = utime;
       const depth_image_t depth_msg = depthToMessage(frame, compression);
       // Message loss, if asked for: the frame is rendered (the noise stream stays the same) but not sent.
       const bool dropped = drop_depth > 0.0 && static_cast<double>(drop_random() >> 11) * 0x1.0p-53 < drop_depth;

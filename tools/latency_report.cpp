@@ -1,0 +1,38 @@
+// poleguard_latency_report: end-to-end latency from an lcm-logger file recorded beside base_driver:
+// for each VELOCITY_COMMAND, its receive time minus its utime (the DEPTH frame's capture time, which
+// the simulator in real time sets as it publishes the frame). Prints count, median, p99 and worst.
+#include <lcm/lcm-cpp.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+#include "poleguard/common/message_checks.hpp"
+#include "poleguard/velocity_command_t.hpp"
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s LOG\n", argv[0]);
+    return 2;
+  }
+  lcm::LogFile log(argv[1], "r");
+  if (!log.good()) {
+    std::fprintf(stderr, "cannot read %s\n", argv[1]);
+    return 2;
+  }
+  std::vector<double> ms;
+  for (const lcm::LogEvent* e = log.readNextEvent(); e; e = log.readNextEvent()) {
+    if (e->channel != "VELOCITY_COMMAND") continue;
+    poleguard::velocity_command_t c{};
+    if (!poleguard::decodeMessage(c, e->data, e->datalen) || c.utime <= 0) continue;
+    ms.push_back((e->timestamp - c.utime) / 1000.0);
+  }
+  if (ms.empty()) {
+    std::printf("no VELOCITY_COMMAND with a source frame in %s\n", argv[1]);
+    return 1;
+  }
+  std::sort(ms.begin(), ms.end());
+  auto at = [&](double q) { return ms[std::min(ms.size() - 1, static_cast<std::size_t>(q * ms.size()))]; };
+  std::printf("commands %zu  median %.2f ms  p99 %.2f ms  worst %.2f ms\n", ms.size(), at(0.5), at(0.99), ms.back());
+  return 0;
+}
