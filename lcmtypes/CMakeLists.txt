@@ -11,3 +11,8 @@ poleguard_add_lcmtypes(poleguard_lcmtypes
     sim_truth_t.lcm
     velocity_command_t.lcm)
 add_library(poleguard::lcmtypes ALIAS poleguard_lcmtypes)
+# lcm-gen 1.3.1's C++ decodes doubles and floats by writing them through int64_t* and int32_t*
+# (__double_decode_array casts), which breaks strict aliasing: with -O3 a value-initialised message
+# read its double and float fields back as 0 after a successful decode. Everything that includes the
+# generated headers gets -fno-strict-aliasing.
+target_compile_options(poleguard_lcmtypes INTERFACE -fno-strict-aliasing)

@@ -130,3 +130,7 @@ add_test(NAME system.two_hosts_over_a_veth_pair COMMAND ${CMAKE_CURRENT_SOURCE_D
 set_tests_properties(system.two_hosts_over_a_veth_pair PROPERTIES TIMEOUT 120)
 add_test(NAME system.launch_restarts_and_stops_the_stack COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/launch_system_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(system.launch_restarts_and_stops_the_stack PROPERTIES TIMEOUT 120)
+add_executable(poleguard_check_fault_stop check_fault_stop.cpp)
+target_link_libraries(poleguard_check_fault_stop PRIVATE poleguard::lcmtypes poleguard::common PkgConfig::LCM)
+add_test(NAME system.killed_processes_stop_the_robot_and_restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/kill_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(system.killed_processes_stop_the_robot_and_restart PROPERTIES TIMEOUT 120)

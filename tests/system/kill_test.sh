@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Faults in real time: the stack under poleguard_launch (simulator over P2OS, base_driver, detector,
+# controller) on a private bus; the detector, the controller and base_driver are each killed with
+# SIGKILL while the robot drives. The robot must come to rest within 300 ms plus what its
+# deceleration needs (detector, controller: a zero command from the controller's stale check or
+# base_driver's stale stop), or within the emulated Pioneer's 2 s watchdog (base_driver); restarted
+# 3 s later, the stack must drive on. Timing from SIM_TRUTH's wall-clock utime.
+#   kill_test.sh BUILD_DIR
+set -euo pipefail
+source "$(dirname "$0")/../../scripts/private_bus.sh" "$@"
+source "$(dirname "$0")/lib.sh"
+build=$1
+root=$(cd "$(dirname "$0")/../.." && pwd)
+world=$root/worlds/bridges.yaml
+cat > "$work/launch.yaml" <<YAML
+log_dir: $work/logs
+record: {enabled: true, file: $work/bus.lcmlog, channels: "SIM_TRUTH|VELOCITY_COMMAND"}
+restart_delay_s: 3.0
+processes:
+  - {name: calibration, once: true, command: [$build/simulator/poleguard_simulator, --world, $world, --write-calibration, $work/plane.yaml]}
+  - {name: simulator, command: [$build/simulator/poleguard_simulator, --world, $world, --mode, realtime, --duration-s, "0",
+     --p2os-tcp, "127.0.0.1:8107"]}
+  - {name: base_driver, command: [$build/base_driver/poleguard_base_driver, --tcp, "127.0.0.1:8107"]}
+  - {name: detector, command: [$build/detector/poleguard_detector, --plane, $work/plane.yaml]}
+  - {name: controller, command: [$build/controller/poleguard_controller]}
+YAML
+"$build/launch/poleguard_launch" "$work/launch.yaml" > "$work/launch.log" 2>&1 &
+launch_pid=$!
+pid_of() { grep -o "$1 started (pid [0-9]*" "$work/launch.log" | tail -n 1 | grep -o '[0-9]*$'; }
+now_us() { date +%s%6N; }
+sleep 7
+kills=()
+for victim in detector controller base_driver; do
+  kills+=("$victim:$(now_us)")
+  kill -KILL "$(pid_of "$victim")"
+  sleep 6.5  # 3 s to the restart, then driving on
+done
+kill -INT "$launch_pid"
+wait "$launch_pid" || fail "poleguard_launch exited with an error"
+cat "$work/launch.log"
+for entry in "${kills[@]}"; do
+  victim=${entry%%:*} at=${entry##*:}
+  allowed=0.75   # 0.3 s to a zero command, 0.4 s braking from 0.2 m/s at the emulator's 0.6 m/s^2, a frame
+  [ "$victim" = base_driver ] && allowed=2.5   # the Pioneer's 2 s watchdog, then braking
+  "$build/tests/poleguard_check_fault_stop" "$work/bus.lcmlog" "$at" "$allowed" 6.5 ||
+    fail "after killing $victim the robot did not stop within $allowed s, or did not drive on"
+done
+echo "kill test: the robot stopped after each kill and drove on after each restart"
