@@ -3,14 +3,14 @@
 # controller as separate processes, recorded by lcm-logger, then summarised with pictures.
 #   scripts/run_scenario.sh --world worlds/open_room.yaml [--seed 1] [--profile normal|high_speed]
 #       [--duration-s 60] [--mode lockstep|realtime] [--out out/scenario/NAME] [--no-poles]
-#       [--no-blind-rule] [--drop-depth SHARE] [report checks: --require-no-collisions --min-distance-m X ...]
+#       [--no-blind-rule] [--drop-depth SHARE] [--bad-input RATE] [report checks: --require-no-collisions --min-distance-m X ...]
 # Expects a built tree (scripts/build.sh); POLEGUARD_BUILD_DIR chooses it.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/scripts/private_bus.sh" "$@"
 build=${POLEGUARD_BUILD_DIR:-$root/build}
 
-world="" seed=1 profile=normal duration=60 mode=lockstep out="" poles=true blind_ratio=0.4 drop=0
+world="" seed=1 profile=normal duration=60 mode=lockstep out="" poles=true blind_ratio=0.4 drop=0 bad_rate=0
 checks=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -23,6 +23,7 @@ while [ $# -gt 0 ]; do
     --no-poles) poles=false; shift ;;
     --no-blind-rule) blind_ratio=1.0; shift ;;
     --drop-depth) drop=$2; shift 2 ;;
+    --bad-input) bad_rate=$2; shift 2 ;;
     --require-no-collisions|--require-collisions|--require-pass-under) checks+=("$1"); shift ;;
     --min-distance-m|--min-moving-share) checks+=("$1" "$2"); shift 2 ;;
     *) echo "run_scenario.sh: unknown argument $1" >&2; exit 2 ;;
@@ -63,6 +64,10 @@ pids+=($!)
 pids+=($!)
 "$build/controller/poleguard_controller" -c "$out/controller.yaml" > "$out/controller.log" 2>&1 &
 pids+=($!)
+if [ "$bad_rate" != 0 ]; then  # bad messages on every channel, throughout
+  "$build/tools/poleguard_bad_input" --rate "$bad_rate" --duration 3600 --seed "$seed" > "$out/bad_input.log" 2>&1 &
+  pids+=($!)
+fi
 sleep 0.5
 for pid in "${pids[@]}"; do
   kill -0 "$pid" 2>/dev/null || { echo "a process of the stack did not start:"; cat "$out"/detector.log "$out"/controller.log; exit 1; }

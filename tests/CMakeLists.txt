@@ -134,3 +134,11 @@ add_executable(poleguard_check_fault_stop check_fault_stop.cpp)
 target_link_libraries(poleguard_check_fault_stop PRIVATE poleguard::lcmtypes poleguard::common PkgConfig::LCM)
 add_test(NAME system.killed_processes_stop_the_robot_and_restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/kill_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(system.killed_processes_stop_the_robot_and_restart PROPERTIES TIMEOUT 120)
+add_executable(poleguard_check_status_rejects check_status_rejects.cpp)
+target_link_libraries(poleguard_check_status_rejects PRIVATE poleguard::lcmtypes poleguard::common PkgConfig::LCM)
+# 0.4 x top speed x 30 s, as the scenario suite asks.
+add_test(NAME scenario.bad_input.open_room.normal
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/bad_input_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}/worlds/open_room.yaml normal 2.4)
+add_test(NAME scenario.bad_input.specular_table.high_speed
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/bad_input_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}/worlds/specular_table.yaml high_speed 9.6)
+set_tests_properties(scenario.bad_input.open_room.normal scenario.bad_input.specular_table.high_speed PROPERTIES TIMEOUT 300)

@@ -18,3 +18,6 @@ target_link_libraries(poleguard_scenario_report PRIVATE poleguard::simulator_io 
 
 add_executable(poleguard_latency_report latency_report.cpp)
 target_link_libraries(poleguard_latency_report PRIVATE poleguard::lcmtypes poleguard::common PkgConfig::LCM)
+
+add_executable(poleguard_bad_input bad_input.cpp)
+target_link_libraries(poleguard_bad_input PRIVATE poleguard::lcmtypes poleguard::process_shell CLI11::CLI11)

@@ -32,6 +32,8 @@ using namespace poleguard;
 
 constexpr std::int64_t kStartUtime = 1'700'000'000'000'000;  // lockstep runs start here, whatever the date
 
+// The newest command: one whose source frame is older than the last one's is stale (or forged) and
+// rejected, as is one that does not decode or holds NaN or Inf.
 struct LatestCommand {
   double linear = 0.0, angular = 0.0;
   std::int64_t utime = -1;
@@ -40,11 +42,19 @@ struct LatestCommand {
   LogRateLimiter log_limit;
   void onCommand(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     ++received;
-    velocity_command_t msg;
-    if (!decodeMessage(msg, rbuf->data, static_cast<int>(rbuf->data_size)) || !std::isfinite(msg.linear_mps) ||
-        !std::isfinite(msg.angular_radps)) {
+    velocity_command_t msg{};
+    std::string why;
+    if (!decodeMessage(msg, rbuf->data, static_cast<int>(rbuf->data_size))) why = "does not decode";
+    else if (!std::isfinite(msg.linear_mps) || !std::isfinite(msg.angular_radps)) why = "holds NaN or Inf";
+    else if (msg.reason == velocity_command_t::REASON_STOP && msg.utime == 0) {
+      // A controller's STOP as it exits (no source frame): obeyed at once.
+      linear = angular = 0.0;
+      received_us = steadyClockMicros();
+      return;
+    } else if (msg.utime < utime) why = "is older than the last command";
+    if (!why.empty()) {
       ++rejected;
-      warnLimited(log_limit, "VELOCITY_COMMAND of " + std::to_string(rbuf->data_size) + " bytes rejected");
+      warnLimited(log_limit, "VELOCITY_COMMAND of " + std::to_string(rbuf->data_size) + " bytes rejected: " + why);
       return;
     }
     linear = msg.linear_mps;
