@@ -21,3 +21,6 @@ target_link_libraries(poleguard_latency_report PRIVATE poleguard::lcmtypes poleg
 
 add_executable(poleguard_bad_input bad_input.cpp)
 target_link_libraries(poleguard_bad_input PRIVATE poleguard::lcmtypes poleguard::process_shell CLI11::CLI11)
+
+add_executable(poleguard_noisy_line noisy_line.cpp)
+target_link_libraries(poleguard_noisy_line PRIVATE poleguard::p2os_transport poleguard::process_shell CLI11::CLI11)

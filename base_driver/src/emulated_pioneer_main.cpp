@@ -3,6 +3,8 @@
 // it integrated.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+
 #include <unistd.h>
 
 #include <cmath>
@@ -50,6 +52,7 @@ int main(int argc, char** argv) {
     EmulatedPioneer robot(params);
     installStopSignalHandlers();
     bool was_open = false, was_enabled = false, was_expired = false, was_moving = false;
+    double max_linear = 0.0;
     const std::int64_t start = steadyClockMicros();
     std::uint8_t buffer[512];
     while (!stopRequested()) {
@@ -78,6 +81,7 @@ int main(int argc, char** argv) {
       if (robot.motorsEnabled() != was_enabled) std::printf("motors %s\n", robot.motorsEnabled() ? "enabled" : "disabled");
       if (robot.watchdogExpired() != was_expired)
         std::printf("watchdog %s\n", robot.watchdogExpired() ? "expired: halting" : "cleared");
+      max_linear = std::max(max_linear, std::abs(robot.linearMps()));
       const bool moving = std::abs(robot.linearMps()) > 1e-6 || std::abs(robot.angularRadps()) > 1e-6;
       if (moving != was_moving)
         std::printf("%s at %.3f s\n", moving ? "moving" : "stopped", (steadyClockMicros() - start) * 1e-6);
@@ -87,8 +91,12 @@ int main(int argc, char** argv) {
       was_expired = robot.watchdogExpired();
       std::fflush(stdout);
     }
-    std::printf("final x_m %.4f y_m %.4f theta_rad %.4f linear_mps %.4f commands %d\n", robot.xMetres(),
-                robot.yMetres(), robot.thetaRadians(), robot.linearMps(), robot.commandsReceived());
+    const auto& pc = robot.parserCounters();
+    std::printf("final x_m %.4f y_m %.4f theta_rad %.4f linear_mps %.4f commands %d max_linear_mps %.4f "
+                "bad_checksums %lld bad_lengths %lld skipped_bytes %lld\n",
+                robot.xMetres(), robot.yMetres(), robot.thetaRadians(), robot.linearMps(), robot.commandsReceived(),
+                max_linear, static_cast<long long>(pc.bad_checksums), static_cast<long long>(pc.bad_lengths),
+                static_cast<long long>(pc.skipped_bytes));
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "poleguard_emulated_pioneer: %s\n", e.what());
