@@ -15,14 +15,6 @@
 namespace {
 using namespace poleguard;
 
-std::pair<std::string, int> hostPort(const std::string& s) {
-  const auto colon = s.rfind(':');
-  if (colon == std::string::npos) throw std::invalid_argument("want host:port, not '" + s + "'");
-  const std::string host = s.substr(0, colon);
-  if (host != "127.0.0.1" && host != "localhost") throw std::invalid_argument("loopback only, not " + host);
-  return {host, std::stoi(s.substr(colon + 1))};
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -39,8 +31,8 @@ int main(int argc, char** argv) {
   app.add_option("--seed", seed, "seed");
   CLI11_PARSE(app, argc, argv);
   try {
-    const auto [listen_host, listen_port] = hostPort(listen);
-    const auto [to_host, to_port] = hostPort(to);
+    const auto [listen_host, listen_port] = p2os::loopbackHostPort(listen);
+    const auto [to_host, to_port] = p2os::loopbackHostPort(to);
     const int listener = p2os::listenTcp(listen_host, listen_port);
     installStopSignalHandlers();
     std::mt19937_64 rng(seed);

@@ -32,19 +32,14 @@ int main(int argc, char** argv) {
   app.add_option("--watchdog-s", params.watchdog_s, "halt when no command has come for this long");
   CLI11_PARSE(app, argc, argv);
   try {
-    const auto colon = tcp.rfind(':');
-    if (!use_pty && colon == std::string::npos) throw std::invalid_argument("--tcp wants host:port, got '" + tcp + "'");
-    const std::string host = tcp.substr(0, colon);
-    if (!use_pty && host != "127.0.0.1" && host != "localhost")
-      throw std::invalid_argument("the emulator listens on loopback only, not " + host);
-
     int listener = -1, client = -1;
     if (use_pty) {
       std::string device;
       client = openPseudoTerminal(&device);
       std::printf("pty %s\n", device.c_str());
     } else {
-      listener = listenTcp(host, std::stoi(tcp.substr(colon + 1)));
+      const auto [host, port] = loopbackHostPort(tcp);
+      listener = listenTcp(host, port);
       std::printf("listening on %s\n", tcp.c_str());
     }
     std::fflush(stdout);

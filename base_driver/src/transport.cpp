@@ -155,4 +155,19 @@ long readSome(int fd, std::uint8_t* buffer, std::size_t size, int timeout_ms) {
   return -1;
 }
 
+std::pair<std::string, int> loopbackHostPort(const std::string& host_port) {
+  const auto colon = host_port.rfind(':');
+  if (colon == std::string::npos) throw std::invalid_argument("want 127.0.0.1:PORT, not '" + host_port + "'");
+  const std::string host = host_port.substr(0, colon);
+  if (host != "127.0.0.1" && host != "localhost")
+    throw std::invalid_argument("loopback only (127.0.0.1:PORT), not '" + host_port + "'");
+  int port = -1;
+  try {
+    port = std::stoi(host_port.substr(colon + 1));
+  } catch (const std::logic_error&) {
+  }
+  if (port <= 0 || port > 65535) throw std::invalid_argument("no port in '" + host_port + "'");
+  return {host, port};
+}
+
 }  // namespace poleguard::p2os

@@ -80,15 +80,16 @@ int main(int argc, char** argv) {
     const auto started = std::chrono::steady_clock::now();
     auto last_progress = started;
     const std::int64_t pass_us = passDurationUs(index, options);
+    // Every pass sends the same events at the same offsets from its own start.
+    const std::vector<PlannedEvent> plan = planPass(index, options);
+    if (plan.empty()) throw std::runtime_error("no event of the log is in the window and the channel filter");
+    const double span_s = plan.back().due_us * 1e-6;
     for (int pass = 0; !stopRequested() && (options.loops == 0 || pass < options.loops); ++pass) {
       if (pass > 0 && !lockstep && !step) {
         // The next pass starts one window's span after the last began.
         const auto due = started + std::chrono::microseconds(pass * pass_us);
         while (!stopRequested() && std::chrono::steady_clock::now() < due) lcm->handleTimeout(20);
       }
-      const std::vector<PlannedEvent> plan = planPass(index, options);
-      if (plan.empty()) throw std::runtime_error("no event of the log is in the window and the channel filter");
-      const double span_s = plan.back().due_us * 1e-6;
       lcm::LogFile log(log_path, "r");
       const auto pass_start = std::chrono::steady_clock::now();
       std::size_t next = 0, position = 0;

@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <memory>
 #include <random>
-#include <thread>
 
 #include <unistd.h>
 
@@ -69,11 +68,8 @@ struct LatestCommand {
 class PioneerLink {
  public:
   PioneerLink(const std::string& host_port, p2os::EmulatorParams params) : robot_(params) {
-    const auto colon = host_port.rfind(':');
-    const std::string host = colon == std::string::npos ? "" : host_port.substr(0, colon);
-    if (host != "127.0.0.1" && host != "localhost")
-      throw std::invalid_argument("--p2os-tcp listens on loopback only: give 127.0.0.1:PORT, not '" + host_port + "'");
-    listener_ = p2os::listenTcp(host, std::stoi(host_port.substr(colon + 1)));
+    const auto [host, port] = p2os::loopbackHostPort(host_port);
+    listener_ = p2os::listenTcp(host, port);
   }
   ~PioneerLink() {
     if (client_ >= 0) close(client_);

@@ -21,9 +21,9 @@ sleep 0.5
 "$build/base_driver/poleguard_base_driver" --tcp 127.0.0.1:8103 > "$work/base_driver.log" 2>&1 &
 "$build/detector/poleguard_detector" --plane "$work/plane.yaml" > "$work/detector.log" 2>&1 &
 "$build/controller/poleguard_controller" > "$work/controller.log" 2>&1 &
+# The log's lone GROUND_PLANE, once each time round (every 0.8 s).
 "$build/logplayer/poleguard_logplayer" -q --loop 0 --channels GROUND_PLANE "$fixtures/detector_replay_input.lcmlog" \
   > "$work/logplayer.log" 2>&1 &
-# The lone GROUND_PLANE of the log every time round: about once a second.
 DISPLAY=:87 POLEGUARD_BUILD_DIR=$build "$root/scripts/run_lcm_spy.sh" > "$work/spy.log" 2>&1 &
 spy_pid=$!
 "$build/viewer/poleguard_viewer" --headless --plane "$work/plane.yaml" --snapshot-dir "$work/viewer" --every-s 1 \

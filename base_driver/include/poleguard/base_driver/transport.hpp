@@ -4,6 +4,7 @@
 // only; the cores above never see a descriptor.
 #include <cstdint>
 #include <string>
+#include <utility>
 
 namespace poleguard::p2os {
 
@@ -11,6 +12,9 @@ namespace poleguard::p2os {
 int openSerialPort(const std::string& path, int baud);  // baud: 9600, 19200, 38400, 57600 or 115200
 int connectTcp(const std::string& host, int port);
 int listenTcp(const std::string& host, int port);
+// "127.0.0.1:PORT" (or "localhost:PORT") into host and port; the emulators and test relays serve on
+// loopback only. Throws std::invalid_argument naming what is wrong.
+std::pair<std::string, int> loopbackHostPort(const std::string& host_port);
 int acceptClient(int listener);  // -1 if none is waiting (non-blocking listener)
 // A pseudo-terminal in raw mode; returns the master side and sets *device to the slave's path.
 int openPseudoTerminal(std::string* device);
