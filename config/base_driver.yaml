@@ -5,7 +5,7 @@ tcp_host: 127.0.0.1          # MobileSim or poleguard_emulated_pioneer
 tcp_port: 8101
 max_linear_mps: 0.8          # commands are clamped to these, and to the robot's own top speeds
 max_angular_radps: 5.2359    # 300 deg/s, the P3-AT's absolute cap (the paper's 5.6 rad/s is clamped here)
-command_timeout_s: 0.25      # no VELOCITY_COMMAND for this long: stop
+command_timeout_s: 0.2       # no VELOCITY_COMMAND for this long: stop (at most 0.25)
 keepalive_s: 0.5             # a command or PULSE at least this often
 handshake_retry_s: 1.0
 sip_timeout_s: 2.0           # no SIP for this long: the link is lost, reconnect

@@ -26,6 +26,6 @@ frame_rate_hz: 30.0
 compress_depth: false          # zstd on DEPTH
 lockstep_republish_s: 1.0      # lockstep: send a frame again when its command has not come
 lockstep_give_up_s: 60.0       # lockstep: give up (exit 3) after this long without a command
-command_timeout_s: 0.25        # real time: the robot stops when commands stop
+command_timeout_s: 0.2         # the robot stops when commands stop this long (base_driver's timeout)
 lcm_url: ""
 status_period_s: 1.0

@@ -133,7 +133,10 @@ set_tests_properties(system.launch_restarts_and_stops_the_stack PROPERTIES TIMEO
 add_executable(poleguard_check_fault_stop check_fault_stop.cpp)
 target_link_libraries(poleguard_check_fault_stop PRIVATE poleguard::lcmtypes poleguard::common PkgConfig::LCM)
 add_test(NAME system.killed_processes_stop_the_robot_and_restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/kill_test.sh ${CMAKE_BINARY_DIR})
-set_tests_properties(system.killed_processes_stop_the_robot_and_restart PROPERTIES TIMEOUT 120)
+add_test(NAME system.killed_sensor_source_stops_the_robot_and_restarts
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/kill_sensor_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(system.killed_processes_stop_the_robot_and_restart system.killed_sensor_source_stops_the_robot_and_restarts
+  PROPERTIES TIMEOUT 120)
 add_executable(poleguard_check_status_rejects check_status_rejects.cpp)
 target_link_libraries(poleguard_check_status_rejects PRIVATE poleguard::lcmtypes poleguard::common PkgConfig::LCM)
 # 0.4 x top speed x 30 s, as the scenario suite asks.

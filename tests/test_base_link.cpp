@@ -34,7 +34,8 @@ struct Wire {
       now += 10'000;
       const Bytes sip = robot.advance(now);
       if (!sip.empty()) toLink(sip);
-      if (now % 50'000 == 0) {
+      const auto stale_stop_due = link.staleStopDueUs();
+      if (now % 50'000 == 0 || (stale_stop_due && now >= *stale_stop_due)) {
         on_tick(now);
         const Bytes out = link.tick(now);
         if (!out.empty()) toRobot(out);
@@ -120,19 +121,25 @@ TEST(BaseLink, StaleCommandsStopTheRobotWithin250ms) {
   wire.run(1.5, [&](std::int64_t now) { link.setCommand(0.2, 0.3, now); });
   ASSERT_GT(robot.linearMps(), 0.15);
   const std::int64_t last_command = wire.now;
-  const std::size_t before = wire.sent_to_robot.size();
-  // No more commands: within 250 ms (and one 50 ms tick) the link sends VEL 0 and RVEL 0.
-  wire.run(0.3);
   const Bytes stop = [] {
     Bytes b = command(Command::kVel, 0);
     const Bytes r = command(Command::kRotVel, 0);
     b.insert(b.end(), r.begin(), r.end());
     return b;
   }();
-  const Bytes after(wire.sent_to_robot.begin() + static_cast<std::ptrdiff_t>(before), wire.sent_to_robot.end());
-  ASSERT_GE(after.size(), stop.size());
-  EXPECT_TRUE(std::search(after.begin(), after.end(), stop.begin(), stop.end()) != after.end());
-  EXPECT_LE(wire.now - last_command, 300'000);
+  // No more commands: the link sends VEL 0 and RVEL 0 once the last is 200 ms old (the default),
+  // on time, not at its next 50 ms tick (the wire steps 10 ms).
+  const std::size_t before = wire.sent_to_robot.size();
+  std::int64_t stop_sent = -1;
+  while (stop_sent < 0 && wire.now - last_command < 1'000'000) {
+    wire.run(0.01);
+    const Bytes after(wire.sent_to_robot.begin() + static_cast<std::ptrdiff_t>(before), wire.sent_to_robot.end());
+    if (std::search(after.begin(), after.end(), stop.begin(), stop.end()) != after.end()) stop_sent = wire.now;
+  }
+  ASSERT_GE(stop_sent, 0) << "no stop within a second";
+  EXPECT_GT(stop_sent - last_command, 200'000);
+  EXPECT_LE(stop_sent - last_command, 210'000);
+  EXPECT_FALSE(link.staleStopDueUs().has_value());
   // The robot then brakes at its deceleration (0.6 m/s^2): stopped well within a second.
   wire.run(0.7);
   EXPECT_EQ(robot.linearMps(), 0.0);

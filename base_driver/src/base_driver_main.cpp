@@ -160,7 +160,8 @@ int main(int argc, char** argv) {
           lcm->publish(channels::kBaseState, &state);
           ++counters.published;
         }
-        if (steadyClockMicros() >= next_tick_us) {
+        const auto stale_stop_due = link.staleStopDueUs();
+        if (steadyClockMicros() >= next_tick_us || (stale_stop_due && steadyClockMicros() >= *stale_stop_due)) {
           next_tick_us = steadyClockMicros() + 50'000;
           const Bytes out = link.tick(steadyClockMicros());
           if (!out.empty() && !writeAll(fd, out.data(), out.size())) {

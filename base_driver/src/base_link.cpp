@@ -140,6 +140,11 @@ Bytes BaseLink::motionCommands(double linear_mps, double angular_radps, std::int
   return out;
 }
 
+std::optional<std::int64_t> BaseLink::staleStopDueUs() const {
+  if (state_ != LinkState::kOpen || stopped_for_staleness_ || command_us_ < 0) return std::nullopt;
+  return command_us_ + static_cast<std::int64_t>(params_.command_timeout_s * 1e6) + 1;
+}
+
 Bytes BaseLink::tick(std::int64_t now_us) {
   const auto retry_us = static_cast<std::int64_t>(params_.handshake_retry_s * 1e6);
   switch (state_) {

@@ -172,6 +172,9 @@ int main(int argc, char** argv) {
   double drop_depth = 0.0;
   app.add_option("--drop-depth", drop_depth, "lose this share of DEPTH frames, at random (seeded), to test message loss")
       ->check(CLI::Range(0.0, 0.9));
+  bool no_depth = false;
+  app.add_flag("--no-depth", no_depth,
+               "real time: render and publish no DEPTH (another process is the sensor, e.g. sensor_driver under fakenect)");
   app.add_option("--p2os-tcp", p2os_tcp,
                  "real time: be the robot's side of P2OS on 127.0.0.1:PORT for base_driver (instead of VELOCITY_COMMAND)");
   app.add_option("--snapshot-every-s", snapshot_every_s, "simulated seconds between snapshots")->check(CLI::PositiveNumber);
@@ -196,6 +199,7 @@ int main(int argc, char** argv) {
       status.update(wallClockMicros(), state, counters, force);
     };
 
+    if (no_depth && mode != "realtime") throw std::invalid_argument("--no-depth needs --mode realtime (lockstep waits for commands to its frames)");
     Simulation sim(world, config.robot, config.sensor, seed);
     std::unique_ptr<PioneerLink> pioneer;
     if (!p2os_tcp.empty()) {
@@ -224,22 +228,29 @@ int main(int argc, char** argv) {
     double last_linear = 0.0, last_angular = 0.0;
     while (!stopRequested() && (duration_s == 0.0 || sim.timeS() < duration_s - 1e-9)) {
       const std::int64_t t0 = steadyClockMicros();
-      sim.renderFrame(0, seq, frame);
+      if (!no_depth) sim.renderFrame(0, seq, frame);
       const std::int64_t t1 = steadyClockMicros();
       // Real time: the frame is "captured" as it goes out, so that latency downstream starts at DEPTH.
       const std::int64_t utime = lockstep ? kStartUtime + seq * period_us : wallClockMicros();
       frame.utime = utime;
-      const depth_image_t depth_msg = depthToMessage(frame, compression);
-      // Message loss, if asked for: the frame is rendered (the noise stream stays the same) but not sent.
-      const bool dropped = drop_depth > 0.0 && static_cast<double>(drop_random() >> 11) * 0x1.0p-53 < drop_depth;
-      if (!dropped) lcm->publish(channels::kDepth, &depth_msg);
-      dropped_frames += dropped;
+      depth_image_t depth_msg{};
+      bool dropped = false;
+      if (!no_depth) {
+        depth_msg = depthToMessage(frame, compression);
+        // Message loss, if asked for: the frame is rendered (the noise stream stays the same) but not sent.
+        dropped = drop_depth > 0.0 && static_cast<double>(drop_random() >> 11) * 0x1.0p-53 < drop_depth;
+        if (!dropped) {
+          lcm->publish(channels::kDepth, &depth_msg);
+          ++counters.published;
+        }
+        dropped_frames += dropped;
+      }
       render_us += t1 - t0;
       publish_us += steadyClockMicros() - t1;
       const sim_truth_t truth = truthMessage(sim, utime, seq);
       lcm->publish(channels::kSimTruth, &truth);
-      counters.published += 2;
-      if (!snapshot_dir.empty() && sim.timeS() >= next_snapshot_s - 1e-9) {
+      ++counters.published;
+      if (!no_depth && !snapshot_dir.empty() && sim.timeS() >= next_snapshot_s - 1e-9) {
         writeSnapshot(snapshot_dir, frame);
         next_snapshot_s += snapshot_every_s;
       }

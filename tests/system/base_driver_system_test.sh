@@ -42,7 +42,7 @@ run_case() {  # run_case NAME (tcp|pty)
   local base_pid=$!
   wait_for "$dir/robot.log" "motors enabled" 5
 
-  # 0.2 m/s for 2 s, then nothing: the driver stops the robot within 250 ms, which brakes to rest.
+  # 0.2 m/s for 2 s, then nothing: the driver stops the robot within 200 ms, which brakes to rest.
   "$send_velocity" --linear 0.2 --duration 2 --rate 20
   sleep 1.2
   grep -q "^stopped" "$dir/robot.log" || fail "$name: the robot did not come to rest"

@@ -41,8 +41,10 @@ cat "$work/launch.log"
 for entry in "${kills[@]}"; do
   victim=${entry%%:*} at=${entry##*:}
   allowed=0.75   # 0.3 s to a zero command, 0.4 s braking from 0.2 m/s at the emulator's 0.6 m/s^2, a frame
-  [ "$victim" = base_driver ] && allowed=2.5   # the Pioneer's 2 s watchdog, then braking
-  "$build/tests/poleguard_check_fault_stop" "$work/bus.lcmlog" "$at" "$allowed" 6.5 ||
+  zero_within=0.3
+  # The Pioneer's 2 s watchdog, then braking; no zero command reaches it (there is no base_driver).
+  [ "$victim" = base_driver ] && allowed=2.5 && zero_within=""
+  "$build/tests/poleguard_check_fault_stop" "$work/bus.lcmlog" "$at" "$allowed" 6.5 $zero_within ||
     fail "after killing $victim the robot did not stop within $allowed s, or did not drive on"
 done
 echo "kill test: the robot stopped after each kill and drove on after each restart"

@@ -15,7 +15,7 @@ sleep 0.5
 "$base_driver" --tcp 127.0.0.1:8102 > "$work/base_driver.log" 2>&1 &
 base_pid=$!
 sleep 1.0
-# 0.3 m/s for 2 s, then nothing: base_driver stops the robot 250 ms after the last command.
+# 0.3 m/s for 2 s, then nothing: base_driver stops the robot 200 ms after the last command.
 "$send_velocity" --linear 0.3 --duration 2 --rate 20
 wait "$simulator_pid" || { cat "$work/simulator.log"; fail "the simulator exited with an error"; }
 stop_process "$base_pid" base_driver

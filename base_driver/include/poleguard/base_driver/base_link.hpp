@@ -2,7 +2,7 @@
 // The client side of a P2OS session, as a state machine over bytes and time (no I/O): the handshake
 // (with CLOSE and retry when an old session is still open), OPEN and ENABLE, a stop first after every
 // (re)connection, VEL and RVEL within the robot's limits, a command or PULSE at least every 500 ms,
-// a stop once VELOCITY_COMMAND is older than 250 ms, odometry from the SIPs, and an orderly close.
+// a stop once VELOCITY_COMMAND is older than 200 ms, odometry from the SIPs, and an orderly close.
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -15,7 +15,7 @@ namespace poleguard::p2os {
 struct BaseLinkParams {
   double max_linear_mps = 0.8;     // commands are clamped to these
   double max_angular_radps = 300.0 * 3.14159265358979323846 / 180.0;  // the P3-AT's absolute cap
-  double command_timeout_s = 0.25;  // no fresh command for this long: stop
+  double command_timeout_s = 0.2;  // no fresh command for this long: stop (DESIGN: within 250 ms)
   double keepalive_s = 0.5;         // the robot hears from us at least this often (its watchdog is 2 s)
   double handshake_retry_s = 1.0;   // resend the handshake step after this long without an answer
   double sip_timeout_s = 2.0;       // no SIP for this long with the session open: the link is lost
@@ -65,6 +65,9 @@ class BaseLink {
   LinkState state() const { return state_; }
   const BaseReport& report() const { return report_; }
   bool linkLost(std::int64_t now_us) const;
+  // When tick() must run for the stop on stale commands to go out on time: the caller ticks at its
+  // own pace, and also as soon as this comes. None while no command is pending.
+  std::optional<std::int64_t> staleStopDueUs() const;
   const ParserCounters& parserCounters() const { return parser_.counters(); }
   std::int64_t rejectedCommands() const { return rejected_commands_; }
 

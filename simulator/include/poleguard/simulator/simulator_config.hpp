@@ -14,7 +14,7 @@ struct SimulatorConfig {
   bool compress_depth = false;           // zstd on DEPTH (for links slower than loopback)
   double lockstep_republish_s = 1.0;     // lockstep: send the frame again when no command came this long
   double lockstep_give_up_s = 60.0;      // lockstep: stop with an error after this long without one
-  double command_timeout_s = 0.25;       // real time: no command this long and the robot stops
+  double command_timeout_s = 0.2;        // no command this long and the robot stops, as base_driver's
   std::string lcm_url;
   double status_period_s = 1.0;
 };
