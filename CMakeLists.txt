@@ -14,8 +14,15 @@ option(POLEGUARD_NATIVE "Compile with -march=native (binaries will not run on ol
 option(POLEGUARD_BUILD_TESTS "Build the tests" ON)
 option(POLEGUARD_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(POLEGUARD_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+option(POLEGUARD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/run_sanitized_tests.sh)" OFF)
 if(POLEGUARD_NATIVE)
   add_compile_options(-march=native)
+endif()
+if(POLEGUARD_SANITIZE)
+  # Every UB report is fatal. vptr is left out: LCM 1.3.1's lcm-cpp-impl.hpp calls handlers through
+  # casts of its subscription objects that the vptr check reports in every process, inside LCM's code.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 

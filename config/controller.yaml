@@ -18,6 +18,16 @@ turn_side_look_m: 1.5          # a turn goes away from the occupied cells this f
 blind_invalid_ratio: 0.4       # tau_v: above it, stop and turn in place
 blind_stop_s: 0.3
 blind_turn_radps: 1.0
+blind_turn_min_rad: 1.3        # a blind turn, once begun, turns at least this far (75 deg): then what was ahead is beside
+guard_sweep: true              # hold a command whose sweep would touch a cell seen near the robot lately
+near_memory:                   # cells seen near the robot, carried along by its commands
+  centre_behind_sensor_m: 0.22 # the robot's turning centre, behind the sensor (the simulator's robot)
+  robot_length_m: 0.5          # the footprint swept (a real P3-AT body: 0.63 x 0.51)
+  robot_width_m: 0.5
+  margin_m: 0.03               # kept clear beyond half a cell
+  keep_s: 3.0                  # forgotten after this long unseen (at once where floor is seen)
+  region_m: 1.2                # remembered this close to the robot's centre
+  horizon_s: 0.4               # a command's arc is checked this far ahead
 stale_after_s: 0.2             # no grid or validity for this long: zero command
 frame_period_s: 0.0333
 lcm_url: ""

@@ -47,6 +47,7 @@ cat > "$out/controller.yaml" <<YAML
 profile: $profile
 blind_invalid_ratio: $blind_ratio
 clock: $clock
+${POLEGUARD_CONTROLLER_EXTRA:-}
 YAML
 
 "$build/simulator/poleguard_simulator" --world "$world" --seed "$seed" --write-calibration "$out/plane.yaml" \

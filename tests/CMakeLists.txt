@@ -6,6 +6,7 @@ add_executable(poleguard_unit_tests
   test_control_law.cpp
   test_depth_io.cpp
   test_messages.cpp
+  test_near_memory.cpp
   test_obstacle_detector.cpp
   test_p2os.cpp
   test_plane_fit.cpp
@@ -92,12 +93,24 @@ foreach(world open_room hanging_cables bridges specular_table)
               --require-no-collisions --min-distance-m ${min_distance} --min-moving-share 0.6 ${extra})
     set_tests_properties(scenario.${world}.${profile} PROPERTIES TIMEOUT 300
       ENVIRONMENT POLEGUARD_BUILD_DIR=${CMAKE_BINARY_DIR})
+    # Message loss: 10 % and 30 % of DEPTH frames lost at random (seeded); the base holds the last
+    # command until it is 0.2 s old, as base_driver does. The same demands.
+    foreach(drop 10 30)
+      add_test(NAME scenario.lose_${drop}_percent_of_depth.${world}.${profile}
+        COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_scenario.sh --world ${PROJECT_SOURCE_DIR}/worlds/${world}.yaml
+                --profile ${profile} --duration-s ${POLEGUARD_SCENARIO_SECONDS} --drop-depth 0.${drop}
+                --out ${CMAKE_BINARY_DIR}/scenarios/${world}-${profile}-drop${drop}
+                --require-no-collisions --min-distance-m ${min_distance} --min-moving-share 0.6 ${extra})
+      set_tests_properties(scenario.lose_${drop}_percent_of_depth.${world}.${profile} PROPERTIES TIMEOUT 300
+        ENVIRONMENT POLEGUARD_BUILD_DIR=${CMAKE_BINARY_DIR})
+    endforeach()
   endforeach()
 endforeach()
 # Ablations: without the idea, the world must defeat the robot, or it does not test the idea.
 add_test(NAME scenario.ablation.no_infinite_poles_hits_the_specular_legs
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_scenario.sh --world ${PROJECT_SOURCE_DIR}/worlds/specular_table.yaml
-          --duration-s ${POLEGUARD_SCENARIO_SECONDS} --no-poles --out ${CMAKE_BINARY_DIR}/scenarios/ablation-no-poles
+          --profile high_speed --duration-s ${POLEGUARD_SCENARIO_SECONDS} --no-poles
+          --out ${CMAKE_BINARY_DIR}/scenarios/ablation-no-poles
           --require-collisions)
 add_test(NAME scenario.ablation.no_blind_rule_hits_people_in_the_blind_spot
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_scenario.sh --world ${PROJECT_SOURCE_DIR}/worlds/open_room.yaml

@@ -167,10 +167,61 @@ TEST(ControlLaw, BlindSpotStopsThenTurnsInPlaceUntilTheRatioFallsBack) {
   EXPECT_EQ(cmd.reason, CommandReason::kBlindTurn);
   EXPECT_EQ(cmd.linear_mps, 0.0);
   EXPECT_DOUBLE_EQ(cmd.angular_radps, 1.0);
-  // Exactly 40 % is not over the threshold: drive again.
-  cmd = step(emptyGrid(12), 0.40);
+  // Exactly 40 % is not over the threshold, but the turn, once begun, goes on in place until it has
+  // turned 1.3 rad by its own commands (1 rad/s for a frame period each), then drives again.
+  int seq = 12;
+  double turned = 1.0 * (emptyGrid(11).utime - emptyGrid(10).utime) * 1e-6;  // frame 11's command, held
+  for (; seq < 100; ++seq) {
+    cmd = step(emptyGrid(seq), 0.40);
+    if (cmd.reason != CommandReason::kBlindTurn) break;
+    EXPECT_EQ(cmd.linear_mps, 0.0) << seq;
+    EXPECT_DOUBLE_EQ(cmd.angular_radps, 1.0) << seq;
+    EXPECT_NE(cmd.detail.find("turned"), std::string::npos) << cmd.detail;
+    turned += 1.0 / 30.0;
+  }
   EXPECT_EQ(cmd.reason, CommandReason::kCruise);
   EXPECT_DOUBLE_EQ(cmd.linear_mps, 0.2);
+  EXPECT_GE(turned, 1.3);
+  EXPECT_LT(turned, 1.3 + 2.0 / 30.0);
+}
+
+TEST(ControlLaw, ABlindStopThatClearsBeforeTheTurnDrivesOnAtOnce) {
+  Controller c(unlimited());
+  Step step{c};
+  step(emptyGrid(0));
+  EXPECT_EQ(step(emptyGrid(1), 0.55).reason, CommandReason::kBlindStop);
+  EXPECT_EQ(step(emptyGrid(2), 0.55).reason, CommandReason::kBlindStop);
+  // Gone within the 0.3 s stop: no turn was begun, so none is finished.
+  EXPECT_EQ(step(emptyGrid(3), 0.2).reason, CommandReason::kCruise);
+}
+
+TEST(ControlLaw, WithoutAMinimumBlindTurnTheTurnEndsAsTheRatioFalls) {
+  ControllerParams p = unlimited();
+  p.blind_turn_min_rad = 0.0;  // the paper
+  Controller c(p);
+  Step step{c};
+  step(emptyGrid(0));
+  for (int seq = 1; seq <= 11; ++seq) step(emptyGrid(seq), 0.55);
+  EXPECT_EQ(step(emptyGrid(12), 0.55).reason, CommandReason::kBlindTurn);
+  EXPECT_EQ(step(emptyGrid(13), 0.40).reason, CommandReason::kCruise);
+}
+
+TEST(ControlLaw, SlowingDownIsNotRateLimited) {
+  ControllerParams p;  // 0.6 m/s^2: 0.02 m/s a frame
+  p.max_linear_mps = 0.8;
+  p.linear_gain_per_s = 0.8;
+  Controller c(p);
+  Step step{c};
+  double v = 0.0;
+  int seq = 0;
+  for (; seq < 60; ++seq) v = step(emptyGrid(seq)).linear_mps;
+  ASSERT_DOUBLE_EQ(v, 0.8);
+  // Something 0.5 m ahead: 0.8 (0.5 - 0.3) = 0.16 m/s at once, not 0.78.
+  GridView g = emptyGrid(seq);
+  occupy(g, 0.55, 0.0);
+  const auto cmd = step(g);
+  EXPECT_EQ(cmd.reason, CommandReason::kAvoid);
+  EXPECT_NEAR(cmd.linear_mps, 0.8 * (0.5 - 0.3), 1e-9);
 }
 
 TEST(ControlLaw, StaleOrMismatchedInputGivesAZeroCommand) {
@@ -219,6 +270,7 @@ TEST(ControlLaw, RateLimitsBoundTheChangeOfTheCommand) {
   fast.max_angular_radps = 5.6;
   fast.linear_gain_per_s = 0.8;
   fast.stop_distance_m = 0.0;
+  fast.guard_sweep = false;  // the law alone: the cell is beside the front corner, which the guard would hold
   Controller f(fast);
   GridView g = emptyGrid(1);
   occupy(g, 0.1, 0.2);  // centre (0.0625, 0.1875): 71 deg to the left, so 6 * 1.25 rad saturates

@@ -88,6 +88,8 @@ VelocityCommand Controller::update(std::int64_t now_us) {
     last_linear_ = last_angular_ = 0.0;
     last_update_us_ = now_us;
     blind_since_us_.reset();
+    blind_turn_begun_ = false;
+    blind_turned_rad_ = 0.0;
     if (grid_) {
       stale.utime = grid_->utime;
       stale.seq = grid_->seq;
@@ -102,32 +104,48 @@ VelocityCommand Controller::lawFor(const GridView& grid, const ValidityView& val
   VelocityCommand wanted;
   wanted.utime = grid.utime;
   wanted.seq = grid.seq;
+  // Where the robot has gone since the last command, by that command; then what is near now.
+  const double since_s = last_update_us_ ? std::max<std::int64_t>(0, now_us - *last_update_us_) * 1e-6 : 0.0;
+  memory_.update(grid, last_linear_, last_angular_, since_s, now_us);
 
-  if (validity.invalid_ratio > params_.blind_invalid_ratio) {
-    // Something inside the blind spot: stop, then turn in place until the ratio falls back.
-    if (!blind_since_us_) blind_since_us_ = now_us;
-    char detail[80];
-    std::snprintf(detail, sizeof detail, "%.0f %% of the image invalid", validity.invalid_ratio * 100);
+  const bool blind = validity.invalid_ratio > params_.blind_invalid_ratio;
+  if (blind_turn_begun_ && last_update_us_)
+    blind_turned_rad_ += std::abs(last_angular_) * std::max<std::int64_t>(0, now_us - *last_update_us_) * 1e-6;
+  const bool finishing_turn = !blind && blind_turn_begun_ && blind_turned_rad_ < params_.blind_turn_min_rad;
+  if (blind || finishing_turn) {
+    // Something inside the blind spot: stop, then turn in place until the ratio falls back and the
+    // turn is long enough.
+    char detail[96];
+    if (blind) {
+      if (!blind_since_us_) blind_since_us_ = now_us;
+      std::snprintf(detail, sizeof detail, "%.0f %% of the image invalid", validity.invalid_ratio * 100);
+    } else {
+      std::snprintf(detail, sizeof detail, "%.0f %% invalid, turned %.0f of %.0f deg", validity.invalid_ratio * 100,
+                    blind_turned_rad_ * 180 / M_PI, params_.blind_turn_min_rad * 180 / M_PI);
+    }
     wanted.detail = detail;
-    if (now_us - *blind_since_us_ < static_cast<std::int64_t>(params_.blind_stop_s * 1e6)) {
+    if (!blind_turn_begun_ && now_us - *blind_since_us_ < static_cast<std::int64_t>(params_.blind_stop_s * 1e6)) {
       wanted.reason = CommandReason::kBlindStop;
       last_linear_ = last_angular_ = 0.0;  // stop at once
       last_update_us_ = now_us;
       return wanted;
     }
     if (turn_direction_ == 0) turn_direction_ = turnSide(grid, std::nullopt);
+    blind_turn_begun_ = true;
     wanted.reason = CommandReason::kBlindTurn;
     wanted.angular_radps = turn_direction_ * params_.blind_turn_radps;
-    return rateLimited(wanted, now_us);
+    return rateLimited(guarded(wanted), now_us);
   }
   blind_since_us_.reset();
+  blind_turn_begun_ = false;
+  blind_turned_rad_ = 0.0;
 
   const BoxOccupancy box = occupancyInBox(grid, params_);
   if (box.occupied_cells == 0) {
     turn_direction_ = 0;
     wanted.reason = CommandReason::kCruise;
     wanted.linear_mps = params_.max_linear_mps;
-    return rateLimited(wanted, now_us);
+    return rateLimited(guarded(wanted), now_us);
   }
   // Turn away from the centroid; once turning, keep the direction until the box is clear.
   if (turn_direction_ == 0) turn_direction_ = turnSide(grid, box);
@@ -141,7 +159,23 @@ VelocityCommand Controller::lawFor(const GridView& grid, const ValidityView& val
   std::snprintf(detail, sizeof detail, "%d cells in the box, nearest %.2f m, centroid %.0f deg", box.occupied_cells,
                 box.nearest_m, box.centroid_angle_rad * 180.0 / M_PI);
   wanted.detail = detail;
-  return rateLimited(wanted, now_us);
+  return rateLimited(guarded(wanted), now_us);
+}
+
+VelocityCommand Controller::guarded(VelocityCommand wanted) const {
+  if (!params_.guard_sweep || !memory_.sweepHits(wanted.linear_mps, wanted.angular_radps)) return wanted;
+  const std::string near = std::to_string(memory_.size()) + " cells near";
+  if (wanted.linear_mps != 0.0 && !memory_.sweepHits(0.0, wanted.angular_radps)) {
+    wanted.linear_mps = 0.0;
+    wanted.detail += (wanted.detail.empty() ? "" : "; ") + ("turning in place: ahead would touch one of " + near);
+  } else if (wanted.angular_radps != 0.0 && !memory_.sweepHits(wanted.linear_mps, 0.0)) {
+    wanted.angular_radps = 0.0;
+    wanted.detail += (wanted.detail.empty() ? "" : "; ") + ("straight on: turning would touch one of " + near);
+  } else {
+    wanted.linear_mps = wanted.angular_radps = 0.0;
+    wanted.detail += (wanted.detail.empty() ? "" : "; ") + ("holding still: moving would touch one of " + near);
+  }
+  return wanted;
 }
 
 int Controller::turnSide(const GridView& grid, const std::optional<BoxOccupancy>& box) const {
@@ -163,11 +197,15 @@ VelocityCommand Controller::rateLimited(VelocityCommand wanted, std::int64_t now
   auto approach = [](double from, double to, double max_step) {
     return from + std::clamp(to - from, -max_step, max_step);
   };
-  wanted.linear_mps = approach(last_linear_, std::clamp(wanted.linear_mps, -params_.max_linear_mps, params_.max_linear_mps),
-                               params_.linear_accel_mps2 * dt);
-  wanted.angular_radps = approach(last_angular_,
-                                  std::clamp(wanted.angular_radps, -params_.max_angular_radps, params_.max_angular_radps),
-                                  params_.angular_accel_radps2 * dt);
+  // Speeding up is limited; slowing down (or easing a turn) is not: the base brakes at its own
+  // limit, and an obstacle that appears close must not wait for a ramp.
+  const double target_linear = std::clamp(wanted.linear_mps, -params_.max_linear_mps, params_.max_linear_mps);
+  const bool slowing = std::abs(target_linear) < std::abs(last_linear_) && target_linear * last_linear_ >= 0.0;
+  wanted.linear_mps = slowing ? target_linear : approach(last_linear_, target_linear, params_.linear_accel_mps2 * dt);
+  const double target_angular = std::clamp(wanted.angular_radps, -params_.max_angular_radps, params_.max_angular_radps);
+  const bool easing = std::abs(target_angular) < std::abs(last_angular_) && target_angular * last_angular_ >= 0.0;
+  wanted.angular_radps =
+      easing ? target_angular : approach(last_angular_, target_angular, params_.angular_accel_radps2 * dt);
   last_linear_ = wanted.linear_mps;
   last_angular_ = wanted.angular_radps;
   last_update_us_ = now_us;

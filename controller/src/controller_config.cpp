@@ -1,5 +1,6 @@
 #include "poleguard/controller/controller_config.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace poleguard {
@@ -50,7 +51,21 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
   p.blind_invalid_ratio = r.getInRange("blind_invalid_ratio", p.blind_invalid_ratio, 0.0, 1.0);
   p.blind_stop_s = r.getInRange("blind_stop_s", p.blind_stop_s, 0.0, 10.0);
   p.blind_turn_radps = r.getInRange("blind_turn_radps", p.blind_turn_radps, 0.0, 10.0);
+  p.blind_turn_min_rad = r.getInRange("blind_turn_min_rad", p.blind_turn_min_rad, 0.0, 2 * M_PI);
   p.stale_after_s = r.getInRange("stale_after_s", p.stale_after_s, 0.01, 5.0);
+  p.guard_sweep = r.get<bool>("guard_sweep", p.guard_sweep);
+  {
+    ConfigReader m = r.child("near_memory");
+    auto& n = p.near_memory;
+    n.centre_behind_origin_m = m.getInRange("centre_behind_sensor_m", n.centre_behind_origin_m, -1.0, 1.0);
+    n.half_length_m = m.getInRange("robot_length_m", 2 * n.half_length_m, 0.1, 2.0) / 2;
+    n.half_width_m = m.getInRange("robot_width_m", 2 * n.half_width_m, 0.1, 2.0) / 2;
+    n.margin_m = m.getInRange("margin_m", n.margin_m, 0.0, 0.5);
+    n.keep_s = m.getInRange("keep_s", n.keep_s, 0.0, 30.0);
+    n.region_m = m.getInRange("region_m", n.region_m, 0.3, 5.0);
+    n.horizon_s = m.getInRange("horizon_s", n.horizon_s, 0.05, 3.0);
+    m.finish();
+  }
   p.frame_period_s = r.getInRange("frame_period_s", p.frame_period_s, 0.001, 1.0);
   if (p.min_avoid_angular_radps > p.max_angular_radps)
     r.fail("min_avoid_angular_radps", "must not exceed max_angular_radps");

@@ -12,6 +12,10 @@ namespace {
 
 constexpr double kMaxSubstepS = 1.0 / 240.0;
 constexpr double kPersonMarginM = 0.05;
+// Someone walking a path, or pushing a cart, gives way to the robot well before touching it, as
+// people do: they wait this far from its body (coming from beside or behind, out of its view, they
+// would otherwise stop 5 cm from a robot that has no way of knowing, and any move of its would touch).
+constexpr double kWalkerMarginM = 0.3;
 constexpr double kContactClearM = 0.01;  // a contact ends when the robot is this far off again  // people keep this far from the robot's body
 constexpr double kRearmExtraM = 0.8;     // someone who stepped in waits for the robot to leave first
 constexpr double kReactionS = 1.0 / 30.0;  // a frame: what a robot needs to notice someone stepping in
@@ -157,7 +161,8 @@ double Simulation::distanceToMover(std::size_t index, const RobotState& state, c
 }
 
 bool Simulation::personFits(std::size_t index, const Eigen::Vector2d& position) const {
-  return distanceToMover(index, truth_.robot, position) >= kPersonMarginM;
+  const double margin = world_.people[index].step_in ? kPersonMarginM : kWalkerMarginM;
+  return distanceToMover(index, truth_.robot, position) >= margin;
 }
 
 void Simulation::movePeople(double dt) {

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "poleguard/controller/near_memory.hpp"
+
 namespace poleguard {
 
 // The grid as the controller needs it (OBSTACLE_GRID's fields).
@@ -67,7 +69,17 @@ struct ControllerParams {
   double blind_invalid_ratio = 0.4;  // tau_v
   double blind_stop_s = 0.3;         // stand still this long before turning blind
   double blind_turn_radps = 1.0;
+  // A blind turn, once begun, goes on until the ratio has fallen back and it has turned this far (by
+  // the commands it gave): what filled the blind spot was just ahead, and only once it is beside the
+  // robot does driving forward not take a front corner into it; the camera cannot see it there
+  // (closer than 0.45 m, outside the 57 degree view). 0: stop turning as the ratio falls (the paper).
+  double blind_turn_min_rad = 1.3;
   double stale_after_s = 0.2;
+  // Before a command is given, its sweep is checked against the cells seen near the robot in the
+  // last seconds (NearMemory): one that would touch one turns in place, or goes straight, or holds
+  // still instead. false: the paper's law alone.
+  bool guard_sweep = true;
+  NearMemoryParams near_memory;
   double frame_period_s = 1.0 / 30.0;  // the step the rate limits allow before any earlier command
 };
 
@@ -81,7 +93,7 @@ BoxOccupancy occupancyInBox(const GridView& grid, const ControllerParams& params
 
 class Controller {
  public:
-  explicit Controller(ControllerParams params) : params_(params) {}
+  explicit Controller(ControllerParams params) : params_(params), memory_(params.near_memory) {}
 
   void onGrid(GridView grid, std::int64_t now_us);
   void onValidity(ValidityView validity, std::int64_t now_us);
@@ -100,6 +112,8 @@ class Controller {
  private:
   VelocityCommand lawFor(const GridView& grid, const ValidityView& validity, std::int64_t now_us);
   VelocityCommand rateLimited(VelocityCommand wanted, std::int64_t now_us);
+  // The wanted command, or the nearest one whose sweep touches nothing remembered.
+  VelocityCommand guarded(VelocityCommand wanted) const;
 
   ControllerParams params_;
   void matchInputs(std::int64_t now_us);
@@ -115,10 +129,13 @@ class Controller {
   int turn_direction_ = 0;
   // Blind-spot handling: when the ratio first went above tau_v.
   std::optional<std::int64_t> blind_since_us_;
+  bool blind_turn_begun_ = false;
+  double blind_turned_rad_ = 0.0;  // since the blind turn began, integrating the commands given
   double last_linear_ = 0.0, last_angular_ = 0.0;
   // +1 (left) or -1: the way a turn starting now goes.
   int turnSide(const GridView& grid, const std::optional<BoxOccupancy>& box) const;
   std::optional<std::int64_t> last_update_us_;
+  NearMemory memory_;
 };
 
 }  // namespace poleguard

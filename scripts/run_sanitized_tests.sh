@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# The whole test suite (unit, replay, system, scenario) under AddressSanitizer (with LeakSanitizer) and
+# UndefinedBehaviorSanitizer, every process of every test: an optimised build with the sanitizers in
+# build-sanitize/, every report written to a file, and the run fails if a test fails or any process,
+# even one a test killed or whose exit status it ignored, left a report. The libFuzzer targets already
+# run under both (fuzz.p2os_and_messages), so they are not built again here.
+#   scripts/run_sanitized_tests.sh [ctest arguments]
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build_dir=${POLEGUARD_SANITIZE_BUILD_DIR:-$root/build-sanitize}
+"$root/scripts/install_deps.sh"
+if [ ! -f "$build_dir/CMakeCache.txt" ]; then
+  cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLEGUARD_SANITIZE=ON \
+    -DPOLEGUARD_BUILD_BENCHMARKS=OFF >/dev/null
+fi
+cmake --build "$build_dir" -j"$(nproc)" -- --no-print-directory
+reports="$build_dir/sanitizer-reports"
+rm -rf "$reports"
+mkdir -p "$reports"
+export ASAN_OPTIONS="log_path=$reports/asan:detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
+export UBSAN_OPTIONS="log_path=$reports/ubsan:print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$root/scripts/sanitizer_suppressions.txt:print_suppressions=0"
+status=0
+(cd "$build_dir" && ctest --output-on-failure -j"$(nproc)" -E '^fuzz\.' "$@") || status=$?
+if compgen -G "$reports/*" >/dev/null; then
+  echo "FAILED: sanitizer reports:"
+  for f in "$reports"/*; do
+    echo "=== $f"
+    head -n 60 "$f"
+  done
+  exit 1
+fi
+[ "$status" -eq 0 ] || { echo "FAILED: tests failed under the sanitizers"; exit "$status"; }
+echo "the whole suite passed under AddressSanitizer and UndefinedBehaviorSanitizer, with no reports"
