@@ -158,6 +158,9 @@ add_test(NAME scenario.bad_input.open_room.normal
 add_test(NAME scenario.bad_input.specular_table.high_speed
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/bad_input_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}/worlds/specular_table.yaml high_speed 9.6)
 set_tests_properties(scenario.bad_input.open_room.normal scenario.bad_input.specular_table.high_speed PROPERTIES TIMEOUT 300)
+add_test(NAME system.bad_input_on_every_channel_in_real_time
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/bad_input_realtime_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(system.bad_input_on_every_channel_in_real_time PROPERTIES TIMEOUT 120)
 add_test(NAME system.base_driver_over_a_noisy_line
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/noisy_line_test.sh $<TARGET_FILE:poleguard_base_driver>
           $<TARGET_FILE:poleguard_emulated_pioneer> $<TARGET_FILE:poleguard_send_velocity> $<TARGET_FILE:poleguard_noisy_line>)

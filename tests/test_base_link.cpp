@@ -229,5 +229,25 @@ TEST(EmulatedPioneer, AStallHoldsTheRobotAndIsReported) {
   EXPECT_TRUE(link.report().right_stalled);
 }
 
+
+TEST(CommandGate, LateForgedAndAbsurdCommandsAreRefusedAndStopsNever) {
+  CommandGate gate;
+  EXPECT_EQ(gate.check(2'000, 0.2, 0.1, 0), "");
+  EXPECT_EQ(gate.check(3'000, 0.2, 0.1, 33'000), "");
+  // Older than the newest acted on, within a second: late or forged.
+  EXPECT_NE(gate.check(1, 0.8, 0.0, 40'000).find("older than the newest"), std::string::npos);
+  // A stop is obeyed whatever its utime.
+  EXPECT_EQ(gate.check(1, 0.0, 0.0, 41'000), "");
+  // Beyond what any base could mean: corrupt; in-between values are clamped by BaseLink, not here.
+  EXPECT_NE(gate.check(4'000, 1e6, 0.0, 50'000).find("no base could mean"), std::string::npos);
+  EXPECT_NE(gate.check(4'000, 0.1, -60.0, 50'000).find("no base could mean"), std::string::npos);
+  EXPECT_EQ(gate.check(4'000, 1.5, 6.0, 50'000), "");
+  EXPECT_NE(gate.check(5'000, std::nan(""), 0.0, 60'000).find("NaN"), std::string::npos);
+  // A second after the newest, an older source frame is accepted again (a restarted controller, a
+  // log replayed from its start).
+  EXPECT_NE(gate.check(100, 0.1, 0.0, 1'000'000).find("older"), std::string::npos);
+  EXPECT_EQ(gate.check(100, 0.1, 0.0, 1'050'001), "");
+}
+
 }  // namespace
 }  // namespace poleguard::p2os

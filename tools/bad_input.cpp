@@ -16,6 +16,9 @@
 #include "poleguard/depth_validity_t.hpp"
 #include "poleguard/ground_plane_t.hpp"
 #include "poleguard/obstacle_grid_t.hpp"
+#include "poleguard/base_state_t.hpp"
+#include "poleguard/process_status_t.hpp"
+#include "poleguard/sim_truth_t.hpp"
 #include "poleguard/velocity_command_t.hpp"
 
 namespace {
@@ -28,6 +31,11 @@ Bytes encode(const Message& m) {
   m.encode(b.data(), 0, static_cast<int>(b.size()));
   return b;
 }
+
+constexpr const char* kTargets[] = {channels::kDepth,          channels::kGroundPlane,  channels::kObstacleGrid,
+                                    channels::kDepthValidity,  channels::kVelocityCommand, channels::kBaseState,
+                                    channels::kSimTruth,       channels::kProcessStatus};
+constexpr int kTargetCount = sizeof kTargets / sizeof kTargets[0];
 
 // Well-formed messages with values no part may act on. utime 1: no frame of a run has it.
 Bytes absurd(const std::string& channel, std::mt19937_64& rng) {
@@ -58,6 +66,34 @@ Bytes absurd(const std::string& channel, std::mt19937_64& rng) {
     m.cells.assign(1600, 0x7f);
     return encode(m);
   }
+  if (channel == channels::kBaseState) {
+    base_state_t m{};
+    m.utime = 1;
+    m.x_m = use_nan ? std::nan("") : 1e300;
+    m.linear_mps = use_nan ? nan : 1e30f;
+    m.battery_v = -12.0f;
+    m.link_state = 99;
+    return encode(m);
+  }
+  if (channel == channels::kSimTruth) {
+    sim_truth_t m{};
+    m.utime = 1;
+    m.seq = static_cast<std::int64_t>(rng() % 100000);
+    m.x_m = use_nan ? std::nan("") : 1e300;
+    m.clearance_m = use_nan ? nan : -1.0f;
+    m.in_collision = true;
+    m.collisions_total = use_nan ? -5 : 1000000;
+    m.distance_travelled_m = use_nan ? std::nan("") : -1.0;
+    return encode(m);
+  }
+  if (channel == channels::kProcessStatus) {
+    process_status_t m{};  // no process's name: status checks must not be fooled
+    m.utime = 1;
+    m.name = use_nan ? "" : std::string(300, '\x7f');
+    m.state = "bad input";
+    m.received = m.published = m.dropped = m.rejected = -1;
+    return encode(m);
+  }
   if (channel == channels::kGroundPlane) {
     ground_plane_t m{};
     m.utime = 1;
@@ -76,10 +112,8 @@ Bytes absurd(const std::string& channel, std::mt19937_64& rng) {
 }
 
 Bytes anotherTypes(const std::string& channel, std::mt19937_64& rng) {
-  static const char* all[] = {channels::kDepth, channels::kGroundPlane, channels::kObstacleGrid,
-                              channels::kDepthValidity, channels::kVelocityCommand};
   std::string other;
-  do other = all[rng() % 5];
+  do other = kTargets[rng() % kTargetCount];
   while (other == channel);
   return absurd(other, rng);
 }
@@ -99,15 +133,13 @@ int main(int argc, char** argv) {
   auto lcm = openLcm(lcm_url);
   installStopSignalHandlers();
   std::mt19937_64 rng(seed);
-  const char* targets[] = {channels::kDepth, channels::kGroundPlane, channels::kObstacleGrid, channels::kDepthValidity,
-                           channels::kVelocityCommand};
-  std::int64_t sent[5] = {};
+  std::int64_t sent[kTargetCount] = {};
   const auto period = std::chrono::duration<double>(1.0 / rate);
   const auto start = std::chrono::steady_clock::now();
   auto next = start;
   while (!stopRequested() && std::chrono::steady_clock::now() - start < std::chrono::duration<double>(duration)) {
-    const int target = static_cast<int>(rng() % 5);
-    const std::string channel = targets[target];
+    const int target = static_cast<int>(rng() % kTargetCount);
+    const std::string channel = kTargets[target];
     Bytes b;
     switch (rng() % 5) {
       case 0:  // random bytes, 0 to 2000 of them
@@ -135,9 +167,8 @@ int main(int argc, char** argv) {
     next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
     std::this_thread::sleep_until(next);
   }
-  std::printf("sent bad messages: DEPTH %lld, GROUND_PLANE %lld, OBSTACLE_GRID %lld, DEPTH_VALIDITY %lld, "
-              "VELOCITY_COMMAND %lld\n",
-              static_cast<long long>(sent[0]), static_cast<long long>(sent[1]), static_cast<long long>(sent[2]),
-              static_cast<long long>(sent[3]), static_cast<long long>(sent[4]));
+  std::printf("sent bad messages:");
+  for (int i = 0; i < kTargetCount; ++i) std::printf("%s %s %lld", i ? "," : "", kTargets[i], static_cast<long long>(sent[i]));
+  std::printf("\n");
   return 0;
 }

@@ -41,7 +41,16 @@ struct RunSummary {
   std::vector<sim_truth_t> truth;
   std::map<std::int64_t, velocity_command_t> commands;  // by the frame's seq
   std::vector<Eigen::Vector2d> collision_points;
+  int rejected_truth = 0, rejected_commands = 0;  // bad input on the bus, recorded with the run
 };
+
+// The simulator's truth, not bad input on the bus (fault tests publish that on every channel): finite,
+// and counting up.
+bool plausibleTruth(const sim_truth_t& t) {
+  return t.utime > 0 && t.seq >= 0 && t.collisions_total >= 0 && std::isfinite(t.x_m) && std::isfinite(t.y_m) &&
+         std::isfinite(t.theta_rad) && std::isfinite(t.linear_mps) && std::isfinite(t.angular_radps) &&
+         !std::isnan(t.clearance_m) && std::isfinite(t.distance_travelled_m) && t.distance_travelled_m >= 0.0;
+}
 
 RunSummary summarise(const std::string& log_path, const World& world, const RobotParams& robot) {
   lcm::LogFile log(log_path, "r");
@@ -51,19 +60,45 @@ RunSummary summarise(const std::string& log_path, const World& world, const Robo
   for (const lcm::LogEvent* e = log.readNextEvent(); e; e = log.readNextEvent()) {
     if (e->channel == channels::kSimTruth) {
       sim_truth_t t;
-      if (decodeMessage(t, e->data, e->datalen)) s.truth.push_back(t);
+      if (decodeMessage(t, e->data, e->datalen) && plausibleTruth(t)) s.truth.push_back(t);
+      else ++s.rejected_truth;
     } else if (e->channel == channels::kVelocityCommand) {
       velocity_command_t c;
-      if (!decodeMessage(c, e->data, e->datalen) || c.utime == 0) continue;
-      ++commands;
-      s.commands[c.seq] = c;
-      blind += c.reason == velocity_command_t::REASON_BLIND_STOP || c.reason == velocity_command_t::REASON_BLIND_TURN;
+      if (!decodeMessage(c, e->data, e->datalen)) {
+        ++s.rejected_commands;
+        continue;
+      }
+      if (c.utime != 0) s.commands[c.seq] = c;  // checked against the frames' utime below
     }
   }
   // A republished frame (lockstep) repeats its truth: keep one per sequence number.
   std::sort(s.truth.begin(), s.truth.end(), [](const auto& a, const auto& b) { return a.seq < b.seq; });
   s.truth.erase(std::unique(s.truth.begin(), s.truth.end(), [](const auto& a, const auto& b) { return a.seq == b.seq; }),
                 s.truth.end());
+  // Frames count up in time as in sequence: one whose utime breaks that order did not come from the
+  // simulator (nor does a command whose utime is not its frame's).
+  std::vector<sim_truth_t> ordered;
+  for (std::size_t i = 0; i < s.truth.size(); ++i) {
+    const bool after_previous = ordered.empty() || s.truth[i].utime > ordered.back().utime;
+    const bool before_next = i + 1 == s.truth.size() || s.truth[i].utime < s.truth[i + 1].utime;
+    if (after_previous && before_next) ordered.push_back(s.truth[i]);
+    else ++s.rejected_truth;
+  }
+  s.truth = std::move(ordered);
+  std::map<std::int64_t, std::int64_t> frame_utime;
+  for (const auto& t : s.truth) frame_utime[t.seq] = t.utime;
+  for (auto it = s.commands.begin(); it != s.commands.end();) {
+    const auto f = frame_utime.find(it->first);
+    if (f == frame_utime.end() || f->second != it->second.utime) {
+      ++s.rejected_commands;
+      it = s.commands.erase(it);
+      continue;
+    }
+    ++commands;
+    blind += it->second.reason == velocity_command_t::REASON_BLIND_STOP ||
+             it->second.reason == velocity_command_t::REASON_BLIND_TURN;
+    ++it;
+  }
   if (s.truth.empty()) throw std::runtime_error(log_path + " holds no SIM_TRUTH");
   s.frames = static_cast<int>(s.truth.size());
   s.duration_s = (s.truth.back().utime - s.truth.front().utime) * 1e-6;
@@ -219,6 +254,9 @@ int main(int argc, char** argv) {
                   world.name.c_str(), s.duration_s, s.frames, s.collisions, s.distance_m, s.moving_share * 100, s.stops,
                   s.min_clearance_m, s.passes_under, s.blind_share * 100);
     std::fputs(text, stdout);
+    if (s.rejected_truth + s.rejected_commands > 0)
+      std::printf("  (left out as bad input recorded with the run: %d SIM_TRUTH, %d VELOCITY_COMMAND)\n",
+                  s.rejected_truth, s.rejected_commands);
     std::ofstream(std::filesystem::path(out_dir) / "summary.txt") << text;
     {
       // Frame by frame: the truth, and the command that frame led to.

@@ -43,15 +43,19 @@ class CommandInput {
       warn("VELOCITY_COMMAND does not decode");
       return;
     }
-    if (!link_.setCommand(msg.linear_mps, msg.angular_radps, steadyClockMicros())) {
+    const std::int64_t now = steadyClockMicros();
+    const std::string why =
+        gate_.check(msg.utime, msg.linear_mps, msg.angular_radps, now);
+    if (!why.empty() || !link_.setCommand(msg.linear_mps, msg.angular_radps, now)) {
       ++counters_.rejected;
-      warn("VELOCITY_COMMAND with NaN or infinite velocity rejected");
+      warn("VELOCITY_COMMAND rejected: " + (why.empty() ? std::string("holds NaN or an infinite velocity") : why));
     }
   }
 
  private:
-  void warn(const char* what) { warnLimited(limit_, what); }
+  void warn(const std::string& what) { warnLimited(limit_, what); }
   BaseLink& link_;
+  CommandGate gate_;
   ProcessCounters& counters_;
   LogRateLimiter limit_;
 };

@@ -183,4 +183,19 @@ Bytes BaseLink::shutdown() {
   return out;
 }
 
+std::string CommandGate::check(std::int64_t utime, double linear_mps, double angular_radps, std::int64_t now_us) {
+  if (!std::isfinite(linear_mps) || !std::isfinite(angular_radps)) return "holds NaN or an infinite velocity";
+  if (std::abs(linear_mps) > kAbsurdLinearMps || std::abs(angular_radps) > kAbsurdAngularRadps)
+    return "holds a velocity no base could mean (" + std::to_string(linear_mps) + " m/s, " +
+           std::to_string(angular_radps) + " rad/s)";
+  if (linear_mps == 0.0 && angular_radps == 0.0) return {};  // stopping is never refused
+  const bool recent = newest_at_us_ && now_us - *newest_at_us_ <= 1'000'000;
+  if (recent && utime < newest_utime_)
+    return "is older than the newest command (source frame " + std::to_string(utime) + " < " +
+           std::to_string(newest_utime_) + ")";
+  newest_utime_ = utime;
+  newest_at_us_ = now_us;
+  return {};
+}
+
 }  // namespace poleguard::p2os

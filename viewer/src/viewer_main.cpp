@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <spdlog/spdlog.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -33,6 +34,7 @@ class Viewer {
     }
   }
   void onDepth(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    ++received_;
     depth_image_t msg{};
     DepthImage frame;
     if (!decodeMessage(msg, rbuf->data, static_cast<int>(rbuf->data_size)) || !depthFromMessage(msg, frame).empty())
@@ -50,6 +52,7 @@ class Viewer {
     changed_ = true;
   }
   void onPlane(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    ++received_;
     ground_plane_t msg{};
     GroundPlane plane;
     if (!decodeMessage(msg, rbuf->data, static_cast<int>(rbuf->data_size)) || !planeFromMessage(msg, plane).empty())
@@ -58,6 +61,7 @@ class Viewer {
     plane_ = plane;
   }
   void onGrid(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    ++received_;
     obstacle_grid_t msg{};
     if (!decodeMessage(msg, rbuf->data, static_cast<int>(rbuf->data_size)) || msg.num_x <= 0 || msg.num_y <= 0 ||
         msg.num_cells != int(msg.num_x) * msg.num_y || !(msg.cell_size_m > 0))
@@ -74,13 +78,19 @@ class Viewer {
   }
   void onValidity(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     depth_validity_t msg{};
-    if (!decodeMessage(msg, rbuf->data, static_cast<int>(rbuf->data_size))) return reject("DEPTH_VALIDITY");
+    ++received_;
+    if (!decodeMessage(msg, rbuf->data, static_cast<int>(rbuf->data_size)) || !(msg.invalid_ratio >= 0.0f) ||
+        msg.invalid_ratio > 1.0f)
+      return reject("DEPTH_VALIDITY");
     inputs_.invalid_ratio = msg.invalid_ratio;
     changed_ = true;
   }
   void onCommand(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     velocity_command_t msg{};
-    if (!decodeMessage(msg, rbuf->data, static_cast<int>(rbuf->data_size))) return reject("VELOCITY_COMMAND");
+    ++received_;
+    if (!decodeMessage(msg, rbuf->data, static_cast<int>(rbuf->data_size)) || !std::isfinite(msg.linear_mps) ||
+        !std::isfinite(msg.angular_radps))
+      return reject("VELOCITY_COMMAND");
     inputs_.linear_mps = msg.linear_mps;
     inputs_.angular_radps = msg.angular_radps;
     inputs_.command_reason = msg.reason_text;
@@ -89,6 +99,7 @@ class Viewer {
   ViewerInputs& inputs() { return inputs_; }
   bool takeChanged() { return std::exchange(changed_, false); }
   std::int64_t rejected() const { return rejected_; }
+  std::int64_t received() const { return received_; }
 
  private:
   void reject(const char* channel) {
@@ -100,7 +111,7 @@ class Viewer {
   std::optional<CalibrationMask> mask_;
   std::optional<ObstacleDetector> detector_;
   bool changed_ = false;
-  std::int64_t rejected_ = 0;
+  std::int64_t rejected_ = 0, received_ = 0;
   LogRateLimiter log_limit_;
 };
 
@@ -139,12 +150,17 @@ int main(int argc, char** argv) {
     lcm->subscribe(channels::kDepthValidity, &Viewer::onValidity, &viewer);
     lcm->subscribe(channels::kVelocityCommand, &Viewer::onCommand, &viewer);
     installStopSignalHandlers();
+    StatusReporter status(*lcm, "viewer");
+    ProcessCounters counters;
     spdlog::info("viewer: {}{}", window ? "a window" : "no window", snapshot_dir.empty() ? "" : ", snapshots in " + snapshot_dir);
     const std::int64_t start = steadyClockMicros();
     std::int64_t next_snapshot = start;
     int snapshots = 0;
     while (!stopRequested() && (duration_s == 0.0 || steadyClockMicros() - start < duration_s * 1e6)) {
       lcm->handleTimeout(30);
+      counters.received = viewer.received();
+      counters.rejected = viewer.rejected();
+      status.update(wallClockMicros(), "running", counters);
       const bool changed = viewer.takeChanged();
       const std::int64_t now = steadyClockMicros();
       const bool snapshot_due = !snapshot_dir.empty() && now >= next_snapshot && viewer.inputs().depth;
@@ -161,6 +177,8 @@ int main(int argc, char** argv) {
         next_snapshot = now + static_cast<std::int64_t>(every_s * 1e6);
       }
     }
+    counters.published = snapshots;
+    status.update(wallClockMicros(), "stopped", counters, true);
     spdlog::info("viewer: {} snapshots, {} messages rejected", snapshots, viewer.rejected());
     return 0;
   } catch (const std::exception& e) {

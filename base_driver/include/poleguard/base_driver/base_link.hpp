@@ -91,4 +91,22 @@ class BaseLink {
   BaseReport report_;
 };
 
+// Which VELOCITY_COMMANDs base_driver acts on. LCM says nothing of who sent a message, so a command
+// is ordered by its source frame's utime: one older than the newest acted on within the last second
+// is late, replayed or forged (a restarted controller, or a log replayed from its start, is accepted
+// once the newest is a second old). A zero command (a stop, whatever its utime) is always obeyed.
+// Values no wheeled base could mean are corrupt, not clamped: |v| over 10 m/s, |w| over 50 rad/s.
+// NaN and Inf never pass (BaseLink refuses them as well).
+class CommandGate {
+ public:
+  static constexpr double kAbsurdLinearMps = 10.0;
+  static constexpr double kAbsurdAngularRadps = 50.0;
+  // Empty if the command is to be acted on, else why not.
+  std::string check(std::int64_t utime, double linear_mps, double angular_radps, std::int64_t now_us);
+
+ private:
+  std::int64_t newest_utime_ = 0;
+  std::optional<std::int64_t> newest_at_us_;
+};
+
 }  // namespace poleguard::p2os
