@@ -45,10 +45,6 @@ on() { local ns=$1; shift; ip netns exec "$ns" env LCM_DEFAULT_URL="$url" "$@"; 
 
 world=$root/worlds/bridges.yaml
 on "$robot" "$build/simulator/poleguard_simulator" --world "$world" --write-calibration "$work/plane.yaml" > /dev/null
-on "$desk" lcm-logger -q -f "$work/desk.lcmlog" &
-on "$desk" "$build/viewer/poleguard_viewer" --headless --plane "$work/plane.yaml" --snapshot-dir "$work/viewer" \
-  --every-s 1 --duration-s 6 > "$work/viewer.log" 2>&1 &
-viewer_pid=$!
 on "$robot" "$build/simulator/poleguard_simulator" --world "$world" --mode realtime --duration-s 0 \
   --p2os-tcp 127.0.0.1:8104 > "$work/simulator.log" 2>&1 &
 sleep 0.5
@@ -57,6 +53,14 @@ on "$robot" "$build/detector/poleguard_detector" --plane "$work/plane.yaml" > "$
 on "$robot" "$build/controller/poleguard_controller" > "$work/controller.log" 2>&1 &
 on "$robot" "$build/logplayer/poleguard_logplayer" -q --loop 0 --channels GROUND_PLANE \
   "$root/tests/fixtures/detector_replay_input.lcmlog" > /dev/null 2>&1 &
+# The desk listens once the robot's side is up (base_driver has the Pioneer's session: a loaded
+# machine, or a sanitized build, takes longer than a fixed pause).
+for _ in $(seq 100); do grep -q "robot '" "$work/base_driver.log" 2>/dev/null && break; sleep 0.1; done
+grep -q "robot '" "$work/base_driver.log" || { cat "$work/base_driver.log"; fail "base_driver did not open the session in 10 s"; }
+on "$desk" lcm-logger -q -f "$work/desk.lcmlog" &
+on "$desk" "$build/viewer/poleguard_viewer" --headless --plane "$work/plane.yaml" --snapshot-dir "$work/viewer" \
+  --every-s 1 --duration-s 6 > "$work/viewer.log" 2>&1 &
+viewer_pid=$!
 wait "$viewer_pid" || { cat "$work/viewer.log"; fail "the desk's viewer failed"; }
 cat "$work/viewer.log"
 for pid in $(ip netns pids "$desk"); do kill -INT "$pid" 2> /dev/null || true; done
