@@ -165,7 +165,7 @@ VelocityCommand Controller::lawFor(const GridView& grid, const ValidityView& val
 VelocityCommand Controller::guarded(VelocityCommand wanted) const {
   if (!params_.guard_sweep || !memory_.sweepHits(wanted.linear_mps, wanted.angular_radps)) return wanted;
   const std::string near = std::to_string(memory_.size()) + " cells near";
-  if (wanted.linear_mps != 0.0 && !memory_.sweepHits(0.0, wanted.angular_radps)) {
+  if (wanted.linear_mps != 0.0 && wanted.angular_radps != 0.0 && !memory_.sweepHits(0.0, wanted.angular_radps)) {
     wanted.linear_mps = 0.0;
     wanted.detail += (wanted.detail.empty() ? "" : "; ") + ("turning in place: ahead would touch one of " + near);
   } else if (wanted.angular_radps != 0.0 && !memory_.sweepHits(wanted.linear_mps, 0.0)) {
