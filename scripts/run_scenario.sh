@@ -4,7 +4,8 @@
 #   scripts/run_scenario.sh --world worlds/open_room.yaml [--seed 1] [--profile normal|high_speed]
 #       [--duration-s 60] [--mode lockstep|realtime] [--out out/scenario/NAME] [--no-poles]
 #       [--no-blind-rule] [--drop-depth SHARE] [--bad-input RATE] [report checks: --require-no-collisions --min-distance-m X ...]
-# Expects a built tree (scripts/build.sh); POLEGUARD_BUILD_DIR chooses it.
+# Expects a built tree (scripts/build.sh); POLEGUARD_BUILD_DIR chooses it. POLEGUARD_CONTROLLER_EXTRA
+# (YAML lines) is added to the controller's config, to try a key: "stop_distance_m: 0.4".
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/scripts/private_bus.sh" "$@"

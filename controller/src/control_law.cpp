@@ -109,8 +109,7 @@ VelocityCommand Controller::lawFor(const GridView& grid, const ValidityView& val
   memory_.update(grid, last_linear_, last_angular_, since_s, now_us);
 
   const bool blind = validity.invalid_ratio > params_.blind_invalid_ratio;
-  if (blind_turn_begun_ && last_update_us_)
-    blind_turned_rad_ += std::abs(last_angular_) * std::max<std::int64_t>(0, now_us - *last_update_us_) * 1e-6;
+  if (blind_turn_begun_) blind_turned_rad_ += std::abs(last_angular_) * since_s;
   const bool finishing_turn = !blind && blind_turn_begun_ && blind_turned_rad_ < params_.blind_turn_min_rad;
   if (blind || finishing_turn) {
     // Something inside the blind spot: stop, then turn in place until the ratio falls back and the
@@ -164,16 +163,19 @@ VelocityCommand Controller::lawFor(const GridView& grid, const ValidityView& val
 
 VelocityCommand Controller::guarded(VelocityCommand wanted) const {
   if (!params_.guard_sweep || !memory_.sweepHits(wanted.linear_mps, wanted.angular_radps)) return wanted;
-  const std::string near = std::to_string(memory_.size()) + " cells near";
+  auto say = [&](const char* what) {
+    wanted.detail += (wanted.detail.empty() ? "" : "; ") + std::string(what) + " one of " +
+                     std::to_string(memory_.size()) + " cells near";
+  };
   if (wanted.linear_mps != 0.0 && wanted.angular_radps != 0.0 && !memory_.sweepHits(0.0, wanted.angular_radps)) {
     wanted.linear_mps = 0.0;
-    wanted.detail += (wanted.detail.empty() ? "" : "; ") + ("turning in place: ahead would touch one of " + near);
+    say("turning in place: ahead would touch");
   } else if (wanted.angular_radps != 0.0 && !memory_.sweepHits(wanted.linear_mps, 0.0)) {
     wanted.angular_radps = 0.0;
-    wanted.detail += (wanted.detail.empty() ? "" : "; ") + ("straight on: turning would touch one of " + near);
+    say("straight on: turning would touch");
   } else {
     wanted.linear_mps = wanted.angular_radps = 0.0;
-    wanted.detail += (wanted.detail.empty() ? "" : "; ") + ("holding still: moving would touch one of " + near);
+    say("holding still: moving would touch");
   }
   return wanted;
 }

@@ -35,7 +35,6 @@ class NearMemory {
   // the margin, over a remembered cell's centre.
   bool sweepHits(double linear_mps, double angular_radps) const;
   std::size_t size() const { return cells_.size(); }
-  void clear() { cells_.clear(); }
 
  private:
   struct Cell {
