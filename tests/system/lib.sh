@@ -15,6 +15,9 @@ fail() {
 start_logger() {
   lcm-logger -q -f "$1" &
   logger_pid=$!
+  # lcm-logger says nothing once it listens: give it that long (on a loaded machine, a process
+  # started at once had its first message go by unrecorded).
+  sleep 0.5
 }
 stop_logger() {
   sleep 0.3
