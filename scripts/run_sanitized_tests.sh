@@ -10,8 +10,10 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${POLEGUARD_SANITIZE_BUILD_DIR:-$root/build-sanitize}
 "$root/scripts/install_deps.sh"
 if [ ! -f "$build_dir/CMakeCache.txt" ]; then
-  cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPOLEGUARD_SANITIZE=ON \
-    -DPOLEGUARD_BUILD_BENCHMARKS=OFF >/dev/null
+  # -O1 and line tables only, as the sanitizers' authors advise: half the compile time of -O2 -g,
+  # stack traces with file and line.
+  cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+    -DPOLEGUARD_SANITIZE=ON -DPOLEGUARD_BUILD_BENCHMARKS=OFF >/dev/null
 fi
 cmake --build "$build_dir" -j"$(nproc)" -- --no-print-directory
 reports="$build_dir/sanitizer-reports"

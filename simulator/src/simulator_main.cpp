@@ -287,14 +287,18 @@ int main(int argc, char** argv) {
         last_command_seq = seq;
       } else {
         next_tick += std::chrono::microseconds(period_us);
-        while (!stopRequested()) {
-          const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(next_tick - std::chrono::steady_clock::now());
-          if (left.count() <= 0) break;
+        // Commands and the P2OS link are served at least once a frame, even when rendering is late
+        // (a loaded machine, a sanitized build): else base_driver's handshake and the Pioneer's
+        // watchdog would wait for a frame that is never early.
+        for (bool served = false; !stopRequested(); served = true) {
+          const long left = std::max<long>(
+              0, std::chrono::duration_cast<std::chrono::milliseconds>(next_tick - std::chrono::steady_clock::now()).count());
+          if (left == 0 && served) break;
           if (pioneer) {
             lcm->handleTimeout(0);
-            pioneer->poll(static_cast<int>(std::min<long>(left.count(), 5)), steadyClockMicros());
+            pioneer->poll(static_cast<int>(std::min<long>(left, 5)), steadyClockMicros());
           } else {
-            lcm->handleTimeout(static_cast<int>(left.count()));
+            lcm->handleTimeout(static_cast<int>(left));
           }
         }
         if (pioneer) {
