@@ -14,17 +14,8 @@ build=$1
 root=$(cd "$(dirname "$0")/../.." && pwd)
 world=$root/worlds/bridges.yaml
 seconds=20
-cat > "$work/launch.yaml" <<YAML
-log_dir: $work/logs
-record: {enabled: true, file: $work/bus.lcmlog, channels: "SIM_TRUTH|VELOCITY_COMMAND|PROCESS_STATUS"}
-restart_delay_s: 1.0
-processes:
-  - {name: calibration, once: true, command: [$build/simulator/poleguard_simulator, --world, $world, --write-calibration, $work/plane.yaml]}
-  - {name: simulator, command: [$build/simulator/poleguard_simulator, --world, $world, --mode, realtime, --duration-s, "0",
-     --p2os-tcp, "127.0.0.1:8111"]}
-  - {name: base_driver, command: [$build/base_driver/poleguard_base_driver, --tcp, "127.0.0.1:8111"]}
-  - {name: detector, command: [$build/detector/poleguard_detector, --plane, $work/plane.yaml]}
-  - {name: controller, command: [$build/controller/poleguard_controller]}
+write_stack_launch "$build" "$world" 8111 1.0 "SIM_TRUTH|VELOCITY_COMMAND|PROCESS_STATUS"
+cat >> "$work/launch.yaml" <<YAML
   - {name: viewer, command: [$build/viewer/poleguard_viewer, --headless, --snapshot-dir, $work/viewer, --every-s, "5"]}
   - {name: bad_input, command: [$build/tools/poleguard_bad_input, --rate, "500", --duration, "3600"]}
 YAML

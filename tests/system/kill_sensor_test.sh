@@ -34,24 +34,14 @@ done
 
 fakenect_lib=$(dirname "$(ls /usr/lib/*/fakenect/libfreenect.so | head -1)")
 printf 'retry_s: 0.5\n' >"$work/sensor_driver.yaml"
-cat > "$work/launch.yaml" <<YAML
-log_dir: $work/logs
-record: {enabled: true, file: $work/bus.lcmlog, channels: "SIM_TRUTH|VELOCITY_COMMAND"}
-restart_delay_s: 3.0
-processes:
-  - {name: calibration, once: true, command: [$build/simulator/poleguard_simulator, --world, $work/world.yaml, --write-calibration, $work/plane.yaml]}
-  - {name: simulator, command: [$build/simulator/poleguard_simulator, --world, $work/world.yaml, --mode, realtime, --duration-s, "0",
-     --no-depth, --p2os-tcp, "127.0.0.1:8109"]}
-  - {name: base_driver, command: [$build/base_driver/poleguard_base_driver, --tcp, "127.0.0.1:8109"]}
-  - {name: detector, command: [$build/detector/poleguard_detector, --plane, $work/plane.yaml]}
-  - {name: controller, command: [$build/controller/poleguard_controller]}
+write_stack_launch "$build" "$work/world.yaml" 8109 3.0 "SIM_TRUTH|VELOCITY_COMMAND" --no-depth
+cat >> "$work/launch.yaml" <<YAML
   # env execs the driver, so the pid launch reports is the driver's.
   - {name: sensor_driver, command: [env, "FAKENECT_PATH=$work/dump", "LD_LIBRARY_PATH=$fakenect_lib",
      $build/sensor_driver/poleguard_sensor_driver, -c, $work/sensor_driver.yaml]}
 YAML
 "$build/launch/poleguard_launch" "$work/launch.yaml" > "$work/launch.log" 2>&1 &
 launch_pid=$!
-pid_of() { grep -o "$1 started (pid [0-9]*" "$work/launch.log" | tail -n 1 | grep -o '[0-9]*$'; }
 sleep 7
 pid=$(pid_of sensor_driver)
 [ "$(cat /proc/"$pid"/comm)" = poleguard_senso ] || fail "pid $pid is not the sensor driver: $(cat /proc/"$pid"/comm)"

@@ -12,21 +12,9 @@ source "$(dirname "$0")/lib.sh"
 build=$1
 root=$(cd "$(dirname "$0")/../.." && pwd)
 world=$root/worlds/bridges.yaml
-cat > "$work/launch.yaml" <<YAML
-log_dir: $work/logs
-record: {enabled: true, file: $work/bus.lcmlog, channels: "SIM_TRUTH|VELOCITY_COMMAND"}
-restart_delay_s: 3.0
-processes:
-  - {name: calibration, once: true, command: [$build/simulator/poleguard_simulator, --world, $world, --write-calibration, $work/plane.yaml]}
-  - {name: simulator, command: [$build/simulator/poleguard_simulator, --world, $world, --mode, realtime, --duration-s, "0",
-     --p2os-tcp, "127.0.0.1:8107"]}
-  - {name: base_driver, command: [$build/base_driver/poleguard_base_driver, --tcp, "127.0.0.1:8107"]}
-  - {name: detector, command: [$build/detector/poleguard_detector, --plane, $work/plane.yaml]}
-  - {name: controller, command: [$build/controller/poleguard_controller]}
-YAML
+write_stack_launch "$build" "$world" 8107 3.0 "SIM_TRUTH|VELOCITY_COMMAND"
 "$build/launch/poleguard_launch" "$work/launch.yaml" > "$work/launch.log" 2>&1 &
 launch_pid=$!
-pid_of() { grep -o "$1 started (pid [0-9]*" "$work/launch.log" | tail -n 1 | grep -o '[0-9]*$'; }
 now_us() { date +%s%6N; }
 sleep 7
 kills=()

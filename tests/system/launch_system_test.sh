@@ -8,23 +8,11 @@ source "$(dirname "$0")/../../scripts/private_bus.sh" "$@"
 source "$(dirname "$0")/lib.sh"
 build=$1
 root=$(cd "$(dirname "$0")/../.." && pwd)
-cat > "$work/launch.yaml" <<YAML
-log_dir: $work/logs
-record: {enabled: true, file: $work/bus.lcmlog, channels: "SIM_TRUTH|VELOCITY_COMMAND|BASE_STATE"}
-restart_delay_s: 1.5
-processes:
-  - {name: calibration, once: true,
-     command: [$build/simulator/poleguard_simulator, --world, $root/worlds/bridges.yaml, --write-calibration, $work/plane.yaml]}
-  - {name: simulator, command: [$build/simulator/poleguard_simulator, --world, $root/worlds/bridges.yaml, --mode, realtime,
-     --duration-s, "0", --p2os-tcp, "127.0.0.1:8105"]}
-  - {name: base_driver, command: [$build/base_driver/poleguard_base_driver, --tcp, "127.0.0.1:8105"]}
-  - {name: detector, command: [$build/detector/poleguard_detector, --plane, $work/plane.yaml]}
-  - {name: controller, command: [$build/controller/poleguard_controller]}
-YAML
+write_stack_launch "$build" "$root/worlds/bridges.yaml" 8105 1.5 "SIM_TRUTH|VELOCITY_COMMAND|BASE_STATE"
 "$build/launch/poleguard_launch" "$work/launch.yaml" > "$work/launch.log" 2>&1 &
 launch_pid=$!
 sleep 3
-controller=$(grep -o 'controller started (pid [0-9]*' "$work/launch.log" | grep -o '[0-9]*$' | head -n 1)
+controller=$(pid_of controller)
 [ -n "$controller" ] || { cat "$work/launch.log"; fail "the controller never started"; }
 kill -KILL "$controller"
 sleep 4

@@ -32,3 +32,27 @@ stop_process() {
   [ -z "${3:-}" ] || cat "$3"
   [ "$status" -eq 0 ] || fail "$2 exited with $status"
 }
+# write_stack_launch BUILD WORLD PORT RESTART_DELAY_S CHANNELS [SIMULATOR_FLAG...]: $work/launch.yaml
+# for poleguard_launch with the stack as on the robot: calibration, the simulator in real time behind
+# P2OS on 127.0.0.1:PORT, base_driver, detector, controller; lcm-logger records CHANNELS into
+# $work/bus.lcmlog. Append more processes with `cat >> "$work/launch.yaml"`.
+write_stack_launch() {
+  local build=$1 world=$2 port=$3 delay=$4 channels=$5
+  shift 5
+  local extra=""
+  for flag in "$@"; do extra+="$flag, "; done
+  cat > "$work/launch.yaml" <<YAML
+log_dir: $work/logs
+record: {enabled: true, file: $work/bus.lcmlog, channels: "$channels"}
+restart_delay_s: $delay
+processes:
+  - {name: calibration, once: true, command: [$build/simulator/poleguard_simulator, --world, $world, --write-calibration, $work/plane.yaml]}
+  - {name: simulator, command: [$build/simulator/poleguard_simulator, --world, $world, --mode, realtime, --duration-s, "0",
+     $extra--p2os-tcp, "127.0.0.1:$port"]}
+  - {name: base_driver, command: [$build/base_driver/poleguard_base_driver, --tcp, "127.0.0.1:$port"]}
+  - {name: detector, command: [$build/detector/poleguard_detector, --plane, $work/plane.yaml]}
+  - {name: controller, command: [$build/controller/poleguard_controller]}
+YAML
+}
+# pid_of NAME: the pid poleguard_launch last reported for NAME in $work/launch.log.
+pid_of() { grep -o "$1 started (pid [0-9]*" "$work/launch.log" | tail -n 1 | grep -o '[0-9]*$'; }
