@@ -33,4 +33,6 @@ if compgen -G "$reports/*" >/dev/null; then
   exit 1
 fi
 [ "$status" -eq 0 ] || { echo "FAILED: tests failed under the sanitizers"; exit "$status"; }
-echo "${*:+the tests chosen by '$*'}${*:-the whole suite} passed under AddressSanitizer and UndefinedBehaviorSanitizer, with no reports"
+chosen="the whole suite"
+[ $# -eq 0 ] || chosen="the tests chosen by '$*'"
+echo "$chosen passed under AddressSanitizer and UndefinedBehaviorSanitizer, with no reports"
