@@ -31,6 +31,7 @@ include(PoleguardLcmTypes)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm>=1.3.1)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium>=1.0.18)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCVModules REQUIRED COMPONENTS core imgproc imgcodecs highgui)
 find_package(zstd REQUIRED)

@@ -13,13 +13,19 @@ add_library(poleguard::p2os_transport ALIAS poleguard_p2os_transport)
 target_include_directories(poleguard_p2os_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(poleguard_p2os_transport PRIVATE util)
 
+# Which VELOCITY_COMMANDs a base acts on (base_driver, and the simulator when it is the base).
+add_library(poleguard_command_intake src/command_intake.cpp)
+add_library(poleguard::command_intake ALIAS poleguard_command_intake)
+target_include_directories(poleguard_command_intake PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(poleguard_command_intake PUBLIC poleguard::message_auth poleguard::lcmtypes)
+
 add_library(poleguard_base_driver_config src/base_driver_config.cpp)
 add_library(poleguard::base_driver_config ALIAS poleguard_base_driver_config)
-target_link_libraries(poleguard_base_driver_config PUBLIC poleguard::p2os poleguard::common)
+target_link_libraries(poleguard_base_driver_config PUBLIC poleguard::p2os poleguard::common poleguard::message_auth)
 
 add_executable(poleguard_base_driver src/base_driver_main.cpp)
 target_link_libraries(poleguard_base_driver PRIVATE poleguard::base_driver_config poleguard::p2os_transport
-  poleguard::process_shell CLI11::CLI11 spdlog::spdlog)
+  poleguard::command_intake poleguard::process_shell CLI11::CLI11 spdlog::spdlog)
 
 add_executable(poleguard_emulated_pioneer src/emulated_pioneer_main.cpp)
 target_link_libraries(poleguard_emulated_pioneer PRIVATE poleguard::p2os poleguard::p2os_transport

@@ -28,3 +28,9 @@ add_library(poleguard_depth_message src/depth_message.cpp)
 add_library(poleguard::depth_message ALIAS poleguard_depth_message)
 target_include_directories(poleguard_depth_message PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(poleguard_depth_message PUBLIC poleguard::lcmtypes poleguard::core_types PRIVATE poleguard::common)
+
+# Signing and checking authenticated messages (VELOCITY_COMMAND, GROUND_PLANE): libsodium's HMAC-SHA256.
+add_library(poleguard_message_auth src/message_auth.cpp)
+add_library(poleguard::message_auth ALIAS poleguard_message_auth)
+target_include_directories(poleguard_message_auth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(poleguard_message_auth PUBLIC poleguard::lcmtypes poleguard::common PRIVATE PkgConfig::SODIUM)

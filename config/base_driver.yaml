@@ -10,6 +10,10 @@ keepalive_s: 0.5             # a command or PULSE at least this often
 handshake_retry_s: 1.0
 sip_timeout_s: 2.0           # no SIP for this long: the link is lost, reconnect
 lcm_url: ""
+key_file: ""                 # the bus key; "" = $POLEGUARD_KEY_FILE, else ~/.config/poleguard/bus.key (poleguard_keygen)
+auth_window_s: 1.0           # a command signed longer ago than this is refused
+clock_skew_s: 0.1            # how far another host's clock may run ahead (two hosts: measure it, e.g. chronyc tracking)
+state_period_s: 0.1          # BASE_STATE at least this often, with the link state while the robot is not connected
 robots:                      # conversion factors for subclasses not built in (p3at and p3at-sh are)
   p3dx:                      # facts from the robot's parameter file
     angle_conv_rad: 0.001534

@@ -2,6 +2,7 @@
 frames: 30                     # DEPTH frames to capture
 timeout_s: 10.0
 lcm_url: ""
+key_file: ""                   # bus key for --publish; "" = $POLEGUARD_KEY_FILE, else ~/.config/poleguard/bus.key
 region_top_fraction: 0.5       # fit points from the image rows below this fraction of the height
 point_stride: 2
 max_points: 150000

@@ -31,6 +31,7 @@ near_memory:                   # cells seen near the robot, carried along by its
 stale_after_s: 0.2             # no grid or validity for this long: zero command
 frame_period_s: 0.0333
 lcm_url: ""
+key_file: ""                   # the bus key commands are signed with; "" = $POLEGUARD_KEY_FILE, else ~/.config/poleguard/bus.key
 stale_check_period_s: 0.05
 status_period_s: 1.0
 clock: wall                    # wall, or message: time is the inputs' utime (lockstep simulation)

@@ -11,6 +11,15 @@ grid:                          # ground frame: x forward, y left, origin under t
   x_max_m: 5.0
   y_min_m: -2.5
   y_max_m: 2.5
-plane_file: ground_plane.yaml  # from poleguard_calibrate, relative to this file; "" waits for GROUND_PLANE
+plane_file: ground_plane.yaml  # from poleguard_calibrate, relative to this file
+plane_from_bus: false          # also take GROUND_PLANE from the bus (signed with the bus key); with plane_file "" wait for one
+plane_limits:                  # every plane, from the file or the bus, must lie within these (else refused)
+  expected_up: [0.0, -1.0, 0.0]  # camera frame (y down): a forward-looking camera
+  max_tilt_deg: 40.0           # normal within this of expected_up (a floor tilted 60 deg or upside down is no floor)
+  min_camera_height_m: 0.10
+  max_camera_height_m: 2.50
+key_file: ""                   # bus key for plane_from_bus; "" = $POLEGUARD_KEY_FILE, else ~/.config/poleguard/bus.key
+auth_window_s: 1.0             # a plane signed longer ago than this is refused (a replay)
+clock_skew_s: 0.1
 lcm_url: ""                    # "" uses LCM_DEFAULT_URL
 status_period_s: 1.0

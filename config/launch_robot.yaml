@@ -9,6 +9,7 @@ record:
 restart_delay_s: 1.0
 max_restarts: 5
 restart_window_s: 60.0
+hang_timeout_s: 3.0                 # a process silent on PROCESS_STATUS this long is hung: killed, restarted
 stop_timeout_s: 3.0
 processes:
   - name: sensor_driver

@@ -9,6 +9,7 @@ record:                             # lcm-logger (also: --record)
 restart_delay_s: 1.0                # a crashed process starts again after this long...
 max_restarts: 5                     # ...unless it crashed this often...
 restart_window_s: 60.0              # ...within this long
+hang_timeout_s: 3.0                 # a process silent on PROCESS_STATUS this long is hung: killed, restarted (0: off)
 stop_timeout_s: 3.0                 # on Ctrl-C: SIGTERM, then SIGKILL after this long
 processes:                          # started in this order, stopped in the reverse
   - name: calibration               # the plane file, from the clear floor at the start pose

@@ -9,7 +9,7 @@ add_library(poleguard_controller_node
   src/controller_messages.cpp
   src/controller_node.cpp)
 add_library(poleguard::controller_node ALIAS poleguard_controller_node)
-target_link_libraries(poleguard_controller_node PUBLIC poleguard::controller_core poleguard::common poleguard::lcmtypes)
+target_link_libraries(poleguard_controller_node PUBLIC poleguard::controller_core poleguard::common poleguard::message_auth poleguard::lcmtypes)
 
 add_executable(poleguard_controller src/controller_main.cpp)
 target_link_libraries(poleguard_controller PRIVATE poleguard::controller_node poleguard::process_shell CLI11::CLI11 spdlog::spdlog)

@@ -17,7 +17,7 @@ add_library(poleguard_detector_io
   src/plane_file.cpp)
 add_library(poleguard::detector_io ALIAS poleguard_detector_io)
 target_link_libraries(poleguard_detector_io
-  PUBLIC poleguard::detector_core poleguard::common
+  PUBLIC poleguard::detector_core poleguard::common poleguard::message_auth
   PUBLIC OpenCV::core
   PRIVATE OpenCV::imgcodecs OpenCV::imgproc)
 

@@ -2,6 +2,7 @@ poleguard_add_lcmtypes(poleguard_lcmtypes
   PACKAGE poleguard
   JAR poleguard_lcmtypes_java
   FILES
+    auth_tag_t.lcm
     base_state_t.lcm
     depth_image_t.lcm
     depth_validity_t.lcm

@@ -8,7 +8,7 @@ packages=(
   liblcm-dev liblcm-bin liblcm-java default-jdk-headless libglib2.0-dev
   libeigen3-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-highgui-dev
-  libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev libzstd-dev
+  libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev libzstd-dev libsodium-dev
   libfreenect-dev freenect
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
   iproute2 util-linux procps

@@ -14,8 +14,10 @@ rm -rf "$out"
 mkdir -p "$out"
 world=$root/worlds/bridges.yaml
 "$build/simulator/poleguard_simulator" --world "$world" --write-calibration "$out/plane.yaml" > /dev/null
+key_dir=$(mktemp -d)
+new_bus_key "$build/tools/poleguard_keygen" "$key_dir"  # this private bus's own key
 pids=()
-trap 'kill ${pids[*]} 2> /dev/null || true' EXIT
+trap 'kill ${pids[*]} 2> /dev/null || true; rm -rf "$key_dir"' EXIT
 "$build/simulator/poleguard_simulator" --world "$world" --mode realtime --duration-s 0 --p2os-tcp 127.0.0.1:8106 \
   > "$out/simulator.log" 2>&1 &
 pids+=($!); sim=$!

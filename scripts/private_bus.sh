@@ -14,3 +14,9 @@ ip link set lo multicast on
 ip route add 224.0.0.0/4 dev lo
 # Large frames need a large receive buffer; the kernel caps it at net.core.rmem_max.
 export LCM_DEFAULT_URL="udpm://239.255.76.67:7667?ttl=0&recv_buf_size=8388608"
+# new_bus_key KEYGEN DIR: a fresh bus key for this private bus in DIR/bus.key, used by every process
+# started after (POLEGUARD_KEY_FILE): commands and planes on the bus are signed with it.
+new_bus_key() {
+  "$1" --output "$2/bus.key" > /dev/null
+  export POLEGUARD_KEY_FILE="$2/bus.key"
+}

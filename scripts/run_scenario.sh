@@ -54,10 +54,14 @@ YAML
 "$build/simulator/poleguard_simulator" --world "$world" --seed "$seed" --write-calibration "$out/plane.yaml" \
   > "$out/calibration.log" 2>&1 || { cat "$out/calibration.log"; exit 1; }
 
+# The private bus's own key (unless the caller made one): the controller signs, the simulator checks.
+key_dir=$(mktemp -d)
+[ -n "${POLEGUARD_KEY_FILE:-}" ] || new_bus_key "$build/tools/poleguard_keygen" "$key_dir"
 pids=()
 stop_all() {
   for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
   for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
+  rm -rf "$key_dir"
 }
 trap stop_all EXIT
 lcm-logger -q -c 'SIM_TRUTH|VELOCITY_COMMAND|DEPTH_VALIDITY|OBSTACLE_GRID|PROCESS_STATUS' -f "$out/run.lcmlog" &

@@ -12,12 +12,13 @@ add_executable(poleguard_unit_tests
   test_plane_fit.cpp
   test_real_frames.cpp
   test_replay.cpp
+  test_safety.cpp
   test_sensor_driver_core.cpp
   test_simulator.cpp
   test_logplayer.cpp
   test_viewer.cpp)
 target_link_libraries(poleguard_unit_tests PRIVATE
-  poleguard::detector_node poleguard::simulator_io poleguard::common poleguard::base_driver_config poleguard::controller_node poleguard::sensor_driver_core poleguard::logplayer_core poleguard::viewer_core poleguard::launch_core GTest::gtest_main)
+  poleguard::detector_node poleguard::simulator_io poleguard::common poleguard::base_driver_config poleguard::controller_node poleguard::sensor_driver_core poleguard::logplayer_core poleguard::viewer_core poleguard::launch_core poleguard::command_intake GTest::gtest_main)
 target_compile_definitions(poleguard_unit_tests PRIVATE
   POLEGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   POLEGUARD_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
@@ -44,7 +45,8 @@ target_link_libraries(poleguard_check_controller_log PRIVATE poleguard::lcmtypes
 
 add_test(NAME system.controller_on_private_bus
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/controller_system_test.sh
-          $<TARGET_FILE:poleguard_controller> $<TARGET_FILE:poleguard_check_controller_log> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+          $<TARGET_FILE:poleguard_controller> $<TARGET_FILE:poleguard_check_controller_log> ${CMAKE_CURRENT_SOURCE_DIR}/fixtures
+          $<TARGET_FILE:poleguard_logplayer>)
 set_tests_properties(system.controller_on_private_bus PROPERTIES TIMEOUT 120)
 
 add_executable(poleguard_check_base_log check_base_log.cpp)
@@ -165,3 +167,7 @@ add_test(NAME system.base_driver_over_a_noisy_line
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/noisy_line_test.sh $<TARGET_FILE:poleguard_base_driver>
           $<TARGET_FILE:poleguard_emulated_pioneer> $<TARGET_FILE:poleguard_send_velocity> $<TARGET_FILE:poleguard_noisy_line>)
 set_tests_properties(system.base_driver_over_a_noisy_line PROPERTIES TIMEOUT 120)
+
+# Every system test makes a fresh bus key for its private bus with this (tests/system/lib.sh).
+get_property(poleguard_process_tests DIRECTORY PROPERTY TESTS)
+set_property(TEST ${poleguard_process_tests} APPEND PROPERTY ENVIRONMENT "POLEGUARD_KEYGEN=$<TARGET_FILE:poleguard_keygen>")

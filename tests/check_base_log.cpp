@@ -12,20 +12,28 @@
 
 int main(int argc, char** argv) {
   using namespace poleguard;
-  if (argc != 4) {
-    std::fprintf(stderr, "usage: %s RECORDED.lcmlog X_M Y_M\n", argv[0]);
+  const bool link_went_down = argc == 5 && std::string(argv[4]) == "--link-went-down";
+  if (argc != 4 && !link_went_down) {
+    std::fprintf(stderr, "usage: %s RECORDED.lcmlog X_M Y_M [--link-went-down]\n", argv[0]);
     return 2;
   }
   const double x = std::stod(argv[2]), y = std::stod(argv[3]);
   lcm::LogFile log(argv[1], "r");
-  int states = 0, connected = 0;
+  int states = 0, connected = 0, down = 0, utime_back = 0, utime_after_publish = 0;
   base_state_t last{};
+  std::int64_t last_utime = 0;
   while (const lcm::LogEvent* e = log.readNextEvent()) {
     if (e->channel != channels::kBaseState) continue;
     base_state_t s;
     if (s.decode(e->data, 0, e->datalen) < 0) continue;
     ++states;
     connected += s.link_state == base_state_t::LINK_CONNECTED;
+    // Before the first session opens, BASE_STATE says it is connecting; count what comes after.
+    down += connected > 0 &&
+            (s.link_state == base_state_t::LINK_DISCONNECTED || s.link_state == base_state_t::LINK_CONNECTING);
+    utime_back += s.utime < last_utime;
+    utime_after_publish += s.utime > e->timestamp;  // the status packet was read before it was published
+    last_utime = s.utime;
     last = s;
   }
   int passed = 0, failed = 0;
@@ -34,7 +42,14 @@ int main(int argc, char** argv) {
     std::printf("%s: %s\n", ok ? "ok" : "FAILED", what.c_str());
   };
   check(states >= 20, std::to_string(states) + " BASE_STATE messages");
-  check(connected == states, "all of them with the link connected");
+  check(connected >= 20, std::to_string(connected) + " of them with the link connected");
+  if (link_went_down)  // the robot was away about a second: BASE_STATE kept coming, saying so
+    check(down >= 5, std::to_string(down) + " while the link was down or connecting (at least 5)");
+  else
+    check(down == 0, std::to_string(down) + " with the link down after it opened, as it never went down");
+  check(utime_back == 0 && utime_after_publish == 0,
+        "utime is when the status packet was read: never back (" + std::to_string(utime_back) +
+            "), never after it was published (" + std::to_string(utime_after_publish) + ")");
   check(last.motors_enabled, "motors enabled");
   check(std::hypot(last.x_m - x, last.y_m - y) <= 0.02,
         "odometry (" + std::to_string(last.x_m) + ", " + std::to_string(last.y_m) + ") within 2 cm of the robot's (" +

@@ -1,6 +1,7 @@
 // Checks a bus recording of the controller made while the detector's expected outputs played:
 // a command for every frame, each carrying its frame's utime; zero "stale" commands within 300 ms of
-// the last input; a STOP when it was told to stop; and its PROCESS_STATUS.
+// the last input; a STOP when it was told to stop; and its PROCESS_STATUS. With --stale-only (the
+// log played as recorded, its frames long captured): no command but zero ones.
 #include <lcm/lcm-cpp.hpp>
 
 #include <cstdio>
@@ -14,8 +15,9 @@
 
 int main(int argc, char** argv) {
   using namespace poleguard;
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: %s RECORDED.lcmlog\n", argv[0]);
+  const bool stale_only = argc == 3 && std::string(argv[2]) == "--stale-only";
+  if (argc != 2 && !stale_only) {
+    std::fprintf(stderr, "usage: %s RECORDED.lcmlog [--stale-only]\n", argv[0]);
     return 2;
   }
   int passed = 0, failed = 0;
@@ -26,7 +28,7 @@ int main(int argc, char** argv) {
   lcm::LogFile log(argv[1], "r");
   std::set<std::int64_t> frame_utimes, commanded_utimes;
   std::int64_t last_input_us = 0, first_stale_after_input_us = -1;
-  int law_commands = 0, stops = 0, statuses = 0;
+  int law_commands = 0, stops = 0, statuses = 0, stale = 0, moving = 0;
   bool nan = false;
   while (const lcm::LogEvent* e = log.readNextEvent()) {
     if (e->channel == channels::kObstacleGrid) {
@@ -38,6 +40,8 @@ int main(int argc, char** argv) {
       velocity_command_t c;
       if (c.decode(e->data, 0, e->datalen) < 0) continue;
       nan |= !(c.linear_mps == c.linear_mps) || !(c.angular_radps == c.angular_radps);
+      stale += c.reason == velocity_command_t::REASON_STALE;
+      moving += c.linear_mps != 0.0f || c.angular_radps != 0.0f;
       if (c.reason == velocity_command_t::REASON_CRUISE || c.reason == velocity_command_t::REASON_AVOID) {
         ++law_commands;
         commanded_utimes.insert(c.utime);
@@ -53,6 +57,12 @@ int main(int argc, char** argv) {
     }
   }
   check(!frame_utimes.empty(), std::to_string(frame_utimes.size()) + " frames played");
+  if (stale_only) {
+    check(law_commands == 0 && moving == 0 && stale > 0,
+          std::to_string(stale) + " stale commands, " + std::to_string(moving) + " that move: stale input steers nothing");
+    std::printf("%d passed, %d failed\n", passed, failed);
+    return failed == 0 ? 0 : 1;
+  }
   check(commanded_utimes == frame_utimes,
         std::to_string(commanded_utimes.size()) + " frames commanded, each with its frame's utime");
   check(first_stale_after_input_us > 0 && first_stale_after_input_us - last_input_us <= 300'000,

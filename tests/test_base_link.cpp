@@ -58,12 +58,12 @@ TEST(BaseLink, HandshakeOpensTheSessionNamesTheRobotAndEnablesTheMotors) {
   EXPECT_TRUE(robot.motorsEnabled());
   EXPECT_EQ(link.report().robot_name, "poleguard-emulator");
   EXPECT_EQ(link.report().robot_subclass, "p3at");
-  // The session began SYNC0, SYNC1, SYNC2, OPEN, then a stop (VEL 0, RVEL 0) before ENABLE 1, and
-  // asked for the robot's configuration.
+  // The session began SYNC0, SYNC1, SYNC2, OPEN, ENABLE 1, then a stop (VEL 0, RVEL 0: after ENABLE,
+  // since a robot drops motion commands while its motors are off), and asked for the configuration.
   Bytes expected;
   for (const Bytes& b : {command(Command::kPulse), command(Command::kOpen), command(Command::kClose),
-                         command(Command::kOpen), command(Command::kVel, 0), command(Command::kRotVel, 0),
-                         command(Command::kEnable, 1), command(Command::kConfig)})
+                         command(Command::kOpen), command(Command::kEnable, 1), command(Command::kVel, 0),
+                         command(Command::kRotVel, 0), command(Command::kConfig)})
     expected.insert(expected.end(), b.begin(), b.end());
   EXPECT_EQ(wire.sent_to_robot, expected);
   wire.run(0.5);
@@ -230,23 +230,90 @@ TEST(EmulatedPioneer, AStallHoldsTheRobotAndIsReported) {
 }
 
 
-TEST(CommandGate, LateForgedAndAbsurdCommandsAreRefusedAndStopsNever) {
-  CommandGate gate;
-  EXPECT_EQ(gate.check(2'000, 0.2, 0.1, 0), "");
-  EXPECT_EQ(gate.check(3'000, 0.2, 0.1, 33'000), "");
-  // Older than the newest acted on, within a second: late or forged.
-  EXPECT_NE(gate.check(1, 0.8, 0.0, 40'000).find("older than the newest"), std::string::npos);
-  // A stop is obeyed whatever its utime.
-  EXPECT_EQ(gate.check(1, 0.0, 0.0, 41'000), "");
-  // Beyond what any base could mean: corrupt; in-between values are clamped by BaseLink, not here.
-  EXPECT_NE(gate.check(4'000, 1e6, 0.0, 50'000).find("no base could mean"), std::string::npos);
-  EXPECT_NE(gate.check(4'000, 0.1, -60.0, 50'000).find("no base could mean"), std::string::npos);
-  EXPECT_EQ(gate.check(4'000, 1.5, 6.0, 50'000), "");
-  EXPECT_NE(gate.check(5'000, std::nan(""), 0.0, 60'000).find("NaN"), std::string::npos);
-  // A second after the newest, an older source frame is accepted again (a restarted controller, a
-  // log replayed from its start).
-  EXPECT_NE(gate.check(100, 0.1, 0.0, 1'000'000).find("older"), std::string::npos);
-  EXPECT_EQ(gate.check(100, 0.1, 0.0, 1'050'001), "");
+TEST(BaseLink, TheProtectiveStopGoesAfterEnableWhereTheRobotObeysIt) {
+  // The emulator drops motion commands while the motors are off, as AMRISim and MobileSim do (and
+  // the motors are off when a session opens): a stop sent before ENABLE would be lost.
+  EmulatedPioneer robot;
+  BaseLink link(BaseLinkParams{});
+  Wire wire{link, robot};
+  wire.connect();
+  EXPECT_TRUE(robot.motorsEnabled());
+  EXPECT_EQ(robot.motionCommandsDropped(), 0);  // VEL 0 and RVEL 0 came after ENABLE 1
+  // A VEL while the motors are off is dropped and counted; enabled again, the robot does not move.
+  robot.receive(command(Command::kEnable, 0), wire.now);
+  robot.receive(command(Command::kVel, 300), wire.now);
+  robot.receive(command(Command::kEnable, 1), wire.now);
+  EXPECT_EQ(robot.motionCommandsDropped(), 1);
+  for (int i = 0; i < 50; ++i) robot.advance(wire.now += 10'000);
+  EXPECT_EQ(robot.linearMps(), 0.0);
+}
+
+TEST(BaseLink, ACommandActsForTheRestOfItsLifeOnly) {
+  // A command whose frame was 150 ms old on arrival is acted on for 50 ms more, then stopped.
+  BaseLink link(BaseLinkParams{});
+  EmulatedPioneer robot;
+  Wire wire{link, robot};
+  wire.connect();
+  wire.run(0.2);
+  const std::int64_t at = wire.now;
+  link.setCommand(0.2, 0.0, at, 50'000);
+  link.tick(at);  // sends it
+  ASSERT_TRUE(link.staleStopDueUs());
+  EXPECT_EQ(*link.staleStopDueUs(), at + 50'001);
+  // Aged out already: never acted on; the next tick stops.
+  link.setCommand(0.2, 0.0, at, 0);
+  wire.now = at + 10'000;
+  const Bytes out = link.tick(wire.now);
+  const Bytes stop = [] {
+    Bytes b = command(Command::kVel, 0);
+    const Bytes r = command(Command::kRotVel, 0);
+    b.insert(b.end(), r.begin(), r.end());
+    return b;
+  }();
+  EXPECT_EQ(out, stop);
+}
+
+TEST(BaseLink, TheTurnRateComesFromTheSipWhenItCarriesOne) {
+  EmulatedPioneer robot;
+  BaseLink link(BaseLinkParams{});
+  Wire wire{link, robot};
+  wire.connect();
+  wire.run(2.0, [&](std::int64_t now) { link.setCommand(0.1, 0.5, now); });
+  EXPECT_NEAR(robot.angularRadps(), 29 * M_PI / 180.0, 1e-9);  // RVEL is whole deg/s: 0.5 rad/s is 29
+  // The SIP's rotational velocity is in 0.1 deg/s.
+  EXPECT_NEAR(link.report().angular_radps, robot.angularRadps(), 0.051 * M_PI / 180.0);
+  // From the wheels alone (DiffConv) the same motion reads differently: the SIP's own value wins.
+  Sip sip;
+  sip.left_vel_raw = 100;
+  sip.right_vel_raw = 200;
+  OdometryIntegrator odometry(*builtInRobotParams("p3at"));
+  EXPECT_NEAR(odometry.angularRadps(sip), 50 * 0.0034, 1e-12);
+  sip.rot_vel_decidegps = 100;  // 10 deg/s
+  EXPECT_NEAR(odometry.angularRadps(sip), 10 * M_PI / 180.0, 1e-12);
+  // And the tail round-trips through the packet.
+  const auto decoded = decodeSip(encodeSip(sip));
+  ASSERT_TRUE(decoded);
+  ASSERT_TRUE(decoded->rot_vel_decidegps);
+  EXPECT_EQ(*decoded->rot_vel_decidegps, 100);
+  sip.rot_vel_decidegps.reset();
+  EXPECT_FALSE(decodeSip(encodeSip(sip))->rot_vel_decidegps);
+}
+
+TEST(EmulatedPioneer, CapsAtTheModelsTopSpeeds) {
+  EmulatorParams params;  // MobileSim's p3at: 0.6 m/s
+  EmulatedPioneer robot(params);
+  BaseLinkParams link_params;
+  link_params.max_linear_mps = 1.2;
+  BaseLink link(link_params);
+  Wire wire{link, robot};
+  wire.connect();
+  wire.run(0.3);
+  // Past the link's CONFIG clamp, straight to the robot: VEL 1000 mm/s.
+  for (int i = 0; i < 40; ++i) {
+    robot.receive(command(Command::kVel, 1000), wire.now);
+    wire.run(0.1);
+  }
+  EXPECT_NEAR(robot.linearMps(), params.max_linear_mps, 1e-9);
 }
 
 }  // namespace

@@ -159,8 +159,9 @@ TEST(MessageDecoding, MalformedLengthsAreRejectedNotThrown) {
   velocity_command_t command{};
   command.reason_text = "x";
   auto bytes = encode(command);
-  // The string's int32 length sits just before its bytes at the end: "x\0" is 2 bytes.
-  const std::size_t length_at = bytes.size() - 2 - 4;
+  // The string's int32 length follows the fixed fields (fingerprint, utime, seq, two floats, reason).
+  const std::size_t length_at = 8 + 8 + 8 + 4 + 4 + 1;
+  ASSERT_EQ(bytes[length_at + 3], 2);  // "x\0" is 2 bytes
   bytes[length_at] = bytes[length_at + 1] = bytes[length_at + 2] = bytes[length_at + 3] = 0;
   velocity_command_t decoded;
   EXPECT_FALSE(decodeMessage(decoded, bytes.data(), static_cast<int>(bytes.size())));
@@ -216,30 +217,34 @@ TEST(DetectorNode, CountsAndNeverThrowsOnBadInput) {
   const DepthImage frame = DepthRenderer{SensorModel{}}.render(fixtureScene(), fixturePose(0), 1, 5, 0);
   const auto depth_bytes = encode(depthToMessage(frame));
   // No plane yet: dropped.
-  EXPECT_FALSE(node.onDepth(depth_bytes.data(), static_cast<int>(depth_bytes.size()), &problem));
+  EXPECT_FALSE(node.onDepth(depth_bytes.data(), static_cast<int>(depth_bytes.size()), 0, &problem));
   EXPECT_NE(problem.find("no ground plane"), std::string::npos);
   EXPECT_EQ(node.state(), "waiting_for_plane");
   // Garbage on both channels: rejected.
   std::vector<std::uint8_t> garbage(300, 0xab);
-  EXPECT_FALSE(node.onDepth(garbage.data(), static_cast<int>(garbage.size()), &problem));
+  EXPECT_FALSE(node.onDepth(garbage.data(), static_cast<int>(garbage.size()), 0, &problem));
   EXPECT_FALSE(node.onGroundPlane(garbage.data(), static_cast<int>(garbage.size()), &problem));
-  EXPECT_FALSE(node.onDepth(nullptr, 0, &problem));
+  EXPECT_FALSE(node.onDepth(nullptr, 0, 0, &problem));
   Calibration c;
   c.plane = floorInCameraFrame(fixturePose(0));
   const auto plane_bytes = encode(planeToMessage(c));
   ASSERT_TRUE(node.onGroundPlane(plane_bytes.data(), static_cast<int>(plane_bytes.size()), &problem));
-  const auto out = node.onDepth(depth_bytes.data(), static_cast<int>(depth_bytes.size()), &problem);
-  ASSERT_TRUE(out);
+  // The next frame (its own noise, a later utime) is detected.
+  const DepthImage next = DepthRenderer{SensorModel{}}.render(fixtureScene(), fixturePose(0), 2, 6, 1);
+  const auto next_bytes = encode(depthToMessage(next));
+  const auto out = node.onDepth(next_bytes.data(), static_cast<int>(next_bytes.size()), 0, &problem);
+  ASSERT_TRUE(out) << problem;
   EXPECT_EQ(node.state(), "running");
-  EXPECT_EQ(out->grid.utime, 5);
-  EXPECT_EQ(out->validity.utime, 5);
+  EXPECT_EQ(out->grid.utime, 6);
+  EXPECT_EQ(out->validity.utime, 6);
   // A frame of another size than the first one is rejected.
   DepthImage small = frame;
+  small.utime = 7;
   small.width = 320;
   small.height = 240;
   small.pixels.resize(320 * 240);
   const auto small_bytes = encode(depthToMessage(small));
-  EXPECT_FALSE(node.onDepth(small_bytes.data(), static_cast<int>(small_bytes.size()), &problem));
+  EXPECT_FALSE(node.onDepth(small_bytes.data(), static_cast<int>(small_bytes.size()), 0, &problem));
   EXPECT_NE(problem.find("calibration is for 640x480"), std::string::npos) << problem;
   const auto& k = node.counters();
   EXPECT_EQ(k.received, 7);

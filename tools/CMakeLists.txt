@@ -7,7 +7,10 @@ target_link_libraries(poleguard_detector_demo PRIVATE poleguard::detector_node p
   poleguard::common CLI11::CLI11 OpenCV::imgproc OpenCV::imgcodecs OpenCV::core)
 
 add_executable(poleguard_send_velocity send_velocity.cpp)
-target_link_libraries(poleguard_send_velocity PRIVATE poleguard::process_shell CLI11::CLI11)
+target_link_libraries(poleguard_send_velocity PRIVATE poleguard::process_shell poleguard::message_auth CLI11::CLI11)
+
+add_executable(poleguard_keygen keygen.cpp)
+target_link_libraries(poleguard_keygen PRIVATE poleguard::message_auth CLI11::CLI11)
 
 add_executable(poleguard_fakenect_dump fakenect_dump.cpp)
 target_link_libraries(poleguard_fakenect_dump PRIVATE poleguard::depth_message poleguard::common PkgConfig::LCM CLI11::CLI11)

@@ -16,6 +16,7 @@
 #include "poleguard/controller/controller_node.hpp"
 #include "poleguard/detector/detector_messages.hpp"
 #include "poleguard/detector/detector_replay.hpp"
+#include "poleguard/detector/plane_file.hpp"
 #include "poleguard/simulator/fixture_scene.hpp"
 #include "poleguard/simulator/depth_renderer.hpp"
 
@@ -59,7 +60,15 @@ int main(int argc, char** argv) {
     calibration.quality.camera_height_m = calibration.plane.offset;
     calibration.utime = start;
     calibration.num_frames = 1;
-    writeEvent(log, start, channels::kGroundPlane, planeToMessage(calibration));
+    const ground_plane_t plane_msg = planeToMessage(calibration);
+    writeEvent(log, start, channels::kGroundPlane, plane_msg);
+    // The same plane (as the message rounds it) as a plane file with an empty mask: what a detector
+    // process given --plane sees is then what the replay's node took from the log.
+    Calibration as_file = calibration;
+    if (const std::string error = planeFromMessage(plane_msg, as_file.plane); !error.empty())
+      throw std::runtime_error("the fixture's plane: " + error);
+    as_file.mask = CalibrationMask::none(SensorModel{}.width, SensorModel{}.height);
+    writePlaneFile(output_dir + "/" + kFixturePlaneFile, as_file);
     for (int i = 0; i < kFixtureFrames; ++i) {
       const std::int64_t utime = start + (i + 1) * 33333;
       const DepthImage frame = renderer.render(scene, fixturePose(i), 1000 + i, utime, i);

@@ -11,6 +11,8 @@ BaseDriverConfig loadBaseDriverConfig(ConfigReader r) {
   c.tcp_host = r.get<std::string>("tcp_host", c.tcp_host);
   c.tcp_port = r.getIntInRange("tcp_port", c.tcp_port, 1, 65535);
   c.lcm_url = r.get<std::string>("lcm_url", "");
+  c.auth = auth::readSettings(r);
+  c.state_period_s = r.getInRange("state_period_s", c.state_period_s, 0.01, 1.0);
   auto& l = c.link;
   l.max_linear_mps = r.getInRange("max_linear_mps", l.max_linear_mps, 0.01, 1.2);  // P3-AT absolute caps
   l.max_angular_radps = r.getInRange("max_angular_radps", l.max_angular_radps, 0.01, 300.0 * M_PI / 180.0);

@@ -99,9 +99,10 @@ Bytes BaseLink::receive(const std::uint8_t* data, std::size_t size, std::int64_t
       state_since_us_ = now_us;
       last_sip_us_ = now_us;
       append(command(Command::kOpen));
-      // After any (re)connection the robot may resume an old motion: stop first, then power the motors.
-      append(motionCommands(0.0, 0.0, now_us));
+      // After any (re)connection the robot may resume an old motion: power the motors, then stop
+      // (a robot drops motion commands while its motors are off).
       append(command(Command::kEnable, 1));
+      append(motionCommands(0.0, 0.0, now_us));
       append(command(Command::kConfig));  // for the robot's own speed limits and watchdog
       stopped_for_staleness_ = true;
     } else if (type == kConfigPacket) {
@@ -121,14 +122,14 @@ Bytes BaseLink::receive(const std::uint8_t* data, std::size_t size, std::int64_t
   return send(out, now_us);
 }
 
-bool BaseLink::setCommand(double linear_mps, double angular_radps, std::int64_t now_us) {
+bool BaseLink::setCommand(double linear_mps, double angular_radps, std::int64_t now_us, std::int64_t valid_for_us) {
   if (!std::isfinite(linear_mps) || !std::isfinite(angular_radps)) {
     ++rejected_commands_;
     return false;
   }
   commanded_v_ = std::clamp(linear_mps, -top_linear_mps_, top_linear_mps_);
   commanded_w_ = std::clamp(angular_radps, -top_angular_radps_, top_angular_radps_);
-  command_us_ = now_us;
+  command_until_us_ = now_us + (valid_for_us < 0 ? static_cast<std::int64_t>(params_.command_timeout_s * 1e6) : valid_for_us);
   return true;
 }
 
@@ -141,8 +142,8 @@ Bytes BaseLink::motionCommands(double linear_mps, double angular_radps, std::int
 }
 
 std::optional<std::int64_t> BaseLink::staleStopDueUs() const {
-  if (state_ != LinkState::kOpen || stopped_for_staleness_ || command_us_ < 0) return std::nullopt;
-  return command_us_ + static_cast<std::int64_t>(params_.command_timeout_s * 1e6) + 1;
+  if (state_ != LinkState::kOpen || stopped_for_staleness_ || command_until_us_ < 0) return std::nullopt;
+  return command_until_us_ + 1;
 }
 
 Bytes BaseLink::tick(std::int64_t now_us) {
@@ -158,7 +159,7 @@ Bytes BaseLink::tick(std::int64_t now_us) {
     case LinkState::kOpen:
       break;
   }
-  const bool fresh = command_us_ >= 0 && now_us - command_us_ <= static_cast<std::int64_t>(params_.command_timeout_s * 1e6);
+  const bool fresh = command_until_us_ >= 0 && now_us <= command_until_us_;
   if (fresh) {
     stopped_for_staleness_ = false;
     return motionCommands(commanded_v_, commanded_w_, now_us);
@@ -181,21 +182,6 @@ Bytes BaseLink::shutdown() {
   state_ = LinkState::kDisconnected;
   report_.link = state_;
   return out;
-}
-
-std::string CommandGate::check(std::int64_t utime, double linear_mps, double angular_radps, std::int64_t now_us) {
-  if (!std::isfinite(linear_mps) || !std::isfinite(angular_radps)) return "holds NaN or an infinite velocity";
-  if (std::abs(linear_mps) > kAbsurdLinearMps || std::abs(angular_radps) > kAbsurdAngularRadps)
-    return "holds a velocity no base could mean (" + std::to_string(linear_mps) + " m/s, " +
-           std::to_string(angular_radps) + " rad/s)";
-  if (linear_mps == 0.0 && angular_radps == 0.0) return {};  // stopping is never refused
-  const bool recent = newest_at_us_ && now_us - *newest_at_us_ <= 1'000'000;
-  if (recent && utime < newest_utime_)
-    return "is older than the newest command (source frame " + std::to_string(utime) + " < " +
-           std::to_string(newest_utime_) + ")";
-  newest_utime_ = utime;
-  newest_at_us_ = now_us;
-  return {};
 }
 
 }  // namespace poleguard::p2os

@@ -88,15 +88,21 @@ Bytes EmulatedPioneer::handle(const Packet& packet, std::int64_t now_us) {
       break;
     case Command::kEnable:
       if (intArgument(packet, &value)) motors_enabled_ = value != 0;
+      if (!motors_enabled_) target_v_mps_ = target_w_radps_ = 0.0;
       break;
+    // Motion commands are dropped while the motors are off, as AMRISim and MobileSim do.
     case Command::kVel:
-      if (intArgument(packet, &value)) target_v_mps_ = value / 1000.0;
+      if (motors_enabled_ && intArgument(packet, &value)) target_v_mps_ = value / 1000.0;
+      else ++motion_commands_dropped_;
       break;
     case Command::kRotVel:
-      if (intArgument(packet, &value)) target_w_radps_ = value * kPi / 180.0;
+      if (motors_enabled_ && intArgument(packet, &value)) target_w_radps_ = value * kPi / 180.0;
+      else ++motion_commands_dropped_;
       break;
     case Command::kVel2:
-      if (packet.body.size() >= 4) {
+      if (!motors_enabled_) {
+        ++motion_commands_dropped_;
+      } else if (packet.body.size() >= 4) {
         const auto right = static_cast<std::int8_t>(packet.body[2]), left = static_cast<std::int8_t>(packet.body[3]);
         const double l = left * robot_.vel2_divisor / 1000.0, r = right * robot_.vel2_divisor / 1000.0;
         target_v_mps_ = (l + r) / 2.0;
@@ -181,6 +187,7 @@ Bytes EmulatedPioneer::sip() const {
   s.battery_decivolts = static_cast<std::uint8_t>(std::llround(params_.battery_v * 10.0));
   s.left_stalled = s.right_stalled = stalled_;
   s.motors_enabled = motors_enabled_;
+  s.rot_vel_decidegps = static_cast<std::int16_t>(std::llround(w_radps_ * 180.0 / kPi * 10.0));
   return frame(encodeSip(s).body);
 }
 

@@ -6,6 +6,10 @@
 
 namespace poleguard::p2os {
 
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
 std::uint16_t checksum(const std::uint8_t* data, std::size_t size) {
   std::uint16_t sum = 0;
   std::size_t i = 0;
@@ -140,6 +144,9 @@ void put16(Bytes& b, std::uint16_t v) {
   b.push_back(static_cast<std::uint8_t>(v >> 8));
 }
 constexpr std::size_t kSipFixedBytes = 20;  // type .. sonar count
+// After the sonar readings: grip, analog port, analog, digin, digout (u8 each), battery x10 (u16),
+// charge state (u8), then the rotational velocity (i16, 0.1 deg/s).
+constexpr std::size_t kRotVelAfterSonar = 8;
 }  // namespace
 
 std::optional<Sip> decodeSip(const Packet& packet) {
@@ -167,6 +174,8 @@ std::optional<Sip> decodeSip(const Packet& packet) {
     const std::size_t at = kSipFixedBytes + 3 * i;
     s.sonar.emplace_back(b[at], u16(b, at + 1));
   }
+  const std::size_t rot_vel_at = kSipFixedBytes + 3 * sonar_count + kRotVelAfterSonar;
+  if (b.size() >= rot_vel_at + 2) s.rot_vel_decidegps = i16(b, rot_vel_at);
   return s;
 }
 
@@ -189,6 +198,12 @@ Packet encodeSip(const Sip& s) {
   for (const auto& [index, range] : s.sonar) {
     b.push_back(index);
     put16(b, range);
+  }
+  if (s.rot_vel_decidegps) {
+    b.insert(b.end(), 5, 0);  // grip, analog port, analog, digin, digout
+    put16(b, static_cast<std::uint16_t>(s.battery_decivolts * 10));
+    b.push_back(0);  // charge state: none
+    put16(b, static_cast<std::uint16_t>(*s.rot_vel_decidegps));
   }
   return p;
 }
@@ -329,6 +344,7 @@ double OdometryIntegrator::linearMps(const Sip& sip) const {
 }
 
 double OdometryIntegrator::angularRadps(const Sip& sip) const {
+  if (sip.rot_vel_decidegps) return *sip.rot_vel_decidegps * 0.1 * kPi / 180.0;
   return (sip.right_vel_raw - sip.left_vel_raw) / 2.0 * params_.diff_conv;
 }
 

@@ -51,6 +51,7 @@ void installStopSignalHandlers() {
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+  signal(SIGPIPE, SIG_IGN);
 }
 
 bool stopRequested() { return g_stop_requested != 0; }
@@ -70,6 +71,7 @@ bool StatusReporter::update(std::int64_t now_us, const std::string& state, const
   status.published = counters.published;
   status.dropped = counters.dropped;
   status.rejected = counters.rejected;
+  status.lost = counters.lost;
   lcm_.publish(channels::kProcessStatus, &status);
   return true;
 }

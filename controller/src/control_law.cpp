@@ -72,11 +72,18 @@ std::string Controller::staleness(std::int64_t now_us) const {
   const auto stale_us = static_cast<std::int64_t>(params_.stale_after_s * 1e6);
   const std::string limit = std::to_string(stale_us / 1000) + " ms";
   if (!matched_) return "no grid and validity of one frame yet";
-  if (now_us - matched_us_ <= stale_us) return {};
-  // Say which input is missing.
-  if (now_us - grid_received_us_ > stale_us) return "no grid for over " + limit;
-  if (now_us - validity_received_us_ > stale_us) return "no validity for over " + limit;
-  return "grid and validity come from different frames for over " + limit;
+  if (now_us - matched_us_ > stale_us) {
+    // Say which input is missing.
+    if (now_us - grid_received_us_ > stale_us) return "no grid for over " + limit;
+    if (now_us - validity_received_us_ > stale_us) return "no validity for over " + limit;
+    return "grid and validity come from different frames for over " + limit;
+  }
+  // Fresh by the frame's own capture time too, not only by when its messages arrived: a path that
+  // stalled and then delivered a backlog must not steer the robot.
+  if (now_us - matched_->first.utime > stale_us)
+    return "the newest frame was captured " + std::to_string((now_us - matched_->first.utime) / 1000) + " ms ago (over " +
+           limit + ")";
+  return {};
 }
 
 VelocityCommand Controller::update(std::int64_t now_us) {

@@ -75,6 +75,7 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
   const std::string clock = r.get<std::string>("clock", "wall");
   if (clock != "wall" && clock != "message") r.fail("clock", "must be wall or message, not '" + clock + "'");
   c.message_clock = clock == "message";
+  c.auth = auth::readSettings(r);
   r.finish();
   return c;
 }

@@ -21,6 +21,12 @@ void ControllerNode::onGrid(const void* data, int size, std::int64_t now_us, std
     *problem = "OBSTACLE_GRID of frame " + std::to_string(msg.seq) + " rejected: " + error;
     return;
   }
+  if (!grid_order_.accept(msg.utime, now(now_us))) {
+    ++counters_.dropped;
+    *problem = "OBSTACLE_GRID of frame " + std::to_string(msg.seq) + " dropped: its utime " + std::to_string(msg.utime) +
+               " is older than the newest grid's (" + std::to_string(grid_order_.newest()) + ")";
+    return;
+  }
   latest_input_utime_ = std::max(latest_input_utime_, msg.utime);
   controller_.onGrid(std::move(grid), now(now_us));
 }
@@ -37,6 +43,12 @@ void ControllerNode::onValidity(const void* data, int size, std::int64_t now_us,
   if (std::string error = validityFromMessage(msg, validity); !error.empty()) {
     ++counters_.rejected;
     *problem = "DEPTH_VALIDITY of frame " + std::to_string(msg.seq) + " rejected: " + error;
+    return;
+  }
+  if (!validity_order_.accept(msg.utime, now(now_us))) {
+    ++counters_.dropped;
+    *problem = "DEPTH_VALIDITY of frame " + std::to_string(msg.seq) + " dropped: its utime " + std::to_string(msg.utime) +
+               " is older than the newest validity's (" + std::to_string(validity_order_.newest()) + ")";
     return;
   }
   latest_input_utime_ = std::max(latest_input_utime_, msg.utime);

@@ -6,10 +6,12 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <optional>
 
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/depth_file.hpp"
 #include "poleguard/common/depth_message.hpp"
+#include "poleguard/common/message_auth.hpp"
 #include "poleguard/common/message_checks.hpp"
 #include "poleguard/common/process_shell.hpp"
 #include "poleguard/detector/detector_config.hpp"
@@ -80,7 +82,9 @@ int main(int argc, char** argv) {
   app.add_option("--file-format", file_format, "format of --from-file: mm, units, sun, fakenect");
   app.add_option("--units-per-metre", units_per_metre, "for --file-format units");
   app.add_option("--intrinsics", intrinsics, "fx fy cx cy for --from-file")->expected(4);
-  app.add_flag("--publish", publish, "also publish the plane on GROUND_PLANE");
+  app.add_flag("--publish", publish, "also publish the plane on GROUND_PLANE, signed with the bus key (for a detector run with --plane-from-bus)");
+  std::string key_file;
+  app.add_option("--key-file", key_file, "bus key for --publish (default $POLEGUARD_KEY_FILE, else ~/.config/poleguard/bus.key)");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -88,6 +92,9 @@ int main(int argc, char** argv) {
                                                  : loadCalibrateConfigFile(config_path);
     if (frames_wanted > 0) config.frames = frames_wanted;
     if (!lcm_url.empty()) config.lcm_url = lcm_url;
+    if (!key_file.empty()) config.auth.key_file = key_file;
+    std::optional<auth::Signer> signer;  // read before any capture: a missing key fails at once
+    if (publish) signer.emplace(auth::readKeyFile(config.auth.resolvedKeyPath()), "calibrate", wallClockMicros());
 
     std::vector<DepthImage> frames;
     std::unique_ptr<lcm::LCM> lcm;
@@ -122,8 +129,10 @@ int main(int argc, char** argv) {
     spdlog::info("wrote {}", output);
     if (publish) {
       if (!lcm) lcm = openLcm(config.lcm_url);
-      const ground_plane_t msg = planeToMessage(result.calibration);
+      ground_plane_t msg = planeToMessage(result.calibration);
+      signer->sign(msg, wallClockMicros());
       lcm->publish(channels::kGroundPlane, &msg);
+      spdlog::info("published the plane on {}, signed", channels::kGroundPlane);
     }
     return 0;
   } catch (const std::exception& e) {

@@ -6,6 +6,17 @@ namespace poleguard {
 
 namespace {
 
+void readPlaneLimits(ConfigReader& f, PlaneLimits& limits) {
+  const auto up = f.get<std::vector<double>>("expected_up", {limits.expected_up.x(), limits.expected_up.y(), limits.expected_up.z()});
+  if (up.size() != 3) f.fail("expected_up", "must be a list of 3 numbers");
+  limits.expected_up = {up[0], up[1], up[2]};
+  if (!limits.expected_up.allFinite() || limits.expected_up.norm() < 1e-6) f.fail("expected_up", "must be a nonzero vector");
+  limits.max_tilt_deg = f.getInRange("max_tilt_deg", limits.max_tilt_deg, 0.0, 89.0);
+  limits.min_camera_height_m = f.getInRange("min_camera_height_m", limits.min_camera_height_m, 0.0, 10.0);
+  limits.max_camera_height_m = f.getInRange("max_camera_height_m", limits.max_camera_height_m, 0.0, 10.0);
+  if (limits.max_camera_height_m <= limits.min_camera_height_m) f.fail("max_camera_height_m", "must exceed min_camera_height_m");
+}
+
 void readDepthRange(ConfigReader& r, double* min_depth, double* max_depth) {
   *min_depth = r.getInRange("min_depth_m", *min_depth, 0.0, 20.0);
   *max_depth = r.getInRange("max_depth_m", *max_depth, 0.1, 50.0);
@@ -42,6 +53,13 @@ DetectorConfig loadDetectorConfig(ConfigReader r) {
     c.plane_file = (std::filesystem::path(r.source()).parent_path() / c.plane_file).string();
   c.lcm_url = r.get<std::string>("lcm_url", "");
   c.status_period_s = r.getInRange("status_period_s", c.status_period_s, 0.05, 60.0);
+  c.plane_from_bus = r.get<bool>("plane_from_bus", c.plane_from_bus);
+  c.auth = auth::readSettings(r);
+  {
+    ConfigReader limits = r.child("plane_limits");
+    readPlaneLimits(limits, c.plane_limits);
+    limits.finish();
+  }
   r.finish();
   return c;
 }
@@ -52,6 +70,7 @@ CalibrateConfig loadCalibrateConfig(ConfigReader r) {
   c.frames = r.getIntInRange("frames", c.frames, 1, 1000);
   c.timeout_s = r.getInRange("timeout_s", c.timeout_s, 0.1, 600.0);
   c.lcm_url = r.get<std::string>("lcm_url", "");
+  c.auth = auth::readSettings(r);
   p.region_top_fraction = r.getInRange("region_top_fraction", p.region_top_fraction, 0.0, 0.95);
   p.point_stride = r.getIntInRange("point_stride", p.point_stride, 1, 64);
   p.max_points = r.getIntInRange("max_points", p.max_points, 1000, 5000000);
@@ -60,18 +79,11 @@ CalibrateConfig loadCalibrateConfig(ConfigReader r) {
   {
     ConfigReader f = r.child("fit");
     auto& fit = p.fit;
-    const auto up = f.get<std::vector<double>>("expected_up", {fit.expected_up.x(), fit.expected_up.y(), fit.expected_up.z()});
-    if (up.size() != 3) f.fail("expected_up", "must be a list of 3 numbers");
-    fit.expected_up = {up[0], up[1], up[2]};
-    if (!fit.expected_up.allFinite() || fit.expected_up.norm() < 1e-6) f.fail("expected_up", "must be a nonzero vector");
-    fit.max_tilt_deg = f.getInRange("max_tilt_deg", fit.max_tilt_deg, 0.0, 89.0);
+    readPlaneLimits(f, fit.limits);
     fit.inlier_band_m = f.getInRange("inlier_band_m", fit.inlier_band_m, 0.001, 0.5);
     fit.below_floor_margin_m = f.getInRange("below_floor_margin_m", fit.below_floor_margin_m, 0.0, 2.0);
     fit.ransac_iterations = f.getIntInRange("ransac_iterations", fit.ransac_iterations, 1, 100000);
     fit.seed = static_cast<std::uint32_t>(f.getIntInRange("seed", static_cast<int>(fit.seed), 0, 1 << 30));
-    fit.min_camera_height_m = f.getInRange("min_camera_height_m", fit.min_camera_height_m, 0.0, 10.0);
-    fit.max_camera_height_m = f.getInRange("max_camera_height_m", fit.max_camera_height_m, 0.0, 10.0);
-    if (fit.max_camera_height_m <= fit.min_camera_height_m) f.fail("max_camera_height_m", "must exceed min_camera_height_m");
     fit.min_inlier_ratio = f.getInRange("min_inlier_ratio", fit.min_inlier_ratio, 0.0, 1.0);
     fit.max_rms_residual_m = f.getInRange("max_rms_residual_m", fit.max_rms_residual_m, 0.0001, 1.0);
     fit.min_inliers = f.getIntInRange("min_inliers", fit.min_inliers, 3, 10000000);

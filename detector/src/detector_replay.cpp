@@ -16,7 +16,7 @@ ReplayResult replayDetectorLog(const std::string& log_path, DetectorNode& node) 
   while (const lcm::LogEvent* event = log.readNextEvent()) {
     std::string problem;
     if (event->channel == channels::kDepth) {
-      if (auto out = node.onDepth(event->data, event->datalen, &problem)) result.outputs.push_back(std::move(*out));
+      if (auto out = node.onDepth(event->data, event->datalen, event->timestamp, &problem)) result.outputs.push_back(std::move(*out));
       else result.problems.push_back(problem);
     } else if (event->channel == channels::kGroundPlane) {
       if (!node.onGroundPlane(event->data, event->datalen, &problem)) result.problems.push_back(problem);

@@ -65,8 +65,8 @@ std::optional<GroundPlane> fitPlaneOrthogonalLeastSquares(const PointList& point
 FloorFit fitFloor(const PointList& points, const FloorFitParams& params) {
   FloorFit fit;
   fit.quality.num_candidates = static_cast<int>(points.size());
-  const Eigen::Vector3d up = params.expected_up.normalized();
-  const double cos_max_tilt = std::cos(params.max_tilt_deg / kRadToDeg);
+  const Eigen::Vector3d up = params.limits.expected_up.normalized();
+  const double cos_max_tilt = std::cos(params.limits.max_tilt_deg / kRadToDeg);
   if (points.size() < 3) {
     fit.problems.push_back("too few points to fit a plane (" + std::to_string(points.size()) + ")");
     return fit;
@@ -112,7 +112,7 @@ FloorFit fitFloor(const PointList& points, const FloorFitParams& params) {
     }
   }
   if (!best) {
-    fit.problems.push_back("no plane within " + std::to_string(int(params.max_tilt_deg)) +
+    fit.problems.push_back("no plane within " + std::to_string(int(params.limits.max_tilt_deg)) +
                            " deg of the expected up direction passes below the camera");
     return fit;
   }
@@ -158,11 +158,7 @@ FloorFit fitFloor(const PointList& points, const FloorFitParams& params) {
                fmt(params.min_inlier_ratio) + "): is the region clear?");
   complain(q.rms_residual_m > params.max_rms_residual_m,
            "RMS residual " + fmt(q.rms_residual_m) + " m exceeds " + fmt(params.max_rms_residual_m) + " m");
-  complain(q.camera_height_m < params.min_camera_height_m || q.camera_height_m > params.max_camera_height_m,
-           "camera height " + fmt(q.camera_height_m) + " m is outside [" + fmt(params.min_camera_height_m) + ", " +
-               fmt(params.max_camera_height_m) + "] m");
-  complain(q.tilt_from_expected_deg > params.max_tilt_deg,
-           "floor normal is " + fmt(q.tilt_from_expected_deg) + " deg from the expected up direction");
+  for (const std::string& problem : planeProblems(plane, params.limits)) fit.problems.push_back(problem);
   return fit;
 }
 

@@ -11,6 +11,9 @@ LaunchConfig loadLaunchConfig(ConfigReader r) {
   c.max_restarts = r.getIntInRange("max_restarts", c.max_restarts, 0, 1000);
   c.restart_window_s = r.getInRange("restart_window_s", c.restart_window_s, 1.0, 86400.0);
   c.stop_timeout_s = r.getInRange("stop_timeout_s", c.stop_timeout_s, 0.1, 60.0);
+  c.hang_timeout_s = r.getInRange("hang_timeout_s", c.hang_timeout_s, 0.0, 600.0);
+  if (c.hang_timeout_s > 0 && c.hang_timeout_s < 1.5)
+    r.fail("hang_timeout_s", "must be 0 (off) or at least 1.5 s: processes report once a second");
   {
     ConfigReader rec = r.child("record");
     c.record = rec.get<bool>("enabled", c.record);
@@ -31,6 +34,7 @@ LaunchConfig loadLaunchConfig(ConfigReader r) {
     if (lp.command.empty()) p.fail("command", "must be a non-empty list: the program and its arguments");
     lp.once = p.get<bool>("once", lp.once);
     lp.restart = p.get<bool>("restart", !lp.once);
+    lp.status_name = p.get<std::string>("status_name", lp.name);
     if (lp.once && lp.restart) p.fail("restart", "a process run once is not restarted");
     p.finish();
     c.processes.push_back(lp);

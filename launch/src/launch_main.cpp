@@ -1,8 +1,10 @@
 // poleguard_launch: starts the stack from one YAML file (config/launch_sim.yaml, config/launch_robot.yaml),
 // writes each process's output to its log, restarts what crashes, optionally records the bus with
 // lcm-logger, and on Ctrl-C (SIGINT) or SIGTERM stops everything: SIGTERM in reverse order, SIGKILL
-// after stop_timeout_s. While a process is down the robot stops by itself: base_driver halts the
-// base 250 ms after the last command, and the Pioneer's own watchdog halts it 2 s after base_driver.
+// after stop_timeout_s. A process that stops sending PROCESS_STATUS for hang_timeout_s (frozen,
+// deadlocked, SIGSTOPped) is killed and restarted like one that crashed. While a process is down
+// the robot stops by itself: base_driver halts the base 200 ms after the last command's frame, and
+// the Pioneer's own watchdog halts it 2 s after base_driver.
 #include <CLI/CLI.hpp>
 #include <fcntl.h>
 #include <signal.h>
@@ -14,8 +16,11 @@
 #include <filesystem>
 #include <optional>
 
+#include "poleguard/common/channels.hpp"
+#include "poleguard/common/message_checks.hpp"
 #include "poleguard/common/process_shell.hpp"
 #include "poleguard/launch/launch_config.hpp"
+#include "poleguard/process_status_t.hpp"
 
 namespace {
 using namespace poleguard;
@@ -48,6 +53,14 @@ pid_t spawn(const std::vector<std::string>& command, const std::string& log_path
   return pid;
 }
 
+struct StatusListener {
+  HangWatch* watch;
+  void onStatus(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    process_status_t msg;
+    if (decodeMessage(msg, rbuf->data, static_cast<int>(rbuf->data_size))) watch->reported(msg.name, steadyClockMicros());
+  }
+};
+
 std::string describe(int status) {
   if (WIFEXITED(status)) return "exited with " + std::to_string(WEXITSTATUS(status));
   if (WIFSIGNALED(status)) return std::string("was killed by ") + strsignal(WTERMSIG(status));
@@ -77,15 +90,20 @@ int main(int argc, char** argv) {
                                               ? "."
                                               : std::filesystem::path(config.record_file).parent_path());
       running.insert(running.begin(),
-                     {{"lcm-logger", {"lcm-logger", "-q", "-c", config.record_channels, "-f", config.record_file}, true},
+                     {{"lcm-logger", {"lcm-logger", "-q", "-c", config.record_channels, "-f", config.record_file}, true, false, "lcm-logger"},
                       -1,
                       RestartPolicy(config.restart_delay_s, config.max_restarts, config.restart_window_s)});
     }
     installStopSignalHandlers();
+    auto lcm = openLcm("");
+    HangWatch hang_watch(config.hang_timeout_s);
+    StatusListener listener{&hang_watch};
+    lcm->subscribe(channels::kProcessStatus, &StatusListener::onStatus, &listener);
     auto logOf = [&](const Running& r) { return (std::filesystem::path(config.log_dir) / (r.spec.name + ".log")).string(); };
     auto start = [&](Running& r) {
       r.pid = spawn(r.spec.command, logOf(r));
       ++r.starts;
+      hang_watch.started(r.spec.status_name);
       spdlog::info("{} started (pid {}{})", r.spec.name, r.pid, r.starts > 1 ? ", again" : "");
     };
     for (auto& r : running) {
@@ -125,7 +143,14 @@ int main(int argc, char** argv) {
           r.restart_at_us = -1;
           start(r);
         }
-      usleep(20'000);
+      for (auto& r : running)
+        if (r.pid > 0 && !r.spec.once && hang_watch.hung(r.spec.status_name, now)) {
+          spdlog::error("{} sent no {} for {:.1f} s: hung; killing it (the base stops meanwhile)", r.spec.name,
+                        channels::kProcessStatus, hang_watch.silentS(r.spec.status_name, now));
+          hang_watch.started(r.spec.status_name);  // killed once; watched again when it reports after its restart
+          kill(r.pid, SIGKILL);
+        }
+      lcm->handleTimeout(20);
     }
 
     // Stop in reverse order: the sources last, so that the controller's STOP still reaches the base.

@@ -25,6 +25,10 @@ std::optional<std::int64_t> messageUtime(const void* data, int size) {
   return static_cast<std::int64_t>(v);
 }
 
+void writeUtime(std::vector<std::uint8_t>& data, std::int64_t utime) {
+  for (int i = 0; i < 8; ++i) data[8 + i] = static_cast<std::uint8_t>(static_cast<std::uint64_t>(utime) >> (56 - 8 * i));
+}
+
 struct AnswerWatch {
   std::int64_t latest_answered = -1;
   void onAnswer(const lcm::ReceiveBuffer* rbuf, const std::string&) {
@@ -49,7 +53,7 @@ int main(int argc, char** argv) {
   PlaybackOptions options;
   double start_s = -1, end_s = -1, lockstep_timeout_s = 2.0;
   std::vector<std::string> renames;
-  bool step = false, lockstep = false, quiet = false;
+  bool step = false, lockstep = false, quiet = false, restamp = false;
   app.add_option("log", log_path, "lcm-logger file")->required()->check(CLI::ExistingFile);
   app.add_option("-s,--speed", options.speed, "speed factor (2: twice as fast as recorded)");
   app.add_option("--loop", options.loops, "times through the log (0: until stopped)")->expected(0, 1)->default_str("1");
@@ -63,6 +67,10 @@ int main(int argc, char** argv) {
   app.add_option("--answer-channel", answer_channel, "what --lockstep waits for, matched by utime");
   app.add_option("--lockstep-timeout-s", lockstep_timeout_s, "give up waiting for an answer after this long");
   app.add_flag("-q,--quiet", quiet, "no progress line");
+  app.add_flag("--restamp", restamp,
+               "map the log's clock onto now, each pass: every message's utime moves by the same amount, so that it "
+               "is as old when it goes out as it was when logged (a live stack refuses stale input; signed messages "
+               "then fail their MAC and are refused)");
   app.add_option("--lcm-url", lcm_url, "LCM URL (default LCM_DEFAULT_URL)");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -70,6 +78,7 @@ int main(int argc, char** argv) {
     if (end_s >= 0) options.end_s = end_s;
     for (const auto& r : renames) addRename(options.rename, r);
     validate(options);
+    if (restamp && lockstep) throw std::invalid_argument("--restamp and --lockstep do not mix (lockstep matches answers by utime)");
     const std::vector<LoggedEvent> index = readIndex(log_path);
     auto lcm = openLcm(lcm_url);
     AnswerWatch answers;
@@ -92,6 +101,8 @@ int main(int argc, char** argv) {
       }
       lcm::LogFile log(log_path, "r");
       const auto pass_start = std::chrono::steady_clock::now();
+      const std::int64_t pass_start_wall_us = wallClockMicros();
+      const std::int64_t first_timestamp = index[plan.front().index].timestamp_us;
       std::size_t next = 0, position = 0;
       for (const lcm::LogEvent* e = log.readNextEvent(); e && next < plan.size() && !stopRequested();
            e = log.readNextEvent(), ++position) {
@@ -112,10 +123,20 @@ int main(int argc, char** argv) {
             lcm->handleTimeout(static_cast<int>(std::min<long>(left.count(), 100)));
           }
         }
-        lcm->publish(p.channel, e->data, static_cast<unsigned>(e->datalen));
+        const auto utime_recorded = messageUtime(e->data, e->datalen);
+        if (restamp && utime_recorded && *utime_recorded != 0) {
+          std::vector<std::uint8_t> data(static_cast<const std::uint8_t*>(e->data),
+                                         static_cast<const std::uint8_t*>(e->data) + e->datalen);
+          // One mapping a pass, a function of the recorded utime alone: a grid and its validity
+          // keep one utime, and a message is as old when it goes out as it was when logged.
+          writeUtime(data, pass_start_wall_us + static_cast<std::int64_t>((*utime_recorded - first_timestamp) / options.speed));
+          lcm->publish(p.channel, data.data(), static_cast<unsigned>(data.size()));
+        } else {
+          lcm->publish(p.channel, e->data, static_cast<unsigned>(e->datalen));
+        }
         ++sent;
         if (lockstep && paced) {
-          const auto utime = messageUtime(e->data, e->datalen);
+          const auto utime = messageUtime(e->data, e->datalen);  // (as recorded: --restamp and --lockstep do not mix)
           const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(lockstep_timeout_s);
           while (utime && answers.latest_answered != *utime && !stopRequested() &&
                  std::chrono::steady_clock::now() < give_up)

@@ -13,10 +13,12 @@
 
 #include <unistd.h>
 
+#include "poleguard/base_driver/command_intake.hpp"
 #include "poleguard/base_driver/emulated_pioneer.hpp"
 #include "poleguard/base_driver/transport.hpp"
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/depth_message.hpp"
+#include "poleguard/common/message_auth.hpp"
 #include "poleguard/common/message_checks.hpp"
 #include "poleguard/common/process_shell.hpp"
 #include "poleguard/detector/calibration.hpp"
@@ -31,35 +33,34 @@ using namespace poleguard;
 
 constexpr std::int64_t kStartUtime = 1'700'000'000'000'000;  // lockstep runs start here, whatever the date
 
-// The newest command: one whose source frame is older than the last one's is stale (or forged) and
-// rejected, as is one that does not decode or holds NaN or Inf.
+// The newest command the simulated base acts on, as base_driver would (CommandIntake: signed with
+// the bus key, fresh by its utime on the simulator's clock, newer than the last).
 struct LatestCommand {
+  explicit LatestCommand(const auth::Key& key, CommandIntakeParams params) : intake(key, params) {}
+  CommandIntake intake;
+  std::int64_t now_us = 0;  // the clock utimes are read on: simulated in lockstep, the wall clock in real time
   double linear = 0.0, angular = 0.0;
   std::int64_t utime = -1;
-  std::int64_t received_us = 0;  // steady clock
-  std::int64_t received = 0, rejected = 0;
+  ProcessCounters counters;
   LogRateLimiter log_limit;
   void onCommand(const lcm::ReceiveBuffer* rbuf, const std::string&) {
-    ++received;
-    velocity_command_t msg{};
-    std::string why;
-    if (!decodeMessage(msg, rbuf->data, static_cast<int>(rbuf->data_size))) why = "does not decode";
-    else if (!std::isfinite(msg.linear_mps) || !std::isfinite(msg.angular_radps)) why = "holds NaN or Inf";
-    else if (msg.reason == velocity_command_t::REASON_STOP && msg.utime == 0) {
-      // A controller's STOP as it exits (no source frame): obeyed at once.
-      linear = angular = 0.0;
-      received_us = steadyClockMicros();
-      return;
-    } else if (msg.utime < utime) why = "is older than the last command";
-    if (!why.empty()) {
-      ++rejected;
-      warnLimited(log_limit, "VELOCITY_COMMAND of " + std::to_string(rbuf->data_size) + " bytes rejected: " + why);
+    ++counters.received;
+    const IntakeResult result = intake.onMessage(rbuf->data, static_cast<int>(rbuf->data_size), now_us);
+    counters.lost += result.lost;
+    if (result.outcome != IntakeOutcome::kAccepted) {
+      ++(result.outcome == IntakeOutcome::kDropped ? counters.dropped : counters.rejected);
+      warnLimited(log_limit, "VELOCITY_COMMAND of " + std::to_string(rbuf->data_size) + " bytes " +
+                                 (result.outcome == IntakeOutcome::kDropped ? "dropped" : "rejected") + ": it " + result.why);
       return;
     }
-    linear = msg.linear_mps;
-    angular = msg.angular_radps;
-    utime = msg.utime;
-    received_us = steadyClockMicros();
+    linear = result.command->linear_mps;
+    angular = result.command->angular_radps;
+    // A controller's STOP as it exits has no source frame (utime 0): obeyed at once, waited for by nobody.
+    if (!(result.command->stop && result.command->utime == 0)) utime = result.command->utime;
+  }
+  // Real time: the command while its source frame is younger than the timeout.
+  bool fresh(std::int64_t now, double timeout_s) const {
+    return utime >= 0 && now - utime <= static_cast<std::int64_t>(timeout_s * 1e6);
   }
 };
 
@@ -178,6 +179,14 @@ int main(int argc, char** argv) {
   app.add_option("--p2os-tcp", p2os_tcp,
                  "real time: be the robot's side of P2OS on 127.0.0.1:PORT for base_driver (instead of VELOCITY_COMMAND)");
   app.add_option("--snapshot-every-s", snapshot_every_s, "simulated seconds between snapshots")->check(CLI::PositiveNumber);
+  double freeze_depth_after_s = -1.0;
+  app.add_option("--freeze-depth-after-s", freeze_depth_after_s,
+                 "real time: from this simulated time on, DEPTH repeats the last frame's pixels with new seq and utime "
+                 "(a stuck camera, for fault tests)")
+      ->check(CLI::NonNegativeNumber);
+  std::string key_file;
+  app.add_option("--key-file", key_file,
+                 "bus key commands must be signed with (default $POLEGUARD_KEY_FILE, else ~/.config/poleguard/bus.key)");
   CLI11_PARSE(app, argc, argv);
   try {
     SimulatorConfig config =
@@ -187,19 +196,26 @@ int main(int argc, char** argv) {
     if (!calibration_path.empty()) return writeCalibration(world, config, seed, calibration_path);
     if (!snapshot_dir.empty()) std::filesystem::create_directories(snapshot_dir);
 
+    if (no_depth && mode != "realtime") throw std::invalid_argument("--no-depth needs --mode realtime (lockstep waits for commands to its frames)");
+    if (freeze_depth_after_s >= 0 && mode != "realtime")
+      throw std::invalid_argument("--freeze-depth-after-s needs --mode realtime (lockstep waits for commands to its frames)");
+    if (!key_file.empty()) config.auth.key_file = key_file;
+    // The simulated base takes VELOCITY_COMMAND only when no base_driver is in the loop, and then
+    // only signed with the bus key: without it the simulator does not start.
+    CommandIntakeParams intake_params;
+    intake_params.max_age_s = config.command_timeout_s;
+    intake_params.max_skew_s = config.auth.window.max_skew_s;
+    intake_params.window = config.auth.window;
+    const auth::Key key = p2os_tcp.empty() ? auth::readKeyFile(config.auth.resolvedKeyPath()) : auth::Key{};
+    LatestCommand command(key, intake_params);
+
     auto lcm = openLcm(config.lcm_url);
-    LatestCommand command;
-    lcm->subscribe(channels::kVelocityCommand, &LatestCommand::onCommand, &command);
+    if (p2os_tcp.empty()) lcm->subscribe(channels::kVelocityCommand, &LatestCommand::onCommand, &command);
     StatusReporter status(*lcm, "simulator", static_cast<std::int64_t>(config.status_period_s * 1e6));
     installStopSignalHandlers();
-    ProcessCounters counters;
-    auto report = [&](const std::string& state, bool force = false) {
-      counters.received = command.received;
-      counters.rejected = command.rejected;
-      status.update(wallClockMicros(), state, counters, force);
-    };
+    ProcessCounters& counters = command.counters;
+    auto report = [&](const std::string& state, bool force = false) { status.update(wallClockMicros(), state, counters, force); };
 
-    if (no_depth && mode != "realtime") throw std::invalid_argument("--no-depth needs --mode realtime (lockstep waits for commands to its frames)");
     Simulation sim(world, config.robot, config.sensor, seed);
     std::unique_ptr<PioneerLink> pioneer;
     if (!p2os_tcp.empty()) {
@@ -228,11 +244,13 @@ int main(int argc, char** argv) {
     double last_linear = 0.0, last_angular = 0.0;
     while (!stopRequested() && (duration_s == 0.0 || sim.timeS() < duration_s - 1e-9)) {
       const std::int64_t t0 = steadyClockMicros();
-      if (!no_depth) sim.renderFrame(0, seq, frame);
+      const bool frozen = freeze_depth_after_s >= 0 && seq > 0 && sim.timeS() >= freeze_depth_after_s - 1e-9;
+      if (!no_depth && !frozen) sim.renderFrame(0, seq, frame);
       const std::int64_t t1 = steadyClockMicros();
       // Real time: the frame is "captured" as it goes out, so that latency downstream starts at DEPTH.
       const std::int64_t utime = lockstep ? kStartUtime + seq * period_us : wallClockMicros();
       frame.utime = utime;
+      frame.seq = seq;  // a frozen camera still counts its frames
       depth_image_t depth_msg{};
       bool dropped = false;
       if (!no_depth) {
@@ -265,6 +283,7 @@ int main(int argc, char** argv) {
         // pipeline may not be listening yet, and UDP may lose a frame).
         const std::int64_t waited_from = steadyClockMicros();
         std::int64_t last_send = waited_from;
+        command.now_us = utime;
         while (command.utime != utime && !stopRequested()) {
           if (lcm->handleTimeout(50) < 0 && !stopRequested()) throw std::runtime_error("LCM receive failed");
           const std::int64_t now = steadyClockMicros();
@@ -287,6 +306,7 @@ int main(int argc, char** argv) {
         last_command_seq = seq;
       } else {
         next_tick += std::chrono::microseconds(period_us);
+        command.now_us = wallClockMicros();
         // Commands and the P2OS link are served at least once a frame, even when rendering is late
         // (a loaded machine, a sanitized build): else base_driver's handshake and the Pioneer's
         // watchdog would wait for a frame that is never early.
@@ -308,9 +328,7 @@ int main(int argc, char** argv) {
           linear = pioneer->robot().linearMps();
           angular = pioneer->robot().angularRadps();
         } else {
-          const bool fresh = command.utime >= 0 && steadyClockMicros() - command.received_us <=
-                                                       static_cast<std::int64_t>(config.command_timeout_s * 1e6);
-          if (fresh) {
+          if (command.fresh(wallClockMicros(), config.command_timeout_s)) {
             linear = command.linear;
             angular = command.angular;
           }
@@ -325,6 +343,9 @@ int main(int argc, char** argv) {
     spdlog::info("{:.1f} s simulated in {:.1f} s ({:.1f}x real time): {:.2f} m travelled, {} collisions", sim.timeS(),
                  wall_s, wall_s > 0 ? sim.timeS() / wall_s : 0.0, t.distance_travelled_m, t.collisions_total);
     if (drop_depth > 0.0) spdlog::info("{} of {} DEPTH frames dropped on purpose", dropped_frames, seq);
+    if (p2os_tcp.empty())
+      spdlog::info("VELOCITY_COMMAND: received {}, dropped {}, rejected {}, lost {}", counters.received, counters.dropped,
+                   counters.rejected, counters.lost);
     if (seq > 0)
       spdlog::info("per frame: {:.2f} ms rendering, {:.2f} ms publishing DEPTH, {:.2f} ms waiting for the command",
                    render_us * 1e-3 / seq, publish_us * 1e-3 / seq, wait_us * 1e-3 / seq);

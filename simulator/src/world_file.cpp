@@ -124,6 +124,7 @@ World readWorld(ConfigReader& r) {
         } catch (const YAML::Exception&) {
         }
         if (xy.size() != 2) p.fail("path", "point " + std::to_string(i) + " needs two numbers [x, y]");
+        if (!std::isfinite(xy[0]) || !std::isfinite(xy[1])) p.fail("path", "point " + std::to_string(i) + " must be finite");
         person.path.push_back({xy[0], xy[1]});
       }
     }

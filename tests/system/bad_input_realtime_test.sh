@@ -3,9 +3,9 @@
 # BASE_STATE, SIM_TRUTH, PROCESS_STATUS) at 500 messages a second, in real time, with the whole stack
 # as on the robot: the simulator behind P2OS, base_driver, detector, controller and the viewer under
 # poleguard_launch. No process crashes (launch restarts none), every listener counts its rejects in
-# PROCESS_STATUS, and the robot keeps behaving: no collision, and it drives. Forged commands (NaN,
-# 1e6 m/s, frames older than the newest) never reach the wheels: the robot's top speed stays the
-# controller's 0.2 m/s.
+# PROCESS_STATUS (the simulator, behind P2OS, listens to none of it), and the robot keeps behaving:
+# no collision, and it drives. Forged commands (unsigned: NaN, 1e6 m/s, any utime) never reach the
+# wheels: the robot's top speed stays the controller's 0.2 m/s.
 #   bad_input_realtime_test.sh BUILD_DIR
 set -euo pipefail
 source "$(dirname "$0")/../../scripts/private_bus.sh" "$@"
@@ -27,7 +27,7 @@ wait "$launch_pid" || { cat "$work/launch.log"; fail "poleguard_launch exited wi
 cat "$work/launch.log"
 grep -q "again" "$work/launch.log" && fail "a process crashed and was restarted under bad input"
 grep -E "sent bad messages" "$work/logs/bad_input.log" || fail "poleguard_bad_input sent nothing"
-"$build/tests/poleguard_check_status_rejects" "$work/bus.lcmlog" detector controller base_driver simulator viewer ||
+"$build/tests/poleguard_check_status_rejects" "$work/bus.lcmlog" detector controller base_driver viewer ||
   fail "a process did not count the bad messages it rejected"
 # 0.4 x 0.2 m/s x the time after start-up (a few seconds); the top speed is the controller's.
 "$build/tools/poleguard_scenario_report" --world "$world" --log "$work/bus.lcmlog" --output-dir "$work/report" \

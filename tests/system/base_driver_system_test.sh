@@ -51,7 +51,7 @@ run_case() {  # run_case NAME (tcp|pty)
   "$send_velocity" --linear 0.2 --duration 30 --rate 20 &
   local source_pid=$!
   sleep 1.5
-  grep -c "^moving" "$dir/robot.log" | grep -q 2 || fail "$name: the robot did not move again"
+  [ "$(grep -c "^moving" "$dir/robot.log")" -eq 2 ] || fail "$name: the robot did not move again (exactly once more)"
   kill -KILL "$source_pid"
   wait "$source_pid" 2>/dev/null || true
   sleep 1.0
@@ -83,7 +83,9 @@ run_case() {  # run_case NAME (tcp|pty)
   local x y
   x=$(awk '/^final/{print $3}' "$dir/robot.log")
   y=$(awk '/^final/{print $5}' "$dir/robot.log")
-  "$checker" "$dir/recorded.lcmlog" "$x" "$y"
+  local down_flag=()
+  [ "$mode" = tcp ] && down_flag=(--link-went-down)
+  "$checker" "$dir/recorded.lcmlog" "$x" "$y" "${down_flag[@]}"
 }
 
 run_case tcp tcp

@@ -11,7 +11,7 @@ source "$here/../../scripts/private_bus.sh" "$@"
 source "$here/lib.sh"
 
 start_logger "$work/recorded.lcmlog"
-"$detector" >"$work/detector.log" 2>&1 &
+"$detector" --plane "$fixtures/detector_replay_plane.yaml" >"$work/detector.log" 2>&1 &
 detector_pid=$!
 
 # Wait until the detector reports on PROCESS_STATUS, i.e. it is subscribed.

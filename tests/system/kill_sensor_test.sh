@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The sensor source killed: the real sensor_driver under fakenect is the Kinect, the simulator only the
 # robot (--no-depth, its P2OS side for base_driver), all under poleguard_launch in real time on a
-# private bus. The dump is the clear floor ahead, rendered by the simulator, as 40 s of frames (one
-# frame file, linked under each frame's name), so the robot cruises. sensor_driver is killed with
+# private bus. The dump is the clear floor ahead, rendered by the simulator, as 40 s of frames (the
+# few frames rendered, linked in turn under each frame's name: a frame repeating the one before is
+# a stuck camera, which the detector refuses), so the robot cruises. sensor_driver is killed with
 # SIGKILL while it drives: no DEPTH, no grid, the controller's stale check sends a zero command and
 # the robot brakes within 300 ms; restarted 3 s later (the dump plays from its start), it drives on.
 #   kill_sensor_test.sh BUILD_DIR
@@ -17,18 +18,18 @@ room: {min: [-20.0, -20.0], max: [20.0, 20.0]}
 robot_start: [0.0, 0.0, 0.0]
 YAML
 
-# One frame of the clear floor, from the simulator as the Kinect would see it, to a fakenect dump.
+# Frames of the clear floor, from the simulator as the Kinect would see it (each its own noise), to a fakenect dump.
 start_logger "$work/frame.lcmlog"
 "$build/simulator/poleguard_simulator" --world "$work/world.yaml" --mode realtime --duration-s 0.2 >"$work/frame.log" 2>&1 ||
   { cat "$work/frame.log"; fail "the simulator did not render the frame"; }
 stop_logger
 "$build/tools/poleguard_fakenect_dump" to-dump "$work/frame.lcmlog" "$work/one"
-frame=$(ls "$work"/one/d-*.pgm | head -n 1)
-[ -f "$frame" ] || fail "no frame in the dump"
+mapfile -t frames < <(ls "$work"/one/d-*.pgm)
+[ "${#frames[@]}" -ge 2 ] || fail "fewer than 2 frames in the dump"
 mkdir "$work/dump"
 for i in $(seq 0 1199); do
   name=$(awk -v i="$i" 'BEGIN { printf "d-%.6f-%d.pgm", 1700000000 + i / 30.0, 1000000 + i * 1000 }')
-  ln -s "$frame" "$work/dump/$name"
+  ln -s "${frames[$((i % ${#frames[@]}))]}" "$work/dump/$name"
   echo "$name" >>"$work/dump/INDEX.txt"
 done
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # lcm-spy, with poleguard's types, under Xvfb, and the viewer (headless, PNG snapshots) watching a live run: the simulator (real time, the
 # robot's side of P2OS), base_driver, the detector, the controller and GROUND_PLANE from a log, on a
-# private bus. Writes the screenshot to OUT_PNG and checks that lcm-spy found all 8 types, that all 8
+# private bus. Writes the screenshot to OUT_PNG and checks that lcm-spy found all 9 types, that all 8
 # channels were live while it watched, and that the picture is a window, not a blank screen.
 #   lcm_spy_screenshot_test.sh BUILD_DIR FIXTURES OUT_PNG
 set -euo pipefail
@@ -47,7 +47,7 @@ grep -q "viewer: a window" "$work/viewer_window.log" || fail "the viewer did not
 window_colours=$(pngtopnm "$(dirname "$out_png")/viewer_window.png" | ppmhist -noheader | wc -l)
 [ "$window_colours" -gt 20 ] || fail "the viewer's window shows $window_colours colours: nothing drawn"
 cat "$work/spy.log" "$work/viewer.log"
-grep -q "Found 8 LCM types" "$work/spy.log" || fail "lcm-spy did not find poleguard's 8 types"
+grep -q "Found 9 LCM types" "$work/spy.log" || fail "lcm-spy did not find poleguard's 9 types (8 channels' and auth_tag_t)"
 for channel in DEPTH GROUND_PLANE OBSTACLE_GRID DEPTH_VALIDITY VELOCITY_COMMAND BASE_STATE SIM_TRUTH PROCESS_STATUS; do
   "$build/tests/poleguard_check_replay_timing" "$work/live.lcmlog" "$work/live.lcmlog" "$channel" "$channel" 0 0 \
     > /dev/null && fail "no $channel on the bus while lcm-spy watched"
@@ -61,4 +61,4 @@ pngtopnm "${snapshots[-1]}" > "$work/snapshot.pnm"
 size=$(pnmfile "$work/snapshot.pnm" | grep -o '[0-9]* by [0-9]*')
 [ "$size" = "1128 by 508" ] || fail "a viewer snapshot is $size, not 1128 by 508"
 cp "${snapshots[-1]}" "$(dirname "$out_png")/viewer.png"
-echo "lcm-spy screenshot: $out_png ($colours colours), 8 types, 8 live channels; viewer: ${#snapshots[@]} snapshots"
+echo "lcm-spy screenshot: $out_png ($colours colours), 9 types, 8 live channels; viewer: ${#snapshots[@]} snapshots"

@@ -1,6 +1,8 @@
 # Sourced by the system tests after private_bus.sh: a scratch folder that goes away with every
-# process the test started, and fail().
+# process the test started, a fresh bus key in it (POLEGUARD_KEY_FILE; ctest gives POLEGUARD_KEYGEN),
+# and fail().
 work=$(mktemp -d)
+new_bus_key "${POLEGUARD_KEYGEN:?POLEGUARD_KEYGEN names poleguard_keygen (ctest sets it)}" "$work"
 cleanup() {
   kill $(jobs -p) 2>/dev/null || true
   wait 2>/dev/null || true

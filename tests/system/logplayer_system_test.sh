@@ -37,7 +37,7 @@ stop_logger
 "$check" "$log" "$work/loop.lcmlog" DEPTH DEPTH_STEP 0 3 || fail "--step: three Enters, three frames"
 
 # Lockstep with the detector: every well-formed frame is answered before the next goes out.
-"$detector" --plane "" > "$work/detector.log" 2>&1 &
+"$detector" --plane "$fixtures/detector_replay_plane.yaml" > "$work/detector.log" 2>&1 &
 detector_pid=$!
 sleep 0.5
 start_logger "$work/lockstep.lcmlog"

@@ -22,6 +22,8 @@ cleanup() {
   rm -rf "$work"
 }
 trap cleanup EXIT
+"${POLEGUARD_KEYGEN:?POLEGUARD_KEYGEN names poleguard_keygen (ctest sets it)}" --output "$work/bus.key" > /dev/null
+export POLEGUARD_KEY_FILE=$work/bus.key  # both hosts hold the bus key (here: the one file)
 fail() {
   echo "FAILED: $*"
   exit 1

@@ -1,8 +1,9 @@
 #pragma once
 // The client side of a P2OS session, as a state machine over bytes and time (no I/O): the handshake
-// (with CLOSE and retry when an old session is still open), OPEN and ENABLE, a stop first after every
-// (re)connection, VEL and RVEL within the robot's limits, a command or PULSE at least every 500 ms,
-// a stop once VELOCITY_COMMAND is older than 200 ms, odometry from the SIPs, and an orderly close.
+// (with CLOSE and retry when an old session is still open), OPEN and ENABLE, then a stop after every
+// (re)connection (motion commands sent before ENABLE are dropped by the robot), VEL and RVEL within
+// the robot's limits, a command or PULSE at least every 500 ms, a stop once the command has expired
+// (200 ms after its source frame), odometry from the SIPs, and an orderly close.
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -57,12 +58,15 @@ class BaseLink {
   }
   // Call often (every 50 ms or so): handshake retries, motion commands, keep-alive, the stale stop.
   Bytes tick(std::int64_t now_us);
-  // A velocity command. Returns false, and changes nothing, for NaN or infinite values; clamps the rest.
-  bool setCommand(double linear_mps, double angular_radps, std::int64_t now_us);
+  // A velocity command, acted on for `valid_for_us` from now (the rest of its life: the timeout less
+  // its age), then a stop; negative: command_timeout_s. Returns false, and changes nothing, for NaN
+  // or infinite values; clamps the rest.
+  bool setCommand(double linear_mps, double angular_radps, std::int64_t now_us, std::int64_t valid_for_us = -1);
   // Stop, motors off, CLOSE.
   Bytes shutdown();
 
   LinkState state() const { return state_; }
+  const BaseLinkParams& params() const { return params_; }
   const BaseReport& report() const { return report_; }
   bool linkLost(std::int64_t now_us) const;
   // When tick() must run for the stop on stale commands to go out on time: the caller ticks at its
@@ -84,29 +88,11 @@ class BaseLink {
   std::optional<RobotParams> robot_;
   std::optional<OdometryIntegrator> odometry_;
   double commanded_v_ = 0.0, commanded_w_ = 0.0;
-  std::int64_t command_us_ = -1;
+  std::int64_t command_until_us_ = -1;  // the command is acted on up to this time
   bool stopped_for_staleness_ = true;
   std::int64_t rejected_commands_ = 0;
   double top_linear_mps_, top_angular_radps_;  // the configured limits, lowered to the robot's own
   BaseReport report_;
-};
-
-// Which VELOCITY_COMMANDs base_driver acts on. LCM says nothing of who sent a message, so a command
-// is ordered by its source frame's utime: one older than the newest acted on within the last second
-// is late, replayed or forged (a restarted controller, or a log replayed from its start, is accepted
-// once the newest is a second old). A zero command (a stop, whatever its utime) is always obeyed.
-// Values no wheeled base could mean are corrupt, not clamped: |v| over 10 m/s, |w| over 50 rad/s.
-// NaN and Inf never pass (BaseLink refuses them as well).
-class CommandGate {
- public:
-  static constexpr double kAbsurdLinearMps = 10.0;
-  static constexpr double kAbsurdAngularRadps = 50.0;
-  // Empty if the command is to be acted on, else why not.
-  std::string check(std::int64_t utime, double linear_mps, double angular_radps, std::int64_t now_us);
-
- private:
-  std::int64_t newest_utime_ = 0;
-  std::optional<std::int64_t> newest_at_us_;
 };
 
 }  // namespace poleguard::p2os

@@ -1,7 +1,9 @@
 #pragma once
 // The robot's side of P2OS, for tests and the simulator: the handshake with name, class and
-// subclass, SIPs every 100 ms, motion within acceleration limits, stall flags, and the real robot's
-// watchdog (it halts when no command has come for 2 s). Bytes in and out; time is an argument.
+// subclass, SIPs every 100 ms (with the rotational velocity after the sonar fields), motion within
+// the model's top speeds and acceleration limits, motion commands dropped while the motors are off
+// (as AMRISim and MobileSim do), stall flags, and the real robot's watchdog (it halts when no
+// command has come for 2 s). Bytes in and out; time is an argument.
 #include <cstdint>
 #include <string>
 
@@ -48,6 +50,8 @@ class EmulatedPioneer {
   const RobotParams& robotParams() const { return robot_; }
   const ParserCounters& parserCounters() const { return parser_.counters(); }
   int commandsReceived() const { return commands_received_; }
+  // VEL, RVEL and VEL2 that came while the motors were off.
+  int motionCommandsDropped() const { return motion_commands_dropped_; }
 
  private:
   Bytes handle(const Packet& packet, std::int64_t now_us);
@@ -69,6 +73,7 @@ class EmulatedPioneer {
   std::int64_t last_advance_us_ = -1;
   std::int64_t next_sip_us_ = 0;
   int commands_received_ = 0;
+  int motion_commands_dropped_ = 0;
 };
 
 }  // namespace poleguard::p2os

@@ -123,10 +123,14 @@ struct Sip {
   bool motors_enabled = false;
   bool estop = false;
   std::vector<std::pair<std::uint8_t, std::uint16_t>> sonar;  // index, range (units)
+  // The robot's own turn rate, 0.1 deg/s, from the tail after the sonar readings when it is there
+  // (ARIA reads it; the wheels' difference times DiffConv is only an estimate).
+  std::optional<std::int16_t> rot_vel_decidegps;
 };
 // Nullopt if the packet is not a SIP or is shorter than its fixed part and sonar readings.
 std::optional<Sip> decodeSip(const Packet& packet);
-// Builds a SIP (for the emulated robot); fields beyond the standard part are not sent.
+// Builds a SIP (for the emulated robot); of the fields after the sonar readings, those up to the
+// rotational velocity are sent when it is set.
 Packet encodeSip(const Sip& sip);
 
 // The configuration packet (type 0x20, the answer to CONFIG), as far as the client uses it. Fields
@@ -156,6 +160,7 @@ class OdometryIntegrator {
   double yMetres() const { return y_units_ * params_.dist_conv_mm / 1000.0; }
   double thetaRadians() const;
   double linearMps(const Sip& sip) const;
+  // The SIP's rotational velocity when present, else from the wheels (DiffConv).
   double angularRadps(const Sip& sip) const;
   void reset() { started_ = false; }
 

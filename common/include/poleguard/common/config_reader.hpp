@@ -1,7 +1,9 @@
 #pragma once
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <functional>
+#include <type_traits>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -57,11 +59,20 @@ template <typename T>
 T ConfigReader::get(const std::string& key, const T& fallback) {
   used_.insert(key);
   if (!node_ || !node_[key]) return fallback;
+  T value;
   try {
-    return node_[key].template as<T>();
+    value = node_[key].template as<T>();
   } catch (const YAML::Exception& e) {
     fail(key, "has the wrong type (" + std::string(e.what()) + ")");
   }
+  // .nan and .inf are numbers to YAML, never a length, a position or a rate to us.
+  if constexpr (std::is_floating_point_v<T>) {
+    if (!std::isfinite(value)) fail(key, "must be a finite number, not " + std::to_string(value));
+  } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+    for (std::size_t i = 0; i < value.size(); ++i)
+      if (!std::isfinite(value[i])) fail(key, "must hold finite numbers; element " + std::to_string(i) + " is " + std::to_string(value[i]));
+  }
+  return value;
 }
 
 }  // namespace poleguard

@@ -1,8 +1,10 @@
 #pragma once
 // plausibleLengths() for the message types with large arrays (see message_bytes.hpp). Include
 // this, not message_bytes.hpp alone, where those types are decoded.
+#include "poleguard/auth_tag_t.hpp"
 #include "poleguard/common/message_bytes.hpp"
 #include "poleguard/depth_image_t.hpp"
+#include "poleguard/ground_plane_t.hpp"
 #include "poleguard/obstacle_grid_t.hpp"
 #include "poleguard/process_status_t.hpp"
 #include "poleguard/velocity_command_t.hpp"
@@ -32,16 +34,43 @@ inline bool plausibleLengths<obstacle_grid_t>(const void* data, int size) {
   return arrayLengthFits(data, size, empty_size - kAfterCells - 4, kAfterCells);
 }
 
-// velocity_command_t ends with the string reason_text.
+// An auth_tag_t at `offset` fills the rest exactly: the string sender, three int64, the 32-byte MAC.
+inline bool authTagFits(const void* data, int size, int offset) {
+  static const int fixed_after_sender = [] {
+    auth_tag_t empty{};
+    return empty._getEncodedSizeNoHash() - 5;  // "" encodes as length 1 and a NUL
+  }();
+  int after_sender = 0;
+  return stringLengthFits(data, size, offset, &after_sender) && after_sender + fixed_after_sender == size;
+}
+
+inline int emptyAuthTagBytes() {
+  static const int bytes = [] {
+    auth_tag_t empty{};
+    return empty._getEncodedSizeNoHash();
+  }();
+  return bytes;
+}
+
+// velocity_command_t ends with the string reason_text, then its auth_tag_t.
 template <>
 inline bool plausibleLengths<velocity_command_t>(const void* data, int size) {
-  static const int empty_size = [] {
+  static const int reason_text_at = [] {
     velocity_command_t empty{};
-    empty.reason_text.clear();
-    return empty.getEncodedSize();
+    return empty.getEncodedSize() - 5 - emptyAuthTagBytes();
   }();
   int end = 0;
-  return stringLengthFits(data, size, empty_size - 5, &end);  // "" encodes as length 1 and a NUL
+  return stringLengthFits(data, size, reason_text_at, &end) && authTagFits(data, size, end);
+}
+
+// ground_plane_t: fixed fields, then its auth_tag_t.
+template <>
+inline bool plausibleLengths<ground_plane_t>(const void* data, int size) {
+  static const int auth_at = [] {
+    ground_plane_t empty{};
+    return empty.getEncodedSize() - emptyAuthTagBytes();
+  }();
+  return authTagFits(data, size, auth_at);
 }
 
 // process_status_t: fingerprint, utime, then the strings name and state.

@@ -14,6 +14,7 @@ struct ProcessCounters {
   std::int64_t published = 0;
   std::int64_t dropped = 0;
   std::int64_t rejected = 0;
+  std::int64_t lost = 0;  // known lost in transit (gaps in authenticated senders' seq)
 };
 
 // Wall-clock time in microseconds since the epoch (shells only; cores take time as an argument).
@@ -25,7 +26,8 @@ std::int64_t steadyClockMicros();
 // cannot start, naming the URL.
 std::unique_ptr<lcm::LCM> openLcm(const std::string& url);
 
-// SIGINT and SIGTERM set a flag that stopRequested() reads.
+// SIGINT and SIGTERM set a flag that stopRequested() reads. SIGPIPE is ignored: a peer that
+// vanishes mid-write makes the write fail (EPIPE) instead of killing the process.
 void installStopSignalHandlers();
 bool stopRequested();
 

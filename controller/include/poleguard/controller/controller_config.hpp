@@ -2,6 +2,7 @@
 #include <string>
 
 #include "poleguard/common/config_reader.hpp"
+#include "poleguard/common/message_auth.hpp"
 #include "poleguard/controller/control_law.hpp"
 
 namespace poleguard {
@@ -17,6 +18,7 @@ struct ControllerConfig {
   // "wall": time is the host's clock. "message": time is the utime of the latest input, so that a
   // lockstep simulation runs the same at any speed (stale input is then never noticed by waiting).
   bool message_clock = false;
+  auth::Settings auth;  // the key VELOCITY_COMMAND is signed with
 };
 
 ControllerParams speedProfile(const std::string& name);  // throws std::invalid_argument for an unknown name

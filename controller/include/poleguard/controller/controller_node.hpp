@@ -17,11 +17,29 @@ struct ControllerCounters {
   std::int64_t received = 0, published = 0, dropped = 0, rejected = 0;
 };
 
+// Inputs of one kind arrive in the order of their frames: one older than the newest (utime going
+// back) is dropped, unless the newest came over a second ago (a restarted sensor, a log replayed).
+class InputOrder {
+ public:
+  bool accept(std::int64_t utime, std::int64_t now_us) {
+    if (newest_ && utime < *newest_ && now_us - newest_at_us_ <= 1'000'000) return false;
+    newest_ = utime;
+    newest_at_us_ = now_us;
+    return true;
+  }
+  std::int64_t newest() const { return newest_.value_or(0); }
+
+ private:
+  std::optional<std::int64_t> newest_;
+  std::int64_t newest_at_us_ = 0;
+};
+
 class ControllerNode {
  public:
   explicit ControllerNode(ControllerConfig config) : config_(config), controller_(config.law) {}
 
-  // Raw LCM payloads; never throw. A message that is malformed is counted and explained in *problem.
+  // Raw LCM payloads; never throw. A message that is malformed is counted and explained in *problem,
+  // as is one whose utime goes back (dropped).
   void onGrid(const void* data, int size, std::int64_t now_us, std::string* problem);
   void onValidity(const void* data, int size, std::int64_t now_us, std::string* problem);
   // The command to publish now, if any: one per frame whose grid and validity have both arrived,
@@ -39,6 +57,7 @@ class ControllerNode {
   ControllerCounters counters_;
   std::optional<std::int64_t> last_stale_publish_us_;
   std::int64_t latest_input_utime_ = 0;
+  InputOrder grid_order_, validity_order_;
 };
 
 // Replay: each frame's grid and validity reach the node `latency_us` after the frame's capture time,

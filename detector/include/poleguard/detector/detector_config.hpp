@@ -2,6 +2,7 @@
 #include <string>
 
 #include "poleguard/common/config_reader.hpp"
+#include "poleguard/common/message_auth.hpp"
 #include "poleguard/detector/calibration.hpp"
 #include "poleguard/detector/obstacle_detector.hpp"
 
@@ -10,8 +11,13 @@ namespace poleguard {
 // detector.yaml
 struct DetectorConfig {
   DetectorParams detection;
-  std::string plane_file;  // empty: wait for GROUND_PLANE; relative paths are taken from the config's folder
-  std::string lcm_url;     // empty: LCM_DEFAULT_URL
+  std::string plane_file;  // relative paths are taken from the config's folder
+  // Take GROUND_PLANE from the bus (authenticated, and only when asked: a plane on the bus otherwise
+  // moves nobody's floor). Without a plane file the detector then waits for one.
+  bool plane_from_bus = false;
+  PlaneLimits plane_limits;  // every plane, from the file or the bus, must lie within these
+  auth::Settings auth;       // for GROUND_PLANE from the bus
+  std::string lcm_url;       // empty: LCM_DEFAULT_URL
   double status_period_s = 1.0;
 };
 
@@ -21,6 +27,7 @@ struct CalibrateConfig {
   int frames = 30;
   double timeout_s = 10.0;
   std::string lcm_url;
+  auth::Settings auth;  // for --publish
 };
 
 // Both throw ConfigError naming the file and the key. Missing keys take the defaults above.

@@ -20,8 +20,9 @@ struct DetectorOutputs {
 struct DetectorCounters {
   std::int64_t received = 0;   // DEPTH and GROUND_PLANE messages
   std::int64_t published = 0;  // output messages (two per processed frame)
-  std::int64_t dropped = 0;    // well-formed but unusable now (no plane yet)
-  std::int64_t rejected = 0;   // malformed: undecodable, wrong size, unknown format, bad plane
+  std::int64_t dropped = 0;    // well-formed but unusable now: no plane yet, a frozen sensor, utime going back
+  std::int64_t rejected = 0;   // malformed: undecodable, wrong size, unknown format, implausible plane
+  std::int64_t frozen = 0;     // of the dropped: frames whose pixels repeat the previous frame's
 };
 
 class DetectorNode {
@@ -30,18 +31,27 @@ class DetectorNode {
   DetectorNode(DetectorConfig config, std::optional<Calibration> calibration);
 
   // Raw LCM payloads. Never throw; on a problem they count it and put the reason in *problem.
-  std::optional<DetectorOutputs> onDepth(const void* data, int size, std::string* problem);
+  // A frame is dropped, and nothing published for it, when its pixels are those of the frame before
+  // and hold a reading (a real Kinect's noise never repeats such a frame: the camera is stuck; one
+  // with no reading at all is the blind spot filled, and is detected) or its utime is not after the
+  // newest frame's (unless that one came over a second ago by `now_us`, as after a sensor restart):
+  // the controller then stops on stale input.
+  std::optional<DetectorOutputs> onDepth(const void* data, int size, std::int64_t now_us, std::string* problem);
+  // A GROUND_PLANE payload (its MAC checked by the caller): refused unless plausible.
   bool onGroundPlane(const void* data, int size, std::string* problem);
 
   const DetectorCounters& counters() const { return counters_; }
-  std::string state() const { return detector_ ? "running" : "waiting_for_plane"; }
+  std::string state() const { return !detector_ ? "waiting_for_plane" : sensor_frozen_ ? "sensor_frozen" : "running"; }
 
  private:
   DetectorConfig config_;
   std::optional<Calibration> calibration_;
   std::optional<ObstacleDetector> detector_;
   std::optional<GroundPlane> pending_plane_;  // from GROUND_PLANE before the first frame sized the mask
-  DepthImage frame_;
+  DepthImage frame_, previous_frame_;  // swapped after each frame: the comparison needs no copy
+  bool have_previous_ = false, sensor_frozen_ = false;
+  std::optional<std::int64_t> newest_utime_;
+  std::int64_t newest_at_us_ = 0;
   FrameDetection detection_;
   DetectorCounters counters_;
 };

@@ -2,6 +2,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <string>
+#include <vector>
+
 #include "poleguard/common/depth_image.hpp"
 
 namespace poleguard {
@@ -22,6 +25,21 @@ struct GroundPlane {
   // Returns the plane scaled so that the normal is unit length and points to the camera's side.
   GroundPlane normalised() const;
 };
+
+// Where the floor can be for this robot's camera: a plane outside these limits is refused, whether
+// it comes from a fit, a plane file or the bus (a normal pointing down, a floor tilted 60 deg, a
+// camera 3 m up are mistakes or forgeries, never the floor).
+struct PlaneLimits {
+  Eigen::Vector3d expected_up{0.0, -1.0, 0.0};  // camera frame, roughly where "up" is
+  double max_tilt_deg = 40.0;                   // allowed angle between the normal and expected_up
+  double min_camera_height_m = 0.10;
+  double max_camera_height_m = 2.50;
+};
+// Angle between the plane's normal and the expected up, degrees.
+double tiltFromExpectedDeg(const GroundPlane& plane, const PlaneLimits& limits);
+// Why `plane` is implausible (a non-finite or non-unit normal, a tilt or height outside the
+// limits); empty when it is plausible.
+std::vector<std::string> planeProblems(const GroundPlane& plane, const PlaneLimits& limits);
 
 // The ground frame: origin at the floor point under the camera, x forward (the optical axis projected
 // onto the floor), y left, z up (the plane normal).

@@ -21,15 +21,12 @@ std::optional<GroundPlane> fitPlaneExplicitLeastSquares(const PointList& points,
 std::optional<GroundPlane> fitPlaneOrthogonalLeastSquares(const PointList& points);
 
 struct FloorFitParams {
-  Eigen::Vector3d expected_up{0.0, -1.0, 0.0};  // camera frame, roughly where "up" is
-  double max_tilt_deg = 40.0;       // allowed angle between the fitted normal and expected_up
+  PlaneLimits limits;               // candidates and the result must lie within these
   double inlier_band_m = 0.03;      // RANSAC inlier distance
   double below_floor_margin_m = 0.10;  // points farther than this below a candidate count against it
   int ransac_iterations = 300;
   std::uint32_t seed = 1;
-  // Validation of the result.
-  double min_camera_height_m = 0.10;
-  double max_camera_height_m = 2.50;
+  // Validation of the result (beside the limits).
   double min_inlier_ratio = 0.10;   // inliers / candidate points
   double max_rms_residual_m = 0.02;
   int min_inliers = 500;
@@ -55,7 +52,7 @@ struct FloorFit {
 };
 
 // Finds the floor among `points` (camera frame): RANSAC over planes whose normal is within
-// max_tilt_deg of expected_up and that pass below the camera, scored by inliers minus points lying
+// limits.max_tilt_deg of limits.expected_up and that pass below the camera, scored by inliers minus points lying
 // clearly below the plane (a table top or a wall has the floor below or beside it; the floor has
 // nothing under it), then orthogonal least squares on the inliers. Deterministic for a given seed.
 FloorFit fitFloor(const PointList& points, const FloorFitParams& params);

@@ -2,6 +2,7 @@
 // poleguard_launch's config (one YAML file for the whole stack) and its restart policy.
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@ struct LaunchedProcess {
   std::vector<std::string> command;  // argv; paths relative to the working directory
   bool restart = true;               // start it again when it dies
   bool once = false;                 // run to completion (exit 0) before starting the next; never restarted
+  std::string status_name;           // the name it reports in PROCESS_STATUS (default: name)
 };
 
 struct LaunchConfig {
@@ -26,6 +28,9 @@ struct LaunchConfig {
   int max_restarts = 5;                    // within restart_window_s; then it stays down
   double restart_window_s = 60.0;
   double stop_timeout_s = 3.0;             // SIGTERM, then SIGKILL after this long
+  // A process that has reported PROCESS_STATUS and then sends none for this long is hung (frozen,
+  // deadlocked, SIGSTOPped): it is killed and restarted. 0: never.
+  double hang_timeout_s = 3.0;
 };
 
 // Throws ConfigError naming the key.
@@ -46,6 +51,29 @@ class RestartPolicy {
   int max_;
   std::int64_t window_us_;
   std::deque<std::int64_t> recent_;
+};
+
+// Which processes have stopped reporting. A process is watched once it has sent its first
+// PROCESS_STATUS after its (re)start; one that never reports (lcm-logger) is never taken as hung.
+class HangWatch {
+ public:
+  explicit HangWatch(double timeout_s) : timeout_us_(static_cast<std::int64_t>(timeout_s * 1e6)) {}
+  void started(const std::string& status_name) { last_report_us_.erase(status_name); }
+  void reported(const std::string& status_name, std::int64_t now_us) { last_report_us_[status_name] = now_us; }
+  // True if `status_name` reported since its start and then not for the timeout.
+  bool hung(const std::string& status_name, std::int64_t now_us) const {
+    const auto it = last_report_us_.find(status_name);
+    return timeout_us_ > 0 && it != last_report_us_.end() && now_us - it->second > timeout_us_;
+  }
+  // How long since its last report, in seconds (0 if none).
+  double silentS(const std::string& status_name, std::int64_t now_us) const {
+    const auto it = last_report_us_.find(status_name);
+    return it == last_report_us_.end() ? 0.0 : (now_us - it->second) * 1e-6;
+  }
+
+ private:
+  std::int64_t timeout_us_;
+  std::map<std::string, std::int64_t> last_report_us_;
 };
 
 }  // namespace poleguard

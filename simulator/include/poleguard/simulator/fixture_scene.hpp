@@ -10,6 +10,9 @@ namespace poleguard {
 inline constexpr const char* kFixtureInputLog = "detector_replay_input.lcmlog";
 inline constexpr const char* kFixtureExpectedLog = "detector_replay_expected.lcmlog";
 inline constexpr const char* kFixtureExpectedCommandsLog = "controller_replay_expected.lcmlog";
+// The log's GROUND_PLANE as a plane file (and its empty mask), for processes run on the fixture:
+// a detector takes a plane from the bus only when signed and fresh, which a log's never is.
+inline constexpr const char* kFixturePlaneFile = "detector_replay_plane.yaml";
 inline constexpr std::int64_t kFixtureControllerLatencyUs = 10'000;
 inline constexpr int kFixtureFrames = 24;
 inline constexpr std::int64_t kFixtureStartUtime = 1'700'000'000'000'000;

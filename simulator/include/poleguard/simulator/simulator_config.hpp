@@ -3,6 +3,7 @@
 #include <string>
 
 #include "poleguard/common/config_reader.hpp"
+#include "poleguard/common/message_auth.hpp"
 #include "poleguard/simulator/simulation.hpp"
 
 namespace poleguard {
@@ -17,6 +18,7 @@ struct SimulatorConfig {
   double command_timeout_s = 0.2;        // no command this long and the robot stops, as base_driver's
   std::string lcm_url;
   double status_period_s = 1.0;
+  auth::Settings auth;  // commands taken from the bus (no base_driver in the loop) must be signed with its key
 };
 
 // Throws ConfigError naming the key.
