@@ -7,3 +7,6 @@ target_link_libraries(poleguard_depth_compression_bench PRIVATE poleguard::commo
 add_executable(poleguard_renderer_bench renderer_bench.cpp)
 target_link_libraries(poleguard_renderer_bench PRIVATE poleguard::simulator_io benchmark::benchmark)
 target_compile_definitions(poleguard_renderer_bench PRIVATE POLEGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(poleguard_message_auth_bench message_auth_bench.cpp)
+target_link_libraries(poleguard_message_auth_bench PRIVATE poleguard::message_auth benchmark::benchmark)

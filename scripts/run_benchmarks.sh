@@ -7,3 +7,4 @@ build_dir=${POLEGUARD_BUILD_DIR:-$root/build}
 "$root/scripts/build.sh"
 taskset -c 0 "$build_dir/bench/poleguard_detector_bench" "$@"
 taskset -c 0 "$build_dir/bench/poleguard_renderer_bench"
+taskset -c 0 "$build_dir/bench/poleguard_message_auth_bench"

@@ -152,8 +152,10 @@ add_test(NAME system.killed_sensor_source_stops_the_robot_and_restarts
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/kill_sensor_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(system.killed_processes_stop_the_robot_and_restart system.killed_sensor_source_stops_the_robot_and_restarts
   PROPERTIES TIMEOUT 120)
-add_executable(poleguard_check_status_rejects check_status_rejects.cpp)
-target_link_libraries(poleguard_check_status_rejects PRIVATE poleguard::lcmtypes poleguard::common PkgConfig::LCM)
+add_executable(poleguard_check_motion_after check_motion_after.cpp)
+target_link_libraries(poleguard_check_motion_after PRIVATE poleguard::lcmtypes poleguard::common PkgConfig::LCM)
+add_executable(poleguard_check_status check_status.cpp)
+target_link_libraries(poleguard_check_status PRIVATE poleguard::lcmtypes poleguard::common PkgConfig::LCM)
 # 0.4 x top speed x 30 s, as the scenario suite asks.
 add_test(NAME scenario.bad_input.open_room.normal
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/bad_input_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}/worlds/open_room.yaml normal 2.4)
@@ -167,6 +169,19 @@ add_test(NAME system.base_driver_over_a_noisy_line
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/noisy_line_test.sh $<TARGET_FILE:poleguard_base_driver>
           $<TARGET_FILE:poleguard_emulated_pioneer> $<TARGET_FILE:poleguard_send_velocity> $<TARGET_FILE:poleguard_noisy_line>)
 set_tests_properties(system.base_driver_over_a_noisy_line PROPERTIES TIMEOUT 120)
+
+# Issue 12's findings, each on a private bus with its outcome measured.
+add_test(NAME system.forged_commands_steer_nothing COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/forged_commands_test.sh ${CMAKE_BINARY_DIR})
+add_test(NAME system.forged_planes_move_no_floor COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/forged_planes_test.sh ${CMAKE_BINARY_DIR})
+add_test(NAME system.stalled_base_driver_acts_on_no_stale_command
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/stalled_base_driver_test.sh ${CMAKE_BINARY_DIR})
+add_test(NAME system.stuck_camera_stops_the_robot
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/stuck_camera_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+add_test(NAME system.frozen_processes_are_killed_and_restarted
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/kill_test.sh ${CMAKE_BINARY_DIR} --freeze)
+set_tests_properties(system.forged_commands_steer_nothing system.forged_planes_move_no_floor
+  system.stalled_base_driver_acts_on_no_stale_command system.stuck_camera_stops_the_robot
+  system.frozen_processes_are_killed_and_restarted PROPERTIES TIMEOUT 150)
 
 # Every system test makes a fresh bus key for its private bus with this (tests/system/lib.sh).
 get_property(poleguard_process_tests DIRECTORY PROPERTY TESTS)

@@ -1,5 +1,6 @@
 // After a fault at KILL_UTIME (wall clock, us): the robot (SIM_TRUTH, real time) was moving, came
-// to rest within ALLOWED_S, and was moving again before KILL + WITHIN_S. With ZERO_WITHIN_S, a zero
+// to rest within ALLOWED_S, and was moving again before KILL + WITHIN_S (WITHIN_S 0: a fault that
+// lasts, and the robot must stay at rest to the end of the log). With ZERO_WITHIN_S, a zero
 // command must have reached the robot within that long: its wheels began to brake (SIM_TRUTH, a
 // frame's resolution), whether the zero came from the controller or from base_driver's stale stop.
 //   poleguard_check_fault_stop LOG KILL_UTIME ALLOWED_S WITHIN_S [ZERO_WITHIN_S]
@@ -48,7 +49,7 @@ int main(int argc, char** argv) {
     if (braking < 0 && v < speed_before - 0.01) braking = t.utime;
     if (rest < 0) {
       if (v < 0.005) rest = t.utime;
-    } else if (again < 0 && v > 0.05 && t.utime < kill + static_cast<std::int64_t>(within * 1e6)) {
+    } else if (again < 0 && v > 0.05 && (within == 0.0 || t.utime < kill + static_cast<std::int64_t>(within * 1e6))) {
       again = t.utime;
     }
   }
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
     return std::printf("FAILED: the robot did not begin to brake within %.2f s\n", zero_within), 1;
   if (rest < 0 || rest - kill > static_cast<std::int64_t>(allowed * 1e6))
     return std::printf("FAILED: not at rest within %.2f s\n", allowed), 1;
+  if (within == 0.0) return again < 0 ? 0 : (std::printf("FAILED: moving again though the fault lasts\n"), 1);
   if (again < 0) return std::printf("FAILED: not moving again within %.1f s\n", within), 1;
   return 0;
 }

@@ -27,3 +27,7 @@ target_link_libraries(poleguard_bad_input PRIVATE poleguard::lcmtypes poleguard:
 
 add_executable(poleguard_noisy_line noisy_line.cpp)
 target_link_libraries(poleguard_noisy_line PRIVATE poleguard::p2os_transport poleguard::process_shell CLI11::CLI11)
+
+add_executable(poleguard_send_plane send_plane.cpp)
+target_link_libraries(poleguard_send_plane PRIVATE poleguard::detector_node poleguard::process_shell poleguard::message_auth
+  CLI11::CLI11)

@@ -12,29 +12,26 @@
 #include "poleguard/common/message_auth.hpp"
 #include "poleguard/common/process_shell.hpp"
 #include "poleguard/velocity_command_t.hpp"
+#include "signing_mode.hpp"
 
 int main(int argc, char** argv) {
   using namespace poleguard;
   CLI::App app{"Publish a constant velocity command"};
   double linear = 0.0, angular = 0.0, rate_hz = 20.0, duration_s = 1.0, utime_offset_s = 0.0;
-  std::string lcm_url, key_file, sign = "key";
+  std::string lcm_url;
+  SigningOptions signing;
   std::optional<std::int64_t> fixed_utime;
   app.add_option("--linear", linear, "m/s");
   app.add_option("--angular", angular, "rad/s, positive left");
   app.add_option("--rate", rate_hz, "messages per second")->check(CLI::Range(0.1, 5000.0));
   app.add_option("--duration", duration_s, "seconds")->check(CLI::Range(0.0, 3600.0));
   app.add_option("--lcm-url", lcm_url, "LCM URL (default LCM_DEFAULT_URL)");
-  app.add_option("--key-file", key_file, "bus key (default $POLEGUARD_KEY_FILE, else ~/.config/poleguard/bus.key)");
-  app.add_option("--sign", sign, "key: with the bus key; none: unsigned (a forgery); own-key: with a random key (a forgery)")
-      ->check(CLI::IsMember({"key", "none", "own-key"}));
+  signing.addTo(app);
   app.add_option("--utime-offset-s", utime_offset_s, "shift each command's utime from now by this much (stale or future)");
   app.add_option("--fixed-utime", fixed_utime, "give every command this utime");
   CLI11_PARSE(app, argc, argv);
   try {
-    std::optional<auth::Signer> signer;
-    if (sign != "none")
-      signer.emplace(sign == "key" ? auth::readKeyFile(auth::keyPath(key_file)) : auth::generateKey(), "send_velocity",
-                     wallClockMicros());
+    std::optional<auth::Signer> signer = signing.signer("send_velocity");
     auto lcm = openLcm(lcm_url);
     installStopSignalHandlers();
     const auto period = std::chrono::duration<double>(1.0 / rate_hz);
@@ -54,7 +51,7 @@ int main(int argc, char** argv) {
       lcm->publish(channels::kVelocityCommand, &msg);
       std::this_thread::sleep_until(next + std::chrono::duration_cast<std::chrono::steady_clock::duration>(period));
     }
-    std::printf("sent %lld commands (%s)\n", static_cast<long long>(seq), sign.c_str());
+    std::printf("sent %lld commands (%s)\n", static_cast<long long>(seq), signing.sign.c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "poleguard_send_velocity: %s\n", e.what());

@@ -136,7 +136,9 @@ int main(int argc, char** argv) {
     BaseLink link(params);
     CommandIntake intake(key, intake_params);
     CommandInput input(link, intake, counters);
-    lcm->subscribe(channels::kVelocityCommand, &CommandInput::onCommand, &input);
+    // Room for seconds of commands: after a stall every queued one is seen (and dropped as stale),
+    // none discarded uncounted by LCM's queue (its default holds 30).
+    lcm->subscribe(channels::kVelocityCommand, &CommandInput::onCommand, &input)->setQueueCapacity(5000);
     StatusReporter status(*lcm, "base_driver");
     installStopSignalHandlers();
 

@@ -17,6 +17,8 @@ IntakeResult CommandIntake::onMessage(const void* data, int size, std::int64_t n
   const auth::Check check = verifier_.verify(msg, data, size, now_us);
   result.lost = check.lost;
   if (!check.authentic()) {
+    // Genuine but signed too long ago: stale (a stalled path, a slow host), not a forgery.
+    if (check.verdict == auth::Verdict::kOutsideWindow && check.too_old) result.outcome = IntakeOutcome::kDropped;
     result.why = check.why;
     return result;
   }

@@ -88,10 +88,10 @@ int main(int argc, char** argv) {
     }
     const auto& pc = robot.parserCounters();
     std::printf("final x_m %.4f y_m %.4f theta_rad %.4f linear_mps %.4f commands %d max_linear_mps %.4f "
-                "bad_checksums %lld bad_lengths %lld skipped_bytes %lld\n",
+                "bad_checksums %lld bad_lengths %lld skipped_bytes %lld motion_dropped %d\n",
                 robot.xMetres(), robot.yMetres(), robot.thetaRadians(), robot.linearMps(), robot.commandsReceived(),
                 max_linear, static_cast<long long>(pc.bad_checksums), static_cast<long long>(pc.bad_lengths),
-                static_cast<long long>(pc.skipped_bytes));
+                static_cast<long long>(pc.skipped_bytes), robot.motionCommandsDropped());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "poleguard_emulated_pioneer: %s\n", e.what());

@@ -139,19 +139,9 @@ Check Verifier::verifyBytes(const auth_tag_t& tag, const std::uint8_t* data, int
     check.why = "has no valid MAC (sender '" + tag.sender + "'): unsigned, another key, or altered";
     return check;
   }
-  const auto max_age_us = static_cast<std::int64_t>(window_.max_age_s * 1e6);
-  const auto max_skew_us = static_cast<std::int64_t>(window_.max_skew_s * 1e6);
-  // Written so that no extreme utime overflows.
-  if (tag.sent_utime < now_us - max_age_us || tag.sent_utime > now_us + max_skew_us) {
-    check.verdict = Verdict::kOutsideWindow;
-    const double off_ms = (static_cast<double>(now_us) - static_cast<double>(tag.sent_utime)) / 1000.0;
-    check.why = "was signed by '" + tag.sender + "' " +
-                (off_ms >= 0 ? std::to_string(static_cast<long long>(off_ms)) + " ms ago (window " +
-                                   std::to_string(max_age_us / 1000) + " ms)"
-                             : std::to_string(static_cast<long long>(-off_ms)) + " ms in the future (skew allowed " +
-                                   std::to_string(max_skew_us / 1000) + " ms)");
-    return check;
-  }
+  // Replays first: a genuine message seen before (or from an older session) is refused whenever it
+  // comes. One not seen before moves its sender's newest on, even if it is then too old to use: it
+  // was received, and the gaps before it were lost.
   auto it = newest_.find(tag.sender);
   if (it != newest_.end()) {
     Newest& newest = it->second;
@@ -168,6 +158,20 @@ Check Verifier::verifyBytes(const auth_tag_t& tag, const std::uint8_t* data, int
     newest_.emplace(tag.sender, Newest{tag.session, tag.seq});
   }
   lost_ += check.lost;
+  const auto max_age_us = static_cast<std::int64_t>(window_.max_age_s * 1e6);
+  const auto max_skew_us = static_cast<std::int64_t>(window_.max_skew_s * 1e6);
+  // Written so that no extreme utime overflows.
+  if (tag.sent_utime < now_us - max_age_us || tag.sent_utime > now_us + max_skew_us) {
+    check.verdict = Verdict::kOutsideWindow;
+    check.too_old = tag.sent_utime < now_us;
+    const double off_ms = (static_cast<double>(now_us) - static_cast<double>(tag.sent_utime)) / 1000.0;
+    check.why = "was signed by '" + tag.sender + "' " +
+                (off_ms >= 0 ? std::to_string(static_cast<long long>(off_ms)) + " ms ago (window " +
+                                   std::to_string(max_age_us / 1000) + " ms)"
+                             : std::to_string(static_cast<long long>(-off_ms)) + " ms in the future (skew allowed " +
+                                   std::to_string(max_skew_us / 1000) + " ms)");
+    return check;
+  }
   check.verdict = Verdict::kAuthentic;
   return check;
 }

@@ -242,9 +242,15 @@ int main(int argc, char** argv) {
     std::mt19937_64 drop_random(seed ^ 0x5DEECE66Dull);
     std::int64_t dropped_frames = 0, last_command_seq = 0;
     double last_linear = 0.0, last_angular = 0.0;
+    bool announced_freeze = false;
     while (!stopRequested() && (duration_s == 0.0 || sim.timeS() < duration_s - 1e-9)) {
       const std::int64_t t0 = steadyClockMicros();
       const bool frozen = freeze_depth_after_s >= 0 && seq > 0 && sim.timeS() >= freeze_depth_after_s - 1e-9;
+      if (frozen && !announced_freeze) {
+        announced_freeze = true;
+        spdlog::warn("DEPTH frozen from frame {} on (wall clock {} us): the same pixels with new seq and utime", seq,
+                     wallClockMicros());
+      }
       if (!no_depth && !frozen) sim.renderFrame(0, seq, frame);
       const std::int64_t t1 = steadyClockMicros();
       // Real time: the frame is "captured" as it goes out, so that latency downstream starts at DEPTH.

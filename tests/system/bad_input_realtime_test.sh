@@ -22,12 +22,9 @@ YAML
 "$build/launch/poleguard_launch" "$work/launch.yaml" > "$work/launch.log" 2>&1 &
 launch_pid=$!
 sleep "$seconds"
-kill -INT "$launch_pid"
-wait "$launch_pid" || { cat "$work/launch.log"; fail "poleguard_launch exited with an error"; }
-cat "$work/launch.log"
-grep -q "again" "$work/launch.log" && fail "a process crashed and was restarted under bad input"
+stop_launch_unrestarted "$launch_pid"  # no process crashed under bad input
 grep -E "sent bad messages" "$work/logs/bad_input.log" || fail "poleguard_bad_input sent nothing"
-"$build/tests/poleguard_check_status_rejects" "$work/bus.lcmlog" detector controller base_driver viewer ||
+"$build/tests/poleguard_check_status" "$work/bus.lcmlog" detector controller base_driver viewer ||
   fail "a process did not count the bad messages it rejected"
 # 0.4 x 0.2 m/s x the time after start-up (a few seconds); the top speed is the controller's.
 "$build/tools/poleguard_scenario_report" --world "$world" --log "$work/bus.lcmlog" --output-dir "$work/report" \

@@ -13,6 +13,6 @@ POLEGUARD_BUILD_DIR=$build "$root/scripts/run_scenario.sh" --world "$world" --pr
   --bad-input 500 --out "$out/run" --require-no-collisions --min-distance-m "$min_distance" --min-moving-share 0.6 ||
   { tail -n 5 "$out"/run/*.log; echo "FAILED: the run under bad input"; exit 1; }
 cat "$out/run/bad_input.log"
-"$build/tests/poleguard_check_status_rejects" "$out/run/run.lcmlog" detector controller simulator ||
+"$build/tests/poleguard_check_status" "$out/run/run.lcmlog" detector controller simulator ||
   { echo "FAILED: a process did not count the bad messages it rejected"; exit 1; }
 echo "bad input: the run completed with no collision, every process counted its rejects"

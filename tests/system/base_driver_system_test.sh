@@ -72,6 +72,11 @@ run_case() {  # run_case NAME (tcp|pty)
     echo "reconnected: $(grep -c 'connected to' "$dir/base.log") connections"
   fi
 
+  # SIGPIPE (a TCP peer that vanished mid-write) does not kill it.
+  kill -PIPE "$base_pid"
+  sleep 0.2
+  kill -0 "$base_pid" 2>/dev/null || fail "$name: SIGPIPE killed base_driver"
+
   # SIGTERM: stop, motors off, CLOSE.
   stop_process "$base_pid" "$name: base_driver" "$dir/base.log"
   wait_for "$dir/robot.log" "session closed" 3
@@ -83,6 +88,8 @@ run_case() {  # run_case NAME (tcp|pty)
   local x y
   x=$(awk '/^final/{print $3}' "$dir/robot.log")
   y=$(awk '/^final/{print $5}' "$dir/robot.log")
+  # Every VEL and RVEL came while the motors were on: the protective stop follows ENABLE.
+  grep -q "motion_dropped 0$" "$dir/robot.log" || fail "$name: the robot dropped motion commands sent while its motors were off"
   local down_flag=()
   [ "$mode" = tcp ] && down_flag=(--link-went-down)
   "$checker" "$dir/recorded.lcmlog" "$x" "$y" "${down_flag[@]}"

@@ -58,3 +58,11 @@ YAML
 }
 # pid_of NAME: the pid poleguard_launch last reported for NAME in $work/launch.log.
 pid_of() { grep -o "$1 started (pid [0-9]*" "$work/launch.log" | tail -n 1 | grep -o '[0-9]*$'; }
+# stop_launch_unrestarted PID: SIGINT to poleguard_launch, its log printed; fails if it exited with an
+# error or restarted any process meanwhile.
+stop_launch_unrestarted() {
+  kill -INT "$1"
+  wait "$1" || { cat "$work/launch.log"; fail "poleguard_launch exited with an error"; }
+  cat "$work/launch.log"
+  if grep -q "again" "$work/launch.log"; then fail "a process was restarted"; fi
+}

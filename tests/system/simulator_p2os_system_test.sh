@@ -30,3 +30,14 @@ awk -v v="$last_speed" 'BEGIN { exit !(v < 0.01) }' || fail "the robot still mov
 distance=$(grep distance "$work/report/summary.txt" | awk '{print $2}')
 awk -v d="$distance" 'BEGIN { exit !(d < 0.8) }' || fail "the robot went $distance m, more than 2 s at 0.3 m/s allow"
 echo "simulator over P2OS with base_driver: $distance m travelled, at rest at the end"
+
+# A world with NaN or Inf anywhere stops the simulator at start with the key named (it once ran:
+# x = nan, clearance 1e6, no collision, a test that passed on nothing).
+sed 's/^robot_start: .*$/robot_start: [.nan, 0.0, 0.0]/' "$world" > "$work/nan_world.yaml"
+grep -q "^robot_start: \[.nan" "$work/nan_world.yaml" || fail "the world has no robot_start to spoil"
+status=0
+"$simulator" --world "$work/nan_world.yaml" --mode realtime --duration-s 1 > "$work/nan_world.log" 2>&1 || status=$?
+cat "$work/nan_world.log"
+[ "$status" -eq 2 ] || fail "the simulator ran a world with NaN (exit $status)"
+grep -q "key 'robot_start' must hold finite numbers" "$work/nan_world.log" || fail "the NaN world's error does not name the key"
+echo "a world with NaN is refused, naming the key"

@@ -29,8 +29,8 @@ struct AcceptedCommand {
 
 enum class IntakeOutcome {
   kAccepted,
-  kDropped,   // authentic but not to be acted on: stale, older than the newest
-  kRejected,  // malformed, unauthenticated, replayed, absurd
+  kDropped,   // authentic but not to be acted on: stale (by its frame or its signature), older than the newest
+  kRejected,  // malformed, unauthenticated, replayed, from the future, absurd
 };
 
 struct IntakeResult {

@@ -2,8 +2,8 @@
 // Who may steer the robot or move its floor: messages that carry an auth_tag_t as their last field
 // (VELOCITY_COMMAND, GROUND_PLANE) are signed with HMAC-SHA256 (libsodium) under a 32-byte key that
 // every host of the robot shares in a file only its owner can read. A receiver accepts a message
-// when its MAC is right, it was signed within a window around the receiver's clock, and its
-// (session, seq) is newer than the last one accepted from that sender. Time is an argument.
+// when its MAC is right, its (session, seq) is newer than the last one received from that sender,
+// and it was signed within a window around the receiver's clock. Time is an argument.
 #include <array>
 #include <cstdint>
 #include <map>
@@ -85,15 +85,16 @@ enum class Verdict {
   kAuthentic,
   kMalformed,      // not exactly one encoded message with its tag last
   kBadMac,         // unsigned, signed with another key, or altered
-  kOutsideWindow,  // signed too long ago, or in the future
-  kReplayed,       // a (session, seq) at or below the newest accepted from its sender
+  kOutsideWindow,  // genuine, but signed too long ago (stale), or in the future
+  kReplayed,       // a (session, seq) at or below the newest received from its sender
 };
 const char* toString(Verdict verdict);
 
 struct Check {
   Verdict verdict = Verdict::kMalformed;
   std::string why;       // empty when authentic
-  std::int64_t lost = 0;  // messages of this sender skipped since the last accepted one
+  std::int64_t lost = 0;  // messages of this sender skipped since the last one received
+  bool too_old = false;   // outside the window because it was signed too long ago (else: in the future)
   bool authentic() const { return verdict == Verdict::kAuthentic; }
 };
 
