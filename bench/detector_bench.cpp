@@ -2,6 +2,8 @@
 // literally per pixel and (b) one read of the frame (the memory floor). Prints medians and ratios.
 #include <benchmark/benchmark.h>
 
+#include "median_collector.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -66,19 +68,29 @@ void BM_ReadFrameOnce(benchmark::State& state, const std::string& name) {
   }
 }
 
-// Keeps each benchmark's median so that main() can print ratios.
-class MedianCollector : public benchmark::ConsoleReporter {
- public:
-  std::map<std::string, double> median_us;
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const auto& run : runs)
-      if (run.aggregate_name == "median") median_us[run.run_name.function_name] = run.GetAdjustedRealTime();
-  }
-};
 }  // namespace
 
+// The target, a median of at most 150 us a frame on one thread, and the same target as ratios
+// measured in the same run (so that a loaded machine slows both sides): on this machine 150 us is
+// 9.4 reads of the frame and 1/36 of the literal eq. 4-7.
+constexpr double kTargetUs = 150.0;
+constexpr double kMaxDetectorOverRead = 10.0;
+constexpr double kMinLiteralOverDetector = 30.0;
+
 int main(int argc, char** argv) {
+  // --check=absolute: exit 1 when a median misses 150 us. --check=ratios: exit 1 when the detector
+  // is more than 10 reads of the frame, or less than 30 times faster than the literal equations.
+  std::string check;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("--check=", 0) == 0) check = a.substr(8);
+    else args.push_back(argv[i]);
+  }
+  if (!check.empty() && check != "absolute" && check != "ratios") {
+    std::fprintf(stderr, "--check takes absolute or ratios, not '%s'\n", check.c_str());
+    return 2;
+  }
   const std::vector<std::string> frames = {"nyu_raw_basement", "cape_tunnel"};
   const auto paths = ObstacleDetector::availableVectorPaths();
   auto path_name = [](ObstacleDetector::VectorPath p) {
@@ -102,10 +114,13 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("read_frame_once/" + name).c_str(), BM_ReadFrameOnce, name)
         ->Unit(benchmark::kMicrosecond);
   }
-  std::vector<char*> args(argv, argv + argc);
   std::string reps = "--benchmark_repetitions=15";
   std::string only_aggregates = "--benchmark_report_aggregates_only=true";
+  // Checking ratios, the repetitions of all benchmarks are interleaved: a burst of load then falls
+  // on both sides of a ratio alike.
+  std::string interleave = "--benchmark_enable_random_interleaving=true";
   args.insert(args.begin() + 1, {reps.data(), only_aggregates.data()});
+  if (check == "ratios") args.insert(args.begin() + 1, interleave.data());
   int n = static_cast<int>(args.size());
   benchmark::Initialize(&n, args.data());
   MedianCollector reporter;
@@ -116,18 +131,24 @@ int main(int argc, char** argv) {
               "literal/det", "det/read");
   int failures = 0;
   for (const auto& name : frames) {
-    const double det = reporter.median_us["detector/" + name];
-    const double lit = reporter.median_us["paper_literal/" + name];
-    const double mem = reporter.median_us["read_frame_once/" + name];
+    const double det = reporter.median["detector/" + name];
+    const double lit = reporter.median["paper_literal/" + name];
+    const double mem = reporter.median["read_frame_once/" + name];
     if (det == 0.0) continue;  // filtered out
-    std::printf("%-18s %14.1f %16.1f %16.1f %12.1f %12.1f   target <= 150 us: %s\n", name.c_str(), det, lit, mem,
-                lit / det, det / mem, det <= 150.0 ? "met" : "MISSED");
-    failures += det > 150.0;
+    const bool absolute_met = det <= kTargetUs;
+    const bool ratios_met = det / mem <= kMaxDetectorOverRead && lit / det >= kMinLiteralOverDetector;
+    std::printf("%-18s %14.1f %16.1f %16.1f %12.1f %12.1f   target <= 150 us: %s; det/read <= %.0f and "
+                "literal/det >= %.0f: %s\n",
+                name.c_str(), det, lit, mem, lit / det, det / mem, absolute_met ? "met" : "MISSED", kMaxDetectorOverRead,
+                kMinLiteralOverDetector, ratios_met ? "met" : "MISSED");
+    failures += check == "absolute" ? !absolute_met : check == "ratios" ? !ratios_met : 0;
     for (auto path : paths)
       if (path != ObstacleDetector::bestVectorPath())
-        if (const double other = reporter.median_us["detector_" + path_name(path) + "/" + name]; other > 0)
+        if (const double other = reporter.median["detector_" + path_name(path) + "/" + name]; other > 0)
           std::printf("%-18s %14.1f   (the %s path)\n", "", other, toString(path));
   }
   benchmark::Shutdown();
-  return 0;
+  if (!check.empty())
+    std::printf("--check=%s: %s\n", check.c_str(), failures == 0 ? "every target met" : "a target MISSED");
+  return failures == 0 ? 0 : 1;
 }

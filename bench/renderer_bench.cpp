@@ -2,6 +2,8 @@
 // one thread, from the robot's start pose and from poses along its way. Target: >= 300 frames/s.
 #include <benchmark/benchmark.h>
 
+#include "median_collector.hpp"
+
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -42,7 +44,17 @@ void BM_RenderFrame(benchmark::State& state, const std::string& spec, int thread
 
 }  // namespace
 
+
+constexpr double kTargetFramesPerS = 300.0;
+
 int main(int argc, char** argv) {
+  // --check: exit 1 when a world's median misses 300 frames/s on one core (run under taskset -c 0).
+  bool check = false;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (std::string(argv[i]) == "--check") check = true;
+    else args.push_back(argv[i]);
+  }
   for (const auto& spec : worldSpecs()) {
     const std::string name = std::filesystem::path(spec).stem().string();
     benchmark::RegisterBenchmark(("render/" + name).c_str(), BM_RenderFrame, spec, 1)
@@ -58,8 +70,17 @@ int main(int argc, char** argv) {
       ->UseRealTime()
       ->Repetitions(15)
       ->ReportAggregatesOnly(true);
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  std::printf("target: >= 300 frames/s (<= 3.33 ms a frame) on one core\n");
-  return 0;
+  int n = static_cast<int>(args.size());
+  benchmark::Initialize(&n, args.data());
+  MedianCollector reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  int missed = 0;
+  for (const auto& [name, ms] : reporter.median) {
+    if (name.rfind("render/", 0) != 0) continue;
+    const double fps = 1000.0 / ms;
+    std::printf("%-32s %7.1f frames/s: %s\n", name.c_str(), fps, fps >= kTargetFramesPerS ? "met" : "MISSED");
+    missed += fps < kTargetFramesPerS;
+  }
+  std::printf("target: >= 300 frames/s (<= 3.33 ms a frame) on one core: %s\n", missed == 0 ? "met" : "MISSED");
+  return check && missed > 0 ? 1 : 0;
 }

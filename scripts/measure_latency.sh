@@ -2,13 +2,20 @@
 # End-to-end latency and CPU of the stack in real time: the simulator (30 Hz, the robot's side of
 # P2OS), base_driver, the detector and the controller on a private bus for SECONDS (60); the latency
 # of each command is measured at an lcm-logger beside base_driver, from the DEPTH frame's utime (set
-# as it is published). Writes out/latency/results.txt.  Targets: p99 <= 8 ms, the stack <= 10 % of a core.
-#   scripts/measure_latency.sh [SECONDS]
+# as it is published). Writes out/latency/results.txt.  Targets: p99 <= 8 ms, the stack <= 10 % of a core;
+# with --check it exits 1 when either is missed.
+#   scripts/measure_latency.sh [SECONDS] [--check]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/scripts/private_bus.sh" "$@"
 build=${POLEGUARD_BUILD_DIR:-$root/build}
-seconds=${1:-60}
+seconds=60 check=""
+for arg in "$@"; do
+  case "$arg" in
+    --check) check=--check ;;
+    *) seconds=$arg ;;
+  esac
+done
 out=$root/out/latency
 rm -rf "$out"
 mkdir -p "$out"
@@ -41,7 +48,7 @@ end=$(date +%s.%N)
 hz=$(getconf CLK_TCK)
 {
   echo "poleguard stack in real time, $seconds s, $(nproc) cores ($(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs))"
-  "$build/tools/poleguard_latency_report" "$out/commands.lcmlog"
+  "$build/tools/poleguard_latency_report" "$out/commands.lcmlog" || echo "latency target MISSED"
   total=0
   for entry in simulator:$sim base_driver:$base detector:$detector controller:$controller; do
     name=${entry%%:*} pid=${entry##*:}
@@ -50,5 +57,10 @@ hz=$(getconf CLK_TCK)
     echo "cpu $name $pct % of one core"
     [ "$name" = simulator ] || total=$(awk -v t="$total" -v p="$pct" 'BEGIN { print t + p }')
   done
-  echo "cpu stack without the simulator (base_driver + detector + controller) $total % of one core"
+  echo "cpu stack without the simulator (base_driver + detector + controller) $total % of one core" \
+    "(target <= 10 %: $(awk -v t="$total" 'BEGIN { print (t <= 10 ? "met" : "MISSED") }'))"
 } | tee "$out/results.txt"
+if [ -n "$check" ]; then
+  "$build/tools/poleguard_latency_report" "$out/commands.lcmlog" --check > /dev/null || { echo "FAILED: p99 latency over 8 ms"; exit 1; }
+  grep -q "(target <= 10 %: met)" "$out/results.txt" || { echo "FAILED: the stack over 10 % of a core"; exit 1; }
+fi

@@ -1,10 +1,25 @@
 #!/usr/bin/env bash
-# The detector's per-frame benchmark (one thread): the fast core, the literal eq. 4-7 and one read of
-# the frame, with medians and ratios.
+# The benchmarks, one thread each: the detector's per-frame core beside the literal eq. 4-7 and one
+# read of the frame (medians and ratios), the simulator's renderer, message authentication.
+#   scripts/run_benchmarks.sh [--check | --check-ratios] [benchmark arguments]
+# --check: exit non-zero when a stated target is missed (the detector's 150 us, the renderer's
+#   300 frames/s), as absolute times: for an idle machine.
+# --check-ratios (CI): only the detector, its target as ratios measured in the same interleaved run
+#   (at most 10 reads of the frame, at least 30 times the literal equations), which a loaded
+#   machine slows on both sides alike.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${POLEGUARD_BUILD_DIR:-$root/build}
+mode=""
+case "${1:-}" in
+  --check|--check-ratios) mode=$1; shift ;;
+esac
 "$root/scripts/build.sh"
-taskset -c 0 "$build_dir/bench/poleguard_detector_bench" "$@"
-taskset -c 0 "$build_dir/bench/poleguard_renderer_bench"
+if [ "$mode" = --check-ratios ]; then
+  exec taskset -c 0 "$build_dir/bench/poleguard_detector_bench" --check=ratios "$@"
+fi
+status=0
+taskset -c 0 "$build_dir/bench/poleguard_detector_bench" ${mode:+--check=absolute} "$@" || status=1
+taskset -c 0 "$build_dir/bench/poleguard_renderer_bench" ${mode:+--check} || status=1
 taskset -c 0 "$build_dir/bench/poleguard_message_auth_bench"
+exit "$status"

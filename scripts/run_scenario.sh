@@ -3,7 +3,8 @@
 # controller as separate processes, recorded by lcm-logger, then summarised with pictures.
 #   scripts/run_scenario.sh --world worlds/open_room.yaml [--seed 1] [--profile normal|high_speed]
 #       [--duration-s 60] [--mode lockstep|realtime] [--out out/scenario/NAME] [--no-poles]
-#       [--no-blind-rule] [--drop-depth SHARE] [--bad-input RATE] [report checks: --require-no-collisions --min-distance-m X ...]
+#       [--no-blind-rule] [--drop-depth SHARE] [--bad-input RATE]
+#       [report checks: --require-no-collisions --require-collisions --require-first-hit WHAT --min-distance-m X ...]
 # Expects a built tree (scripts/build.sh); POLEGUARD_BUILD_DIR chooses it. POLEGUARD_CONTROLLER_EXTRA
 # (YAML lines) is added to the controller's config, to try a key: "stop_distance_m: 0.4".
 set -euo pipefail
@@ -26,7 +27,7 @@ while [ $# -gt 0 ]; do
     --drop-depth) drop=$2; shift 2 ;;
     --bad-input) bad_rate=$2; shift 2 ;;
     --require-no-collisions|--require-collisions|--require-pass-under) checks+=("$1"); shift ;;
-    --min-distance-m|--min-moving-share) checks+=("$1" "$2"); shift 2 ;;
+    --min-distance-m|--min-moving-share|--require-first-hit) checks+=("$1" "$2"); shift 2 ;;
     *) echo "run_scenario.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done

@@ -113,11 +113,11 @@ add_test(NAME scenario.ablation.no_infinite_poles_hits_the_specular_legs
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_scenario.sh --world ${PROJECT_SOURCE_DIR}/worlds/specular_table.yaml
           --profile high_speed --duration-s ${POLEGUARD_SCENARIO_SECONDS} --no-poles
           --out ${CMAKE_BINARY_DIR}/scenarios/ablation-no-poles
-          --require-collisions)
+          --require-collisions --require-first-hit "specular cylinder")
 add_test(NAME scenario.ablation.no_blind_rule_hits_people_in_the_blind_spot
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_scenario.sh --world ${PROJECT_SOURCE_DIR}/worlds/open_room.yaml
           --duration-s ${POLEGUARD_SCENARIO_SECONDS} --no-blind-rule --out ${CMAKE_BINARY_DIR}/scenarios/ablation-no-blind-rule
-          --require-collisions)
+          --require-collisions --require-first-hit person)
 set_tests_properties(scenario.ablation.no_infinite_poles_hits_the_specular_legs
   scenario.ablation.no_blind_rule_hits_people_in_the_blind_spot PROPERTIES TIMEOUT 300
   ENVIRONMENT POLEGUARD_BUILD_DIR=${CMAKE_BINARY_DIR})

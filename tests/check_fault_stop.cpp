@@ -6,7 +6,9 @@
 //   poleguard_check_fault_stop LOG KILL_UTIME ALLOWED_S WITHIN_S [ZERO_WITHIN_S]
 #include <lcm/lcm-cpp.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <cstdio>
 #include <string>
 
@@ -30,8 +32,9 @@ int main(int argc, char** argv) {
   const double zero_within = argc == 6 ? std::stod(argv[5]) : -1.0;
   lcm::LogFile log(argv[1], "r");
   if (!log.good()) return std::fprintf(stderr, "%s: cannot open the LCM log\n", argv[1]), 2;
-  double speed_before = 0.0;
-  std::int64_t rest = -1, again = -1, zero = -1, braking = -1;
+  // The truth in time order; the zero command's arrival.
+  std::vector<std::pair<std::int64_t, double>> frames;  // utime, |v|
+  std::int64_t zero = -1;
   for (const lcm::LogEvent* e = log.readNextEvent(); e; e = log.readNextEvent()) {
     if (e->channel == "VELOCITY_COMMAND" && zero < 0 && e->timestamp > kill) {
       poleguard::velocity_command_t c{};
@@ -40,23 +43,57 @@ int main(int argc, char** argv) {
     }
     if (e->channel != "SIM_TRUTH") continue;
     poleguard::sim_truth_t t{};
-    if (!poleguard::decodeMessage(t, e->data, e->datalen)) continue;
-    const double v = std::abs(t.linear_mps);
-    if (t.utime <= kill) {
-      speed_before = v;
-      continue;
+    if (poleguard::decodeMessage(t, e->data, e->datalen)) frames.emplace_back(t.utime, std::abs(t.linear_mps));
+  }
+  std::sort(frames.begin(), frames.end());
+  // Before the fault: the speed at it, and whether it was steady over the 0.3 s before (a robot
+  // already slowing would pass for one that braked).
+  double speed_before = 0.0, lowest_before = 1e9, highest_before = 0.0;
+  std::size_t first_after = frames.size();
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    if (frames[i].first > kill) {
+      first_after = i;
+      break;
     }
-    if (braking < 0 && v < speed_before - 0.01) braking = t.utime;
-    if (rest < 0) {
-      if (v < 0.005) rest = t.utime;
-    } else if (again < 0 && v > 0.05 && (within == 0.0 || t.utime < kill + static_cast<std::int64_t>(within * 1e6))) {
-      again = t.utime;
+    speed_before = frames[i].second;
+    if (frames[i].first >= kill - 300'000) {
+      lowest_before = std::min(lowest_before, frames[i].second);
+      highest_before = std::max(highest_before, frames[i].second);
     }
   }
+  // At rest: the first frame after the fault under 5 mm/s. Braking began at the first frame, after
+  // the fault, from which the speed only falls until rest, having dropped at least 5 mm/s on that
+  // frame (the emulated Pioneer brakes 20 mm/s a frame).
+  std::int64_t rest = -1, again = -1, braking = -1;
+  std::size_t rest_index = frames.size();
+  for (std::size_t i = first_after; i < frames.size(); ++i)
+    if (frames[i].second < 0.005) {
+      rest = frames[i].first;
+      rest_index = i;
+      break;
+    }
+  if (rest_index < frames.size() && rest_index > first_after) {
+    std::size_t onset = rest_index;
+    while (onset > first_after && frames[onset - 1].second >= frames[onset].second - 1e-6) --onset;
+    // `onset` is where the fall began; the first real step down at or after it.
+    for (std::size_t i = std::max<std::size_t>(onset, 1); i <= rest_index; ++i)
+      if (frames[i].second < frames[i - 1].second - 0.005) {
+        braking = frames[i].first;
+        break;
+      }
+  }
+  for (std::size_t i = rest_index; i < frames.size(); ++i)
+    if (again < 0 && frames[i].second > 0.05 &&
+        (within == 0.0 || frames[i].first < kill + static_cast<std::int64_t>(within * 1e6)))
+      again = frames[i].first;
   std::printf("moving %.3f m/s at the fault; a zero VELOCITY_COMMAND %s; braking %s; at rest %s; moving again %s\n",
               speed_before, after(zero, kill).c_str(), after(braking, kill).c_str(), after(rest, kill).c_str(),
               after(again, kill).c_str());
   if (speed_before < 0.05) return std::printf("FAILED: the robot was not moving when the fault came\n"), 1;
+  if (highest_before - lowest_before > 0.01)
+    return std::printf("FAILED: the robot's speed was not steady before the fault (%.3f to %.3f m/s)\n", lowest_before,
+                       highest_before),
+           1;
   if (zero_within >= 0.0 && (braking < 0 || braking - kill > static_cast<std::int64_t>(zero_within * 1e6)))
     return std::printf("FAILED: the robot did not begin to brake within %.2f s\n", zero_within), 1;
   if (rest < 0 || rest - kill > static_cast<std::int64_t>(allowed * 1e6))

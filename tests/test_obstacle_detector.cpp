@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "poleguard/common/real_frames.hpp"
 #include "poleguard/detector/calibration.hpp"
 #include "poleguard/detector/obstacle_detector.hpp"
@@ -235,16 +237,41 @@ TEST(ObstacleDetector, PoleCellsOfBothFloorRulesAgreeWithinACell) {
   }
 }
 
-TEST(ObstacleDetector, VectorPathsGiveBitIdenticalResults) {
-  const DepthImage frame = loadRealFrame(realFrame("nyu_raw_basement"));
-  const CalibrationResult c = calibrate({frame}, CalibrationParams{});
-  ObstacleDetector baseline(DetectorParams{}, c.calibration.plane, CalibrationMask::none(640, 480));
-  baseline.setVectorPath(ObstacleDetector::VectorPath::kBaseline);
-  ObstacleDetector best(DetectorParams{}, c.calibration.plane, CalibrationMask::none(640, 480));
-  FrameDetection a, b;
-  baseline.detect(frame, a);
-  best.detect(frame, b);
-  EXPECT_EQ(a.counts, b.counts);
+// Every vector path this CPU runs (baseline, AVX2, AVX-512) against the baseline, on every real
+// frame of shared/data/real (raw 11-bit and millimetres, their own sizes), with the floor calibrated
+// in it (or a level one where none is found) and its calibration mask: counts, validity and every
+// pixel's class the same, bit for bit.
+TEST(ObstacleDetector, EveryVectorPathIsBitIdenticalToTheBaselineOnEveryRealFrame) {
+  const auto paths = ObstacleDetector::availableVectorPaths();
+  ASSERT_FALSE(paths.empty());
+  int compared = 0;
+  for (const RealFrame& real : realFrames()) {
+    SCOPED_TRACE(real.name);
+    const DepthImage frame = loadRealFrame(real);
+    const CalibrationResult c = calibrate({frame}, CalibrationParams{});
+    const GroundPlane plane = c.fit.acceptable() ? c.calibration.plane : GroundPlane{{0.0, -1.0, 0.0}, 1.0};
+    const CalibrationMask mask = c.fit.acceptable() ? c.calibration.mask : CalibrationMask::none(frame.width, frame.height);
+    ObstacleDetector baseline(DetectorParams{}, plane, mask);
+    baseline.setVectorPath(ObstacleDetector::VectorPath::kBaseline);
+    FrameDetection expected;
+    std::vector<PixelClass> expected_classes;
+    baseline.detect(frame, expected, &expected_classes);
+    for (const auto path : paths) {
+      SCOPED_TRACE(toString(path));
+      ObstacleDetector detector(DetectorParams{}, plane, mask);
+      detector.setVectorPath(path);
+      FrameDetection got;
+      std::vector<PixelClass> classes;
+      detector.detect(frame, got, &classes);
+      EXPECT_EQ(got.counts, expected.counts);
+      EXPECT_EQ(got.num_invalid, expected.num_invalid);
+      EXPECT_EQ(got.num_invalid_unmasked, expected.num_invalid_unmasked);
+      EXPECT_TRUE(classes == expected_classes) << "a pixel's class differs";
+      ++compared;
+    }
+  }
+  EXPECT_GE(realFrames().size(), 10u);  // the shared data are there: the loop compared something
+  std::printf("%d comparisons: %zu real frames x %zu vector paths\n", compared, realFrames().size(), paths.size());
 }
 
 TEST(CalibrationMask, UnionOfNoReadingPixelsDilatedByOne) {

@@ -351,6 +351,31 @@ TEST(ControllerNode, InputsWhoseUtimeGoesBackAreDroppedAndOldFramesStopTheRobot)
   EXPECT_NE(late->reason_text.find("captured 300 ms ago"), std::string::npos) << late->reason_text;
 }
 
+TEST(ControllerNode, GridGeometryNoDetectorCouldMeanIsRejected) {
+  // Found by the instrumented fuzzer: a cell 1e-30 m wide overflowed the near memory's cell index.
+  ControllerNode node(loadControllerConfig(ConfigReader::fromString("{}")));
+  obstacle_grid_t g{};
+  g.utime = kNow;
+  g.num_x = g.num_y = 2;
+  g.num_cells = 4;
+  g.cells.assign(4, 1);
+  std::string problem;
+  auto offer = [&](float cell, float x_min) {
+    g.cell_size_m = cell;
+    g.x_min_m = x_min;
+    const auto bytes = encodeMessage(g);
+    const auto before = node.counters().rejected;
+    node.onGrid(bytes.data(), static_cast<int>(bytes.size()), kNow, &problem);
+    return node.counters().rejected > before;
+  };
+  EXPECT_TRUE(offer(1e-30f, 0.0f));
+  EXPECT_NE(problem.find("cell size"), std::string::npos) << problem;
+  EXPECT_TRUE(offer(0.125f, 1e30f));
+  EXPECT_NE(problem.find("over 100 m away"), std::string::npos) << problem;
+  EXPECT_TRUE(offer(std::nanf(""), 0.0f));
+  EXPECT_FALSE(offer(0.125f, 0.0f)) << problem;
+}
+
 TEST(HangWatch, AProcessThatStopsReportingIsHungOnceItHasReported) {
   HangWatch watch(3.0);
   watch.started("detector");

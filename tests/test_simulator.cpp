@@ -220,11 +220,33 @@ TEST(Simulation, DrivingIntoABoxIsOneCollisionAndStopsTheRobot) {
   EXPECT_TRUE(sim.truth().in_collision);
   EXPECT_NEAR(sim.truth().robot.x, 1.75, 0.01);  // its front against the box
   EXPECT_LT(sim.truth().clearance_m, 0.01);
+  // The truth names what was hit: the last box of the world (the room's four walls come first).
+  EXPECT_EQ(sim.truth().contact.kind, ObstacleKind::kBox);
+  EXPECT_EQ(sim.truth().contact.index, static_cast<int>(w.boxes.size()) - 1);
+  EXPECT_EQ(sim.truth().contact.describe(), "box " + std::to_string(w.boxes.size() - 1));
   // Backing off ends the contact; driving in again is a second collision.
   for (int i = 0; i < 15; ++i) sim.advance(-0.3, 0.0, 1.0 / 30);
   EXPECT_FALSE(sim.truth().in_collision);
   for (int i = 0; i < 60; ++i) sim.advance(0.3, 0.0, 1.0 / 30);
   EXPECT_EQ(sim.truth().collisions_total, 2);
+}
+
+TEST(Simulation, AContactNamesASpecularCylinderOrAPerson) {
+  World w = emptyRoom();
+  w.cylinders.push_back({{2.0, 0.0}, 0.02, 0.0, 0.7, true});  // a polished table leg
+  Simulation sim(w, RobotParams{}, noiseless(), 1);
+  for (int i = 0; i < 90; ++i) sim.advance(0.5, 0.0, 1.0 / 30);
+  ASSERT_EQ(sim.truth().collisions_total, 1);
+  EXPECT_EQ(sim.truth().contact.describe(), "cylinder 0 (specular)");
+  World p = emptyRoom();
+  Person standing;
+  standing.start = {2.0, 0.0};
+  standing.speed_mps = 0.0;
+  p.people.push_back(standing);
+  Simulation walk(p, RobotParams{}, noiseless(), 1);
+  for (int i = 0; i < 90; ++i) walk.advance(0.5, 0.0, 1.0 / 30);
+  ASSERT_EQ(walk.truth().collisions_total, 1);
+  EXPECT_EQ(walk.truth().contact.describe(), "person 0");
 }
 
 TEST(Simulation, TheRobotPassesUnderAHighBridgeAndNotUnderALowOne) {

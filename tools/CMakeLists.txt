@@ -31,3 +31,7 @@ target_link_libraries(poleguard_noisy_line PRIVATE poleguard::p2os_transport pol
 add_executable(poleguard_send_plane send_plane.cpp)
 target_link_libraries(poleguard_send_plane PRIVATE poleguard::detector_node poleguard::process_shell poleguard::message_auth
   CLI11::CLI11)
+
+add_executable(poleguard_make_fuzz_seeds make_fuzz_seeds.cpp)
+target_link_libraries(poleguard_make_fuzz_seeds PRIVATE poleguard::detector_node poleguard::simulator_core poleguard::p2os
+  poleguard::message_auth CLI11::CLI11)

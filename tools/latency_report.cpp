@@ -1,20 +1,25 @@
 // poleguard_latency_report: end-to-end latency from an lcm-logger file recorded beside base_driver:
 // for each VELOCITY_COMMAND, its receive time minus its utime (the DEPTH frame's capture time, which
-// the simulator in real time sets as it publishes the frame). Prints count, median, p99 and worst.
+// the simulator in real time sets as it publishes the frame). Prints count, median, p99 and worst;
+// with --check exits 1 when the p99 misses its target of 8 ms.
+//   poleguard_latency_report LOG [--check]
 #include <lcm/lcm-cpp.hpp>
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "poleguard/common/message_checks.hpp"
 #include "poleguard/velocity_command_t.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: %s LOG\n", argv[0]);
+  const bool check = argc == 3 && std::string(argv[2]) == "--check";
+  if (argc != 2 && !check) {
+    std::fprintf(stderr, "usage: %s LOG [--check]\n", argv[0]);
     return 2;
   }
+  constexpr double kTargetP99Ms = 8.0;
   lcm::LogFile log(argv[1], "r");
   if (!log.good()) {
     std::fprintf(stderr, "cannot read %s\n", argv[1]);
@@ -33,6 +38,7 @@ int main(int argc, char** argv) {
   }
   std::sort(ms.begin(), ms.end());
   auto at = [&](double q) { return ms[std::min(ms.size() - 1, static_cast<std::size_t>(q * ms.size()))]; };
-  std::printf("commands %zu  median %.2f ms  p99 %.2f ms  worst %.2f ms\n", ms.size(), at(0.5), at(0.99), ms.back());
-  return 0;
+  std::printf("commands %zu  median %.2f ms  p99 %.2f ms  worst %.2f ms  (target p99 <= %.0f ms: %s)\n", ms.size(),
+              at(0.5), at(0.99), ms.back(), kTargetP99Ms, at(0.99) <= kTargetP99Ms ? "met" : "MISSED");
+  return check && at(0.99) > kTargetP99Ms ? 1 : 0;
 }

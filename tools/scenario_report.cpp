@@ -41,6 +41,7 @@ struct RunSummary {
   std::vector<sim_truth_t> truth;
   std::map<std::int64_t, velocity_command_t> commands;  // by the frame's seq
   std::vector<Eigen::Vector2d> collision_points;
+  std::vector<std::string> hits;  // per collision: when, and what (SIM_TRUTH's contact)
   int rejected_truth = 0, rejected_commands = 0;  // bad input on the bus, recorded with the run
 };
 
@@ -111,7 +112,12 @@ RunSummary summarise(const std::string& log_path, const World& world, const Robo
     if (was_moving && !is_moving) ++s.stops;
     was_moving = is_moving;
     s.min_clearance_m = std::min(s.min_clearance_m, double(t.clearance_m));
-    if (t.collisions_total > last_collisions) s.collision_points.push_back({t.x_m, t.y_m});
+    if (t.collisions_total > last_collisions) {
+      s.collision_points.push_back({t.x_m, t.y_m});
+      char when[32];
+      std::snprintf(when, sizeof when, "%.1f s: ", (t.utime - s.truth.front().utime) * 1e-6);
+      s.hits.push_back(when + ObstacleRef{static_cast<ObstacleKind>(t.contact_kind), t.contact_index, t.contact_specular != 0}.describe());
+    }
     last_collisions = t.collisions_total;
     const RobotState state{t.x_m, t.y_m, t.theta_rad, 0.0, 0.0};
     bool under = false;
@@ -231,6 +237,10 @@ int main(int argc, char** argv) {
   app.add_option("--title", title, "the pictures' title");
   app.add_flag("--require-no-collisions", require_no_collisions);
   app.add_flag("--require-collisions", require_collisions, "for ablations: the run must collide");
+  std::string first_hit;
+  app.add_option("--require-first-hit", first_hit,
+                 "for ablations: the first collision must be with this (box, cylinder, person, mover; "
+                 "'specular cylinder' for a specular one)");
   app.add_flag("--require-pass-under", require_pass_under, "the robot must pass under something at least once");
   app.add_option("--min-distance-m", min_distance);
   app.add_option("--min-moving-share", min_moving_share);
@@ -253,11 +263,14 @@ int main(int argc, char** argv) {
                   "  blind commands    %.0f %%\n",
                   world.name.c_str(), s.duration_s, s.frames, s.collisions, s.distance_m, s.moving_share * 100, s.stops,
                   s.min_clearance_m, s.passes_under, s.blind_share * 100);
+    std::string hit_lines;
+    for (const auto& hit : s.hits) hit_lines += "  hit at " + hit + "\n";
     std::fputs(text, stdout);
+    std::fputs(hit_lines.c_str(), stdout);
     if (s.rejected_truth + s.rejected_commands > 0)
       std::printf("  (left out as bad input recorded with the run: %d SIM_TRUTH, %d VELOCITY_COMMAND)\n",
                   s.rejected_truth, s.rejected_commands);
-    std::ofstream(std::filesystem::path(out_dir) / "summary.txt") << text;
+    std::ofstream(std::filesystem::path(out_dir) / "summary.txt") << text << hit_lines;
     {
       // Frame by frame: the truth, and the command that frame led to.
       std::ofstream csv(std::filesystem::path(out_dir) / "timeline.csv");
@@ -284,8 +297,19 @@ int main(int argc, char** argv) {
     }
 
     std::vector<std::string> failures;
-    if (require_no_collisions && s.collisions != 0) failures.push_back(std::to_string(s.collisions) + " collisions");
+    if (require_no_collisions && s.collisions != 0) {
+      std::string what;
+      for (const auto& hit : s.hits) what += (what.empty() ? ": " : "; ") + hit;
+      failures.push_back(std::to_string(s.collisions) + " collisions" + what);
+    }
     if (require_collisions && s.collisions == 0) failures.push_back("no collision, but this run was to collide");
+    if (!first_hit.empty()) {
+      const std::string got = s.hits.empty() ? "" : s.hits.front().substr(s.hits.front().find(": ") + 2);
+      const bool specular_wanted = first_hit.rfind("specular ", 0) == 0;
+      const std::string kind = specular_wanted ? first_hit.substr(9) : first_hit;
+      const bool ok = !got.empty() && got.rfind(kind + " ", 0) == 0 && (!specular_wanted || got.find("(specular)") != std::string::npos);
+      if (!ok) failures.push_back("the first collision was with " + (got.empty() ? std::string("nothing") : got) + ", not a " + first_hit);
+    }
     if (require_pass_under && s.passes_under == 0) failures.push_back("never passed under anything");
     if (min_distance >= 0 && s.distance_m < min_distance)
       failures.push_back("travelled " + std::to_string(s.distance_m) + " m < " + std::to_string(min_distance));

@@ -5,9 +5,14 @@
 namespace poleguard {
 
 std::string gridFromMessage(const obstacle_grid_t& msg, GridView& grid) {
-  if (!(std::isfinite(msg.cell_size_m) && msg.cell_size_m > 0.0f && std::isfinite(msg.x_min_m) &&
-        std::isfinite(msg.y_min_m)))
-    return "grid geometry is not finite and positive";
+  if (!(std::isfinite(msg.cell_size_m) && std::isfinite(msg.x_min_m) && std::isfinite(msg.y_min_m)))
+    return "grid geometry is not finite";
+  // What a detector could mean (its config allows 1 cm to 2 m cells within 20 m): anything else is
+  // corrupt or forged, and would overflow the cell arithmetic (found by fuzzing).
+  if (!(msg.cell_size_m >= 0.005f && msg.cell_size_m <= 5.0f))
+    return "grid cell size " + std::to_string(msg.cell_size_m) + " m is outside [0.005, 5] m";
+  if (std::abs(msg.x_min_m) > 100.0f || std::abs(msg.y_min_m) > 100.0f)
+    return "grid origin (" + std::to_string(msg.x_min_m) + ", " + std::to_string(msg.y_min_m) + ") m lies over 100 m away";
   if (msg.num_x <= 0 || msg.num_y <= 0) return "grid has no cells";
   if (msg.num_cells != static_cast<std::int32_t>(msg.num_x) * msg.num_y ||
       msg.cells.size() != static_cast<std::size_t>(msg.num_cells))

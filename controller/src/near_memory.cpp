@@ -39,9 +39,12 @@ void NearMemory::update(const GridView& grid, double linear_mps, double angular_
     }
   }
   auto cellIndex = [&](double x, double y, int& ix, int& iy) {
-    ix = static_cast<int>(std::floor((x - grid.x_min_m) / grid.cell_size_m));
-    iy = static_cast<int>(std::floor((y - grid.y_min_m) / grid.cell_size_m));
-    return ix >= 0 && iy >= 0 && ix < grid.num_x && iy < grid.num_y;
+    // Range-checked before the conversion: a cell far outside the grid must not overflow an int.
+    const double fx = std::floor((x - grid.x_min_m) / grid.cell_size_m), fy = std::floor((y - grid.y_min_m) / grid.cell_size_m);
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < grid.num_x && fy < grid.num_y)) return false;
+    ix = static_cast<int>(fx);
+    iy = static_cast<int>(fy);
+    return true;
   };
   const auto keep_us = static_cast<std::int64_t>(params_.keep_s * 1e6);
   // Forgotten: too old, too far, or seen again now (then remembered afresh below). Floor seen in a

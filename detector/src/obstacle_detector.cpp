@@ -315,7 +315,7 @@ struct FramePass {
 // Lanes of `values` whose bit is set in `lanes`, stored in lane order from `out`; returns how many.
 // `out` must have room for N more.
 template <int N, typename V>
-inline int compressStoreScalar(V values, unsigned lanes, std::int32_t* out) {
+inline int compressStoreScalar(const V& values, unsigned lanes, std::int32_t* out) {  // by reference: no vector ABI of its own
   int n = 0;
   while (lanes != 0) {
     out[n++] = values[__builtin_ctz(lanes)];
@@ -364,8 +364,13 @@ inline unsigned leBits(f32 a, f32 b) { return signBits(a <= b); }
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define POLEGUARD_HAVE_AVX2_PATH 1
+// GCC takes a target pragma for a region; clang (the fuzz build) an attribute on every function in it.
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2,popcnt"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx2,popcnt")
+#endif
 namespace avx2 {
 constexpr int N = 8;
 using f32 = float __attribute__((vector_size(32)));
@@ -383,12 +388,20 @@ inline unsigned geBits(f32 a, f32 b) { return cmpBits(_mm256_cmp_ps(a, b, _CMP_G
 inline unsigned leBits(f32 a, f32 b) { return cmpBits(_mm256_cmp_ps(a, b, _CMP_LE_OQ)); }
 #include "detector_kernels.inl"
 }  // namespace avx2
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
 
-#pragma GCC push_options
 // AVX-512F only: with AVX-512BW, GCC keeps the 64-bit bit-plane arithmetic in mask registers and
 // moves it back and forth.
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx512f,popcnt"))), apply_to = function)
+#else
+#pragma GCC push_options
 #pragma GCC target("avx512f,popcnt")
+#endif
 // GCC 12's own AVX-512 headers trip this warning (PR 105593).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
@@ -412,7 +425,11 @@ inline unsigned leBits(f32 a, f32 b) { return _mm512_cmp_ps_mask(a, b, _CMP_LE_O
 #include "detector_kernels.inl"
 }  // namespace avx512
 #pragma GCC diagnostic pop
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
 #endif
 }  // namespace detector_kernels
 

@@ -141,16 +141,44 @@ GroundPlane Simulation::floorPlane() const { return floorInCameraFrame(cameraPos
 
 bool Simulation::bodyCollides(const RobotState& state) const { return bodyClearance(state) <= 0.0; }
 
-double Simulation::bodyClearance(const RobotState& state) const {
+const char* toString(ObstacleKind kind) {
+  switch (kind) {
+    case ObstacleKind::kNone: return "nothing";
+    case ObstacleKind::kBox: return "box";
+    case ObstacleKind::kCylinder: return "cylinder";
+    case ObstacleKind::kPerson: return "person";
+    case ObstacleKind::kMover: return "mover";
+  }
+  return "unknown";
+}
+
+std::string ObstacleRef::describe() const {
+  if (kind == ObstacleKind::kNone) return toString(kind);
+  return std::string(toString(kind)) + " " + std::to_string(index) + (specular ? " (specular)" : "");
+}
+
+double Simulation::nearestObstacle(const RobotState& state, ObstacleRef* nearest) const {
   double best = std::numeric_limits<double>::infinity();
   const double h = robot_.height_m;
-  for (const Box& b : world_.boxes)
+  auto consider = [&](double distance, ObstacleKind kind, std::size_t index, bool specular) {
+    if (distance >= best) return;
+    best = distance;
+    if (nearest) *nearest = {kind, static_cast<int>(index), specular};
+  };
+  for (std::size_t i = 0; i < world_.boxes.size(); ++i) {
+    const Box& b = world_.boxes[i];
     if (overlapsHeight(b.min_corner.z(), b.max_corner.z(), h))
-      best = std::min(best, footprintDistanceToRectangle(robot_, state, b.min_corner.head<2>(), b.max_corner.head<2>()));
-  for (const Cylinder& c : world_.cylinders)
+      consider(footprintDistanceToRectangle(robot_, state, b.min_corner.head<2>(), b.max_corner.head<2>()),
+               ObstacleKind::kBox, i, b.specular);
+  }
+  for (std::size_t i = 0; i < world_.cylinders.size(); ++i) {
+    const Cylinder& c = world_.cylinders[i];
     if (overlapsHeight(c.z_min, c.z_max, h))
-      best = std::min(best, footprintDistanceToCircle(robot_, state, c.centre, c.radius));
-  for (std::size_t i = 0; i < people_.size(); ++i) best = std::min(best, distanceToMover(i, state, people_[i].position));
+      consider(footprintDistanceToCircle(robot_, state, c.centre, c.radius), ObstacleKind::kCylinder, i, c.specular);
+  }
+  for (std::size_t i = 0; i < people_.size(); ++i)
+    consider(distanceToMover(i, state, people_[i].position),
+             world_.people[i].box_size_m ? ObstacleKind::kMover : ObstacleKind::kPerson, i, false);
   return best;
 }
 
@@ -243,10 +271,14 @@ void Simulation::advance(double commanded_linear, double commanded_angular, doub
     next.y += next.linear_mps * std::sin(mid) * dt;
     next.theta = std::remainder(next.theta + next.angular_radps * dt, 2 * M_PI);
     const bool moved = next.linear_mps != 0.0 || next.angular_radps != 0.0;
-    const bool blocked = moved && bodyCollides(next);
+    ObstacleRef touched;
+    const bool blocked = moved && nearestObstacle(next, &touched) <= 0.0;
     if (blocked) {
       // It pushes against the obstacle and stops there; pushing on is the same contact.
-      if (!contact_) ++truth_.collisions_total;
+      if (!contact_) {
+        ++truth_.collisions_total;
+        truth_.contact = touched;
+      }
       blocked_any = true;
       truth_.robot.linear_mps = truth_.robot.angular_radps = 0.0;
     } else {

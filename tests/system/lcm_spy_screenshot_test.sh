@@ -48,10 +48,12 @@ window_colours=$(pngtopnm "$(dirname "$out_png")/viewer_window.png" | ppmhist -n
 [ "$window_colours" -gt 20 ] || fail "the viewer's window shows $window_colours colours: nothing drawn"
 cat "$work/spy.log" "$work/viewer.log"
 grep -q "Found 9 LCM types" "$work/spy.log" || fail "lcm-spy did not find poleguard's 9 types (8 channels' and auth_tag_t)"
-for channel in DEPTH GROUND_PLANE OBSTACLE_GRID DEPTH_VALIDITY VELOCITY_COMMAND BASE_STATE SIM_TRUTH PROCESS_STATUS; do
-  "$build/tests/poleguard_check_replay_timing" "$work/live.lcmlog" "$work/live.lcmlog" "$channel" "$channel" 0 0 \
-    > /dev/null && fail "no $channel on the bus while lcm-spy watched"
-done
+# Every message on the bus while lcm-spy watched, decoded by lcm-spy's own type lookup and our jar:
+# every channel live, none with an undecodable message.
+javac -d "$work/java" -cp /usr/share/java/lcm.jar "$root/tests/SpyDecodes.java"
+java -cp "/usr/share/java/lcm.jar:$build/lcmtypes/poleguard_lcmtypes_java.jar:$work/java" SpyDecodes "$work/live.lcmlog" \
+  DEPTH GROUND_PLANE OBSTACLE_GRID DEPTH_VALIDITY VELOCITY_COMMAND BASE_STATE SIM_TRUTH PROCESS_STATUS ||
+  fail "a channel was not live, or lcm-spy could not decode all of it"
 colours=$(pngtopnm "$out_png" | ppmhist -noheader | wc -l)
 [ "$colours" -gt 20 ] || fail "the screenshot has $colours colours: no window"
 # The viewer's snapshots: depth beside the grid and a text line, 1128 x 508.

@@ -66,11 +66,23 @@ struct RobotState {
   double linear_mps = 0.0, angular_radps = 0.0;
 };
 
+// What the robot's body is nearest to, or touched: the kind of object and its index in the world's
+// list of that kind (boxes, cylinders; people and movers share World::people).
+enum class ObstacleKind : std::int8_t { kNone = 0, kBox = 1, kCylinder = 2, kPerson = 3, kMover = 4 };
+const char* toString(ObstacleKind kind);
+struct ObstacleRef {
+  ObstacleKind kind = ObstacleKind::kNone;
+  int index = -1;
+  bool specular = false;
+  std::string describe() const;  // "cylinder 3 (specular)", "person 0", "nothing"
+};
+
 struct SimulationTruth {
   RobotState robot;
   double clearance_m = 0.0;      // body to the nearest obstacle it could hit
   bool in_collision = false;     // the robot pushed into an obstacle during the last step
   int collisions_total = 0;      // entries into contact
+  ObstacleRef contact;           // what the latest contact was with (kNone before the first)
   double distance_travelled_m = 0.0;
   bool under_passable = false;   // the body is under something higher than it
 };
@@ -97,7 +109,9 @@ class Simulation {
 
   // Geometry, for tests: the robot's body at `state` against the world's obstacles (people included).
   bool bodyCollides(const RobotState& state) const;
-  double bodyClearance(const RobotState& state) const;
+  double bodyClearance(const RobotState& state) const { return nearestObstacle(state, nullptr); }
+  // The clearance, and in *nearest the object it is to (when not null).
+  double nearestObstacle(const RobotState& state, ObstacleRef* nearest) const;
 
  private:
   struct PersonState {

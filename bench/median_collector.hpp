@@ -1,0 +1,22 @@
+#pragma once
+// A console reporter that also keeps each benchmark's median (in the benchmark's time unit), for
+// the ratios and target checks a benchmark's main() prints after the run.
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace poleguard {
+
+class MedianCollector : public benchmark::ConsoleReporter {
+ public:
+  std::map<std::string, double> median;  // by the benchmark's name
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const auto& run : runs)
+      if (run.aggregate_name == "median") median[run.run_name.function_name] = run.GetAdjustedRealTime();
+  }
+};
+
+}  // namespace poleguard

@@ -1,0 +1,210 @@
+// Writes the fuzzers' starting inputs: for messages_fuzz a valid message of every kind (signed with
+// the fuzz key where it is checked), for p2os_fuzz both ends' bytes of a whole P2OS session. The
+// committed corpus (fuzz/corpus/) began as these and grows with `scripts/run_fuzzers.sh --grow`:
+//   poleguard_make_fuzz_seeds --output-dir DIR   (writes DIR/messages_fuzz/seed_* and DIR/p2os_fuzz/seed_*)
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <optional>
+
+#include "../fuzz/fuzz_inputs.hpp"
+#include "poleguard/base_driver/base_link.hpp"
+#include "poleguard/base_driver/emulated_pioneer.hpp"
+#include "poleguard/base_state_t.hpp"
+#include "poleguard/common/depth_message.hpp"
+#include "poleguard/common/message_bytes.hpp"
+#include "poleguard/detector/detector_messages.hpp"
+#include "poleguard/process_status_t.hpp"
+#include "poleguard/sim_truth_t.hpp"
+#include "poleguard/simulator/fixture_scene.hpp"
+#include "poleguard/velocity_command_t.hpp"
+
+namespace {
+using namespace poleguard;
+namespace fs = std::filesystem;
+using Bytes = std::vector<std::uint8_t>;
+using Kind = fuzz::MessageKind;
+
+int written = 0;
+
+void write(const fs::path& dir, const std::string& name, const Bytes& bytes) {
+  fs::create_directories(dir);
+  std::ofstream(dir / ("seed_" + name), std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
+                                                                static_cast<std::streamsize>(bytes.size()));
+  ++written;
+}
+
+Bytes withKind(Kind kind, const Bytes& payload) {
+  Bytes out{static_cast<std::uint8_t>(kind)};
+  out.insert(out.end(), payload.begin(), payload.end());
+  return out;
+}
+
+void appendPiece(Bytes& out, const Bytes& piece, std::optional<std::uint8_t> kind = std::nullopt) {
+  if (kind) out.push_back(*kind);
+  out.push_back(static_cast<std::uint8_t>(piece.size() >> 8));
+  out.push_back(static_cast<std::uint8_t>(piece.size() & 0xFF));
+  out.insert(out.end(), piece.begin(), piece.end());
+}
+
+DepthImage smallFrame(std::int64_t utime) {
+  DepthImage f;
+  f.utime = utime;
+  f.seq = 1;
+  f.width = fuzz::kFrameWidth;
+  f.height = fuzz::kFrameHeight;
+  f.intrinsics = {8.0, 8.0, 7.5, 5.5};
+  f.encoding = {DepthFormat::kRaw11Bit, -0.0030711016f, 3.3309495161f};
+  f.pixels.resize(static_cast<std::size_t>(f.width) * f.height);
+  for (std::size_t i = 0; i < f.pixels.size(); ++i)
+    f.pixels[i] = static_cast<std::uint16_t>(i % 17 == 0 ? DepthEncoding::kRawNoReading : 600 + (i * 37) % 400);
+  return f;
+}
+
+obstacle_grid_t grid(std::int64_t utime, std::int64_t seq) {
+  obstacle_grid_t g{};
+  g.utime = utime;
+  g.seq = seq;
+  g.cell_size_m = 0.125f;
+  g.x_min_m = 0.0f;
+  g.y_min_m = -2.5f;
+  g.num_x = 40;
+  g.num_y = 40;
+  g.num_cells = 1600;
+  g.cells.assign(1600, obstacle_grid_t::CELL_FLOOR);
+  g.cells[5 * 40 + 20] = obstacle_grid_t::CELL_OBSTACLE;
+  g.cells[6 * 40 + 18] = obstacle_grid_t::CELL_POLE;
+  g.num_obstacle_cells = 1;
+  g.num_pole_cells = 1;
+  return g;
+}
+
+depth_validity_t validity(std::int64_t utime, std::int64_t seq, float ratio) {
+  depth_validity_t v{};
+  v.utime = utime;
+  v.seq = seq;
+  v.invalid_ratio = v.invalid_ratio_unmasked = ratio;
+  v.num_pixels = 307200;
+  v.num_invalid = static_cast<std::int32_t>(ratio * 307200);
+  return v;
+}
+
+void messageSeeds(const fs::path& dir) {
+  const std::int64_t now = fuzz::kNowUs;
+  const DepthImage frame = smallFrame(now - 30'000);
+  write(dir, "depth_raw", withKind(Kind::kDepth, encodeMessage(depthToMessage(frame))));
+  write(dir, "depth_zstd", withKind(Kind::kDepth, encodeMessage(depthToMessage(frame, depth_image_t::COMPRESSION_ZSTD))));
+  write(dir, "small_frame", withKind(Kind::kSmallFrame, encodeMessage(depthToMessage(frame))));
+  write(dir, "grid", withKind(Kind::kGrid, encodeMessage(grid(now - 20'000, 1))));
+  write(dir, "validity", withKind(Kind::kValidity, encodeMessage(validity(now - 20'000, 1, 0.1f))));
+  Bytes controller{static_cast<std::uint8_t>(Kind::kControllerSequence)};
+  for (int i = 0; i < 4; ++i) {
+    const std::int64_t utime = now - 20'000 + i * 33'333;
+    appendPiece(controller, encodeMessage(grid(utime, i + 1)), 0);
+    appendPiece(controller, encodeMessage(validity(utime, i + 1, i == 3 ? 0.6f : 0.1f)), 1);
+  }
+  write(dir, "controller_sequence", controller);
+
+  auth::Signer controller_signer(fuzz::fuzzKey(), "controller", 1);
+  velocity_command_t command{};
+  command.utime = now - 5'000;
+  command.seq = 7;
+  command.linear_mps = 0.2f;
+  command.angular_radps = 0.3f;
+  command.reason = velocity_command_t::REASON_AVOID;
+  command.reason_text = "avoid";
+  controller_signer.sign(command, now);
+  const Bytes signed_command = encodeMessage(command);
+  write(dir, "command", withKind(Kind::kCommand, signed_command));
+  Bytes sequence{static_cast<std::uint8_t>(Kind::kCommandSequence)};
+  appendPiece(sequence, signed_command);
+  for (int i = 1; i <= 3; ++i) {
+    command.utime += 33'333;
+    controller_signer.sign(command, now + i * 10'000);
+    appendPiece(sequence, encodeMessage(command));
+  }
+  appendPiece(sequence, signed_command);  // a replay
+  velocity_command_t unsigned_command = command;
+  unsigned_command.auth = auth_tag_t{};
+  appendPiece(sequence, encodeMessage(unsigned_command));
+  write(dir, "command_sequence", sequence);
+
+  Calibration calibration;
+  calibration.plane = floorInCameraFrame(fixturePose(0));
+  ground_plane_t plane = planeToMessage(calibration);
+  auth::Signer plane_signer(fuzz::fuzzKey(), "calibrate", 2);
+  plane_signer.sign(plane, now);
+  write(dir, "plane", withKind(Kind::kPlane, encodeMessage(plane)));
+
+  base_state_t state{};
+  state.utime = now;
+  state.x_m = 1.5;
+  state.link_state = base_state_t::LINK_CONNECTED;
+  write(dir, "base_state", withKind(Kind::kBaseState, encodeMessage(state)));
+  sim_truth_t truth{};
+  truth.utime = now;
+  truth.clearance_m = 0.4f;
+  write(dir, "sim_truth", withKind(Kind::kSimTruth, encodeMessage(truth)));
+  process_status_t status{};
+  status.utime = now;
+  status.name = "detector";
+  status.state = "running";
+  write(dir, "process_status", withKind(Kind::kProcessStatus, encodeMessage(status)));
+}
+
+// Both ends of a session between BaseLink and the emulated Pioneer: handshake, CONFIG, SIPs, motion.
+void p2osSeeds(const fs::path& dir) {
+  using namespace p2os;
+  BaseLink link(BaseLinkParams{});
+  EmulatedPioneer robot;
+  Bytes to_robot, to_link;
+  std::int64_t now = 0;
+  std::function<void(const Bytes&)> send_to_link;
+  auto send_to_robot = [&](const Bytes& b) {
+    to_robot.insert(to_robot.end(), b.begin(), b.end());
+    const Bytes reply = robot.receive(b, now);
+    if (!reply.empty()) send_to_link(reply);
+  };
+  send_to_link = [&](const Bytes& b) {
+    to_link.insert(to_link.end(), b.begin(), b.end());
+    const Bytes answer = link.receive(b, now);
+    if (!answer.empty()) send_to_robot(answer);
+  };
+  send_to_robot(link.connected(now));
+  for (int step = 0; step < 60; ++step) {
+    now += 10'000;
+    const Bytes sip = robot.advance(now);
+    if (!sip.empty()) send_to_link(sip);
+    if (step % 5 == 0) {
+      link.setCommand(0.3, step < 30 ? 0.4 : -0.4, now);
+      send_to_robot(link.tick(now));
+    }
+  }
+  send_to_robot(command(Command::kVel2) /* no argument */);
+  send_to_robot(vel2(5, -5));
+  send_to_robot(link.shutdown());
+  for (const std::uint8_t chunk : {0, 7, 63}) {  // the harness's first byte cuts the stream into reads
+    Bytes a{chunk};
+    a.insert(a.end(), to_link.begin(), to_link.end());
+    write(dir, "robot_to_client_" + std::to_string(chunk), a);
+    Bytes b{chunk};
+    b.insert(b.end(), to_robot.begin(), to_robot.end());
+    write(dir, "client_to_robot_" + std::to_string(chunk), b);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Write the fuzzers' seed inputs"};
+  std::string output_dir;
+  app.add_option("--output-dir", output_dir, "where to write messages_fuzz/ and p2os_fuzz/")->required();
+  CLI11_PARSE(app, argc, argv);
+  messageSeeds(fs::path(output_dir) / "messages_fuzz");
+  p2osSeeds(fs::path(output_dir) / "p2os_fuzz");
+  std::printf("wrote %d seeds under %s\n", written, output_dir.c_str());
+  return 0;
+}
