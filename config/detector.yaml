@@ -22,4 +22,5 @@ key_file: ""                   # bus key for plane_from_bus; "" = $POLEGUARD_KEY
 auth_window_s: 1.0             # a plane signed longer ago than this is refused (a replay)
 clock_skew_s: 0.1
 lcm_url: ""                    # "" uses LCM_DEFAULT_URL
+depth_lcm_url: ""              # DEPTH from a bus of its own (the simulator's depth_lcm_url); "" = lcm_url
 status_period_s: 1.0

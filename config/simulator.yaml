@@ -28,5 +28,6 @@ lockstep_republish_s: 1.0      # lockstep: send a frame again when its command h
 lockstep_give_up_s: 60.0       # lockstep: give up (exit 3) after this long without a command
 command_timeout_s: 0.2         # the robot stops when commands stop this long (base_driver's timeout)
 lcm_url: ""
+depth_lcm_url: ""              # DEPTH on a bus of its own (another port), for the detector alone; "" = lcm_url
 key_file: ""                   # bus key VELOCITY_COMMAND must be signed with when the simulator is the base; "" = $POLEGUARD_KEY_FILE, else ~/.config/poleguard/bus.key
 status_period_s: 1.0

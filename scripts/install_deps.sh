@@ -11,7 +11,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev libzstd-dev libsodium-dev
   libfreenect-dev freenect
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
-  iproute2 util-linux procps
+  iproute2 util-linux procps parallel
   default-jre libjchart2d-java xvfb x11-apps netpbm
 )
 

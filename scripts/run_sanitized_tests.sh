@@ -3,7 +3,10 @@
 # UndefinedBehaviorSanitizer, every process of every test: an optimised build with the sanitizers in
 # build-sanitize/, every report written to a file, and the run fails if a test fails or any process,
 # even one a test killed or whose exit status it ignored, left a report. The libFuzzer targets already
-# run under both (fuzz.p2os_and_messages), so they are not built again here.
+# run under both (fuzz.p2os_and_messages), so they are not built again here. Of the closed-loop
+# scenarios (5x slower here) a representative subset runs: each world once, the normal and the
+# high-speed profile each twice, the ablations, bad input and determinism; not the message-loss
+# repeats or the sweep sample, which only run more of the same code (the plain pass runs them all).
 #   scripts/run_sanitized_tests.sh [ctest arguments]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -23,7 +26,8 @@ export ASAN_OPTIONS="log_path=$reports/asan:detect_leaks=1:abort_on_error=0:dete
 export UBSAN_OPTIONS="log_path=$reports/ubsan:print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/sanitizer_suppressions.txt:print_suppressions=0"
 status=0
-(cd "$build_dir" && ctest --output-on-failure -j"$(nproc)" -E '^fuzz\.' "$@") || status=$?
+skip='^fuzz\.|^scenario\.lose_|^scenario\.sample\.|^scenario\.(open_room\.high_speed|hanging_cables\.normal|bridges\.high_speed|specular_table\.normal)$'
+(cd "$build_dir" && ctest --output-on-failure -j"$(nproc)" -E "$skip" "$@") || status=$?
 if compgen -G "$reports/*" >/dev/null; then
   echo "FAILED: sanitizer reports:"
   for f in "$reports"/*; do

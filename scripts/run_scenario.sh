@@ -3,7 +3,8 @@
 # controller as separate processes, recorded by lcm-logger, then summarised with pictures.
 #   scripts/run_scenario.sh --world worlds/open_room.yaml [--seed 1] [--profile normal|high_speed]
 #       [--duration-s 60] [--mode lockstep|realtime] [--out out/scenario/NAME] [--no-poles]
-#       [--no-blind-rule] [--drop-depth SHARE] [--bad-input RATE]
+#       [--no-blind-rule] [--drop-depth SHARE] [--bad-input RATE] [--controller shipped|paper]
+#       [--snapshot-window FROM_S TO_S | --no-snapshots] [--row-csv FILE --row-prefix FIELDS]
 #       [report checks: --require-no-collisions --require-collisions --require-first-hit WHAT --min-distance-m X ...]
 # Expects a built tree (scripts/build.sh); POLEGUARD_BUILD_DIR chooses it. POLEGUARD_CONTROLLER_EXTRA
 # (YAML lines) is added to the controller's config, to try a key: "stop_distance_m: 0.4".
@@ -13,6 +14,7 @@ source "$root/scripts/private_bus.sh" "$@"
 build=${POLEGUARD_BUILD_DIR:-$root/build}
 
 world="" seed=1 profile=normal duration=60 mode=lockstep out="" poles=true blind_ratio=0.4 drop=0 bad_rate=0
+controller=shipped snapshot_from="" snapshot_to=""
 checks=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -26,6 +28,10 @@ while [ $# -gt 0 ]; do
     --no-blind-rule) blind_ratio=1.0; shift ;;
     --drop-depth) drop=$2; shift 2 ;;
     --bad-input) bad_rate=$2; shift 2 ;;
+    --controller) controller=$2; shift 2 ;;
+    --snapshot-window) snapshot_from=$2; snapshot_to=$3; shift 3 ;;
+    --no-snapshots) snapshot_from=none; shift ;;
+    --row-csv|--row-prefix) checks+=("$1" "$2"); shift 2 ;;
     --require-no-collisions|--require-collisions|--require-pass-under) checks+=("$1"); shift ;;
     --min-distance-m|--min-moving-share|--require-first-hit) checks+=("$1" "$2"); shift 2 ;;
     *) echo "run_scenario.sh: unknown argument $1" >&2; exit 2 ;;
@@ -39,16 +45,31 @@ rm -rf "$out"
 mkdir -p "$out/snapshots"
 
 # What differs from the shipped configs: the plane file, the ablation switches, the message clock.
+# DEPTH goes on a bus of its own (another port of the private network): its 614 KB frames then
+# reach the detector alone, not the controller and the logger too (a third of a frame's time).
+depth_url="udpm://239.255.76.67:7668?ttl=0&recv_buf_size=8388608"
 cat > "$out/detector.yaml" <<YAML
 plane_file: $out/plane.yaml
 infinite_poles: $poles
+depth_lcm_url: "$depth_url"
 YAML
+printf 'depth_lcm_url: "%s"\nsensor: {render_threads: %s}\n' "$depth_url" "${POLEGUARD_RENDER_THREADS:-2}" > "$out/simulator.yaml"
 clock=message
 [ "$mode" = lockstep ] || clock=wall
+# The paper's law exactly, beside the shipped controller (the sweep's baseline): the box as wide as
+# the robot, v = c1 d, no minimum turn, the turn side from the box alone, no turn kept after a blind
+# spot, no memory and no guard.
+paper_keys=""
+case "$controller" in
+  shipped) ;;
+  paper) paper_keys=$'box: {y_min_m: -0.25, y_max_m: 0.25}\nstop_distance_m: 0.0\nmin_avoid_angular_radps: 0.0\nturn_side_look_m: 0.0\nblind_turn_min_rad: 0.0\nguard_sweep: false' ;;
+  *) echo "run_scenario.sh: --controller is shipped or paper, not $controller" >&2; exit 2 ;;
+esac
 cat > "$out/controller.yaml" <<YAML
 profile: $profile
 blind_invalid_ratio: $blind_ratio
 clock: $clock
+$paper_keys
 ${POLEGUARD_CONTROLLER_EXTRA:-}
 YAML
 
@@ -72,7 +93,8 @@ pids+=($!)
 "$build/controller/poleguard_controller" -c "$out/controller.yaml" > "$out/controller.log" 2>&1 &
 pids+=($!)
 if [ "$bad_rate" != 0 ]; then  # bad messages on every channel, throughout
-  "$build/tools/poleguard_bad_input" --rate "$bad_rate" --duration 3600 --seed "$seed" > "$out/bad_input.log" 2>&1 &
+  "$build/tools/poleguard_bad_input" --rate "$bad_rate" --duration 3600 --seed "$seed" --depth-lcm-url "$depth_url" \
+    > "$out/bad_input.log" 2>&1 &
   pids+=($!)
 fi
 sleep 0.5
@@ -80,9 +102,14 @@ for pid in "${pids[@]}"; do
   kill -0 "$pid" 2>/dev/null || { echo "a process of the stack did not start:"; cat "$out"/detector.log "$out"/controller.log; exit 1; }
 done
 status=0
-"$build/simulator/poleguard_simulator" --world "$world" --seed "$seed" --mode "$mode" --duration-s "$duration" --drop-depth "$drop" \
-  --snapshot-dir "$out/snapshots" --snapshot-every-s "$(awk -v d="$duration" 'BEGIN { print (d > 12 ? d / 6 : 2) }')" \
-  > "$out/simulator.log" 2>&1 || status=$?
+snapshots=(--snapshot-every-s "$(awk -v d="$duration" 'BEGIN { print (d > 12 ? d / 6 : 2) }')")
+if [ "$snapshot_from" = none ]; then
+  snapshots=(--snapshot-from-s "$duration" --snapshot-to-s 0)  # a window that holds no frame
+elif [ -n "$snapshot_from" ]; then
+  snapshots=(--snapshot-every-s 0.25 --snapshot-from-s "$snapshot_from" --snapshot-to-s "$snapshot_to")
+fi
+"$build/simulator/poleguard_simulator" -c "$out/simulator.yaml" --world "$world" --seed "$seed" --mode "$mode" \
+  --duration-s "$duration" --drop-depth "$drop" --snapshot-dir "$out/snapshots" "${snapshots[@]}" > "$out/simulator.log" 2>&1 || status=$?
 sleep 0.3
 stop_all
 trap - EXIT

@@ -1,5 +1,5 @@
 # The simulator's core: Eigen and the standard library only.
-add_library(poleguard_simulator_core src/depth_renderer.cpp src/simulation.cpp)
+add_library(poleguard_simulator_core src/depth_renderer.cpp src/row_workers.cpp src/simulation.cpp)
 add_library(poleguard::simulator_core ALIAS poleguard_simulator_core)
 target_include_directories(poleguard_simulator_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
@@ -9,7 +9,7 @@ target_link_libraries(poleguard_simulator_core PUBLIC Eigen3::Eigen poleguard::c
 target_compile_options(poleguard_simulator_core PRIVATE -O3 -ffp-contract=off -fno-math-errno)
 
 # World files (yaml-cpp).
-add_library(poleguard_simulator_io src/world_file.cpp src/simulator_config.cpp)
+add_library(poleguard_simulator_io src/world_file.cpp src/world_builder.cpp src/world_families.cpp src/simulator_config.cpp)
 add_library(poleguard::simulator_io ALIAS poleguard_simulator_io)
 target_link_libraries(poleguard_simulator_io PUBLIC poleguard::simulator_core poleguard::common poleguard::message_auth)
 
@@ -17,3 +17,8 @@ add_executable(poleguard_simulator src/simulator_main.cpp)
 target_link_libraries(poleguard_simulator PRIVATE poleguard::simulator_io poleguard::detector_io poleguard::depth_message
   poleguard::p2os poleguard::p2os_transport poleguard::command_intake
   poleguard::lcmtypes poleguard::process_shell CLI11::CLI11 spdlog::spdlog OpenCV::imgcodecs)
+
+# Pictures of worlds and runs (OpenCV), for reports and tools.
+add_library(poleguard_simulator_pictures src/world_picture.cpp)
+add_library(poleguard::simulator_pictures ALIAS poleguard_simulator_pictures)
+target_link_libraries(poleguard_simulator_pictures PUBLIC poleguard::simulator_core OpenCV::core PRIVATE OpenCV::imgproc)

@@ -13,6 +13,7 @@ add_executable(poleguard_unit_tests
   test_real_frames.cpp
   test_replay.cpp
   test_safety.cpp
+  test_world_families.cpp
   test_sensor_driver_core.cpp
   test_simulator.cpp
   test_logplayer.cpp
@@ -182,6 +183,9 @@ add_test(NAME system.frozen_processes_are_killed_and_restarted
 set_tests_properties(system.forged_commands_steer_nothing system.forged_planes_move_no_floor
   system.stalled_base_driver_acts_on_no_stale_command system.stuck_camera_stops_the_robot
   system.frozen_processes_are_killed_and_restarted PROPERTIES TIMEOUT 150)
+
+add_test(NAME system.sweep_resumes_to_the_same_summary COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/sweep_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(system.sweep_resumes_to_the_same_summary PROPERTIES TIMEOUT 300)
 
 # Every system test makes a fresh bus key for its private bus with this (tests/system/lib.sh).
 get_property(poleguard_process_tests DIRECTORY PROPERTY TESTS)

@@ -16,7 +16,7 @@ add_executable(poleguard_fakenect_dump fakenect_dump.cpp)
 target_link_libraries(poleguard_fakenect_dump PRIVATE poleguard::depth_message poleguard::common PkgConfig::LCM CLI11::CLI11)
 
 add_executable(poleguard_scenario_report scenario_report.cpp)
-target_link_libraries(poleguard_scenario_report PRIVATE poleguard::simulator_io poleguard::detector_io poleguard::lcmtypes
+target_link_libraries(poleguard_scenario_report PRIVATE poleguard::simulator_io poleguard::simulator_pictures poleguard::detector_io poleguard::lcmtypes
   poleguard::common PkgConfig::LCM CLI11::CLI11 OpenCV::imgproc OpenCV::imgcodecs OpenCV::core)
 
 add_executable(poleguard_latency_report latency_report.cpp)
@@ -35,3 +35,9 @@ target_link_libraries(poleguard_send_plane PRIVATE poleguard::detector_node pole
 add_executable(poleguard_make_fuzz_seeds make_fuzz_seeds.cpp)
 target_link_libraries(poleguard_make_fuzz_seeds PRIVATE poleguard::detector_node poleguard::simulator_core poleguard::p2os
   poleguard::message_auth CLI11::CLI11)
+
+add_executable(poleguard_draw_world draw_world.cpp)
+target_link_libraries(poleguard_draw_world PRIVATE poleguard::simulator_io poleguard::simulator_pictures CLI11::CLI11 OpenCV::imgcodecs)
+
+add_executable(poleguard_sweep_report sweep_report.cpp)
+target_link_libraries(poleguard_sweep_report PRIVATE CLI11::CLI11)

@@ -129,8 +129,11 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration, "seconds")->check(CLI::Range(0.0, 3600.0));
   app.add_option("--seed", seed, "seed");
   app.add_option("--lcm-url", lcm_url, "LCM URL (default LCM_DEFAULT_URL)");
+  std::string depth_lcm_url;
+  app.add_option("--depth-lcm-url", depth_lcm_url, "DEPTH's own bus, where the stack has one (run_scenario.sh)");
   CLI11_PARSE(app, argc, argv);
   auto lcm = openLcm(lcm_url);
+  auto depth_lcm = depth_lcm_url.empty() ? nullptr : openLcm(depth_lcm_url);
   installStopSignalHandlers();
   std::mt19937_64 rng(seed);
   std::int64_t sent[kTargetCount] = {};
@@ -162,7 +165,7 @@ int main(int argc, char** argv) {
       default:
         b = absurd(channel, rng);
     }
-    lcm->publish(channel, b.data(), static_cast<unsigned>(b.size()));
+    (depth_lcm && channel == std::string(channels::kDepth) ? *depth_lcm : *lcm).publish(channel, b.data(), static_cast<unsigned>(b.size()));
     ++sent[target];
     next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
     std::this_thread::sleep_until(next);

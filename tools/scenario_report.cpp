@@ -21,6 +21,7 @@
 #include "poleguard/sim_truth_t.hpp"
 #include "poleguard/simulator/simulator_config.hpp"
 #include "poleguard/simulator/world_file.hpp"
+#include "poleguard/simulator/world_picture.hpp"
 #include "poleguard/velocity_command_t.hpp"
 
 namespace {
@@ -42,6 +43,8 @@ struct RunSummary {
   std::map<std::int64_t, velocity_command_t> commands;  // by the frame's seq
   std::vector<Eigen::Vector2d> collision_points;
   std::vector<std::string> hits;  // per collision: when, and what (SIM_TRUTH's contact)
+  double first_collision_s = -1.0;
+  double stuck_s = 0.0;  // time spent pushing against something (in contact, blocked)
   int rejected_truth = 0, rejected_commands = 0;  // bad input on the bus, recorded with the run
 };
 
@@ -112,7 +115,9 @@ RunSummary summarise(const std::string& log_path, const World& world, const Robo
     if (was_moving && !is_moving) ++s.stops;
     was_moving = is_moving;
     s.min_clearance_m = std::min(s.min_clearance_m, double(t.clearance_m));
+    if (t.in_collision && &t != &s.truth.front()) s.stuck_s += (t.utime - (&t - 1)->utime) * 1e-6;
     if (t.collisions_total > last_collisions) {
+      if (s.first_collision_s < 0) s.first_collision_s = (t.utime - s.truth.front().utime) * 1e-6;
       s.collision_points.push_back({t.x_m, t.y_m});
       char when[32];
       std::snprintf(when, sizeof when, "%.1f s: ", (t.utime - s.truth.front().utime) * 1e-6);
@@ -134,50 +139,10 @@ RunSummary summarise(const std::string& log_path, const World& world, const Robo
   return s;
 }
 
-cv::Mat topDownPicture(const World& world, const RobotParams& robot, const RunSummary& s, const std::string& title) {
-  constexpr double kPixelsPerMetre = 60.0;
-  const Eigen::Vector2d lo = world.view_min, hi = world.view_max;
-  const int w = static_cast<int>((hi.x() - lo.x()) * kPixelsPerMetre), h = static_cast<int>((hi.y() - lo.y()) * kPixelsPerMetre);
-  constexpr int kHeader = 44;
-  cv::Mat img(h + kHeader, w, CV_8UC3, cv::Scalar(255, 255, 255));
-  // World x to the right, y up.
-  auto px = [&](const Eigen::Vector2d& p) {
-    return cv::Point(static_cast<int>((p.x() - lo.x()) * kPixelsPerMetre), kHeader + static_cast<int>((hi.y() - p.y()) * kPixelsPerMetre));
-  };
-  for (const Box& b : world.boxes) {
-    const bool passable = b.min_corner.z() >= robot.height_m;
-    const cv::Scalar colour = b.specular ? cv::Scalar(200, 120, 230) : passable ? cv::Scalar(235, 200, 150) : cv::Scalar(110, 110, 110);
-    cv::rectangle(img, px(b.min_corner.head<2>()), px(b.max_corner.head<2>()), colour, passable ? 1 : cv::FILLED);
-  }
-  for (const Cylinder& c : world.cylinders) {
-    const cv::Scalar colour = c.specular ? cv::Scalar(200, 60, 230) : cv::Scalar(60, 60, 60);
-    cv::circle(img, px(c.centre), std::max(2, static_cast<int>(c.radius * kPixelsPerMetre)), colour, cv::FILLED);
-  }
-  for (const Person& p : world.people) {
-    if (p.box_size_m)
-      cv::rectangle(img, px(p.start - *p.box_size_m / 2), px(p.start + *p.box_size_m / 2), {0, 140, 255}, 2);
-    else
-      cv::circle(img, px(p.start), static_cast<int>(p.radius_m * kPixelsPerMetre), {0, 140, 255}, 2);
-    Eigen::Vector2d from = p.start;
-    for (const auto& to : p.path) {
-      cv::line(img, px(from), px(to), {0, 180, 255}, 1);
-      from = to;
-    }
-  }
-  for (std::size_t i = 1; i < s.truth.size(); ++i)
-    cv::line(img, px({s.truth[i - 1].x_m, s.truth[i - 1].y_m}), px({s.truth[i].x_m, s.truth[i].y_m}), {200, 80, 0}, 2);
-  cv::circle(img, px({s.truth.front().x_m, s.truth.front().y_m}), 6, {0, 170, 0}, cv::FILLED);
-  const auto& end = s.truth.back();
-  cv::circle(img, px({end.x_m, end.y_m}), 6, {200, 80, 0}, cv::FILLED);
-  for (const auto& c : s.collision_points) {
-    cv::drawMarker(img, px(c), {0, 0, 255}, cv::MARKER_TILTED_CROSS, 18, 3);
-  }
-  // The caption's two lines: the run, then its figures.
-  const auto split = title.find(": ");
-  cv::putText(img, title.substr(0, split), {5, 17}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
-  if (split != std::string::npos)
-    cv::putText(img, title.substr(split + 2), {5, 37}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
-  return img;
+std::vector<Eigen::Vector2d> trajectoryOf(const RunSummary& s) {
+  std::vector<Eigen::Vector2d> path;
+  for (const auto& t : s.truth) path.push_back({t.x_m, t.y_m});
+  return path;
 }
 
 // Each snapshot's depth with the detector's classes, beside its grid.
@@ -243,6 +208,11 @@ int main(int argc, char** argv) {
                  "'specular cylinder' for a specular one)");
   app.add_flag("--require-pass-under", require_pass_under, "the robot must pass under something at least once");
   app.add_option("--min-distance-m", min_distance);
+  std::string row_csv, row_prefix;
+  app.add_option("--row-csv", row_csv,
+                 "append the run's figures as one CSV row: collisions, distance_m, moving_pct, mean_speed_mps, stops, "
+                 "min_clearance_m, passes_under, stuck_s, first_collision_s (empty without one), first_hit");
+  app.add_option("--row-prefix", row_prefix, "fields to put first in that row (already comma-separated)");
   app.add_option("--min-moving-share", min_moving_share);
   CLI11_PARSE(app, argc, argv);
   try {
@@ -271,6 +241,15 @@ int main(int argc, char** argv) {
       std::printf("  (left out as bad input recorded with the run: %d SIM_TRUTH, %d VELOCITY_COMMAND)\n",
                   s.rejected_truth, s.rejected_commands);
     std::ofstream(std::filesystem::path(out_dir) / "summary.txt") << text << hit_lines;
+    if (!row_csv.empty()) {
+      char row[512];
+      std::snprintf(row, sizeof row, "%d,%.3f,%.1f,%.4f,%d,%.3f,%d,%.2f,", s.collisions, s.distance_m, s.moving_share * 100,
+                    s.duration_s > 0 ? s.distance_m / s.duration_s : 0.0, s.stops, s.min_clearance_m, s.passes_under,
+                    s.stuck_s);
+      std::string first = s.first_collision_s >= 0 ? std::to_string(s.first_collision_s).substr(0, 6) : "";
+      const std::string hit = s.hits.empty() ? "" : s.hits.front().substr(s.hits.front().find(": ") + 2);
+      std::ofstream(row_csv, std::ios::app) << (row_prefix.empty() ? "" : row_prefix + ",") << row << first << ",\"" << hit << "\"\n";
+    }
     {
       // Frame by frame: the truth, and the command that frame led to.
       std::ofstream csv(std::filesystem::path(out_dir) / "timeline.csv");
@@ -290,7 +269,7 @@ int main(int argc, char** argv) {
     char caption[256];
     std::snprintf(caption, sizeof caption, "%s: %d collisions, %.1f m, moving %.0f %%, %d stops, min clearance %.2f m",
                   title.c_str(), s.collisions, s.distance_m, s.moving_share * 100, s.stops, s.min_clearance_m);
-    cv::imwrite((std::filesystem::path(out_dir) / "topdown.png").string(), topDownPicture(world, config.robot, s, caption));
+    cv::imwrite((std::filesystem::path(out_dir) / "topdown.png").string(), topDownPicture(world, config.robot, trajectoryOf(s), s.collision_points, caption));
     if (!snapshot_dir.empty() && !plane_path.empty()) {
       const cv::Mat strip = snapshotStrip(snapshot_dir, plane_path, config, 6);
       if (!strip.empty()) cv::imwrite((std::filesystem::path(out_dir) / "strip.png").string(), strip);

@@ -49,6 +49,11 @@ std::string depthFromMessage(const depth_image_t& msg, DepthImage& frame) {
 
 depth_image_t depthToMessage(const DepthImage& frame, std::int8_t compression) {
   depth_image_t msg;
+  depthToMessage(frame, compression, msg);
+  return msg;
+}
+
+void depthToMessage(const DepthImage& frame, std::int8_t compression, depth_image_t& msg) {
   msg.utime = frame.utime;
   msg.seq = frame.seq;
   msg.width = static_cast<std::int16_t>(frame.width);
@@ -71,7 +76,6 @@ depth_image_t depthToMessage(const DepthImage& frame, std::int8_t compression) {
     std::memcpy(msg.data.data(), frame.pixels.data(), msg.data.size());
   }
   msg.data_size = static_cast<std::int32_t>(msg.data.size());
-  return msg;
 }
 
 }  // namespace poleguard

@@ -1,5 +1,7 @@
 #include "poleguard/common/process_shell.hpp"
 
+#include <malloc.h>
+
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -38,6 +40,13 @@ std::unique_ptr<lcm::LCM> openLcm(const std::string& url) {
                              "; is there a network interface with multicast (see README, 'private bus')?");
   }
   return lcm;
+}
+
+void keepFreedMemoryForFrames() {
+  // Frames come from the heap, not from mmap, and the heap is not trimmed: a steady stream of
+  // frames then costs no page faults (they were a fifth of the simulator's time in lockstep).
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
 }
 
 namespace {

@@ -53,6 +53,7 @@ DetectorConfig loadDetectorConfig(ConfigReader r) {
     c.plane_file = (std::filesystem::path(r.source()).parent_path() / c.plane_file).string();
   c.lcm_url = r.get<std::string>("lcm_url", "");
   c.status_period_s = r.getInRange("status_period_s", c.status_period_s, 0.05, 60.0);
+  c.depth_lcm_url = r.get<std::string>("depth_lcm_url", "");
   c.plane_from_bus = r.get<bool>("plane_from_bus", c.plane_from_bus);
   c.auth = auth::readSettings(r);
   {

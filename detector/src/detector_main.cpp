@@ -2,6 +2,9 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <poll.h>
+
+#include <cerrno>
 #include <exception>
 #include <filesystem>
 #include <optional>
@@ -112,17 +115,29 @@ int main(int argc, char** argv) {
     if (config.plane_from_bus) plane_verifier.emplace(auth::readKeyFile(config.auth.resolvedKeyPath()), config.auth.window);
     spdlog::info("vector path: {}", toString(ObstacleDetector::bestVectorPath()));
 
+    keepFreedMemoryForFrames();
     auto lcm = openLcm(config.lcm_url);
+    // DEPTH on a bus of its own (depth_lcm_url), when set: its 614 KB frames then reach only the
+    // processes that want them, not every LCM process on the host.
+    std::unique_ptr<lcm::LCM> depth_lcm;
+    if (!config.depth_lcm_url.empty()) depth_lcm = openLcm(config.depth_lcm_url);
     DetectorNode node(config, std::move(calibration));
     DetectorShell shell(*lcm, node, std::move(plane_verifier));
-    lcm->subscribe(channels::kDepth, &DetectorShell::onDepth, &shell);
+    (depth_lcm ? *depth_lcm : *lcm).subscribe(channels::kDepth, &DetectorShell::onDepth, &shell);
     if (config.plane_from_bus) lcm->subscribe(channels::kGroundPlane, &DetectorShell::onGroundPlane, &shell);
     StatusReporter status(*lcm, "detector", static_cast<std::int64_t>(config.status_period_s * 1e6));
 
     installStopSignalHandlers();
     while (!stopRequested()) {
-      // A stop signal interrupts the wait and makes it return -1: that is no error.
-      if (lcm->handleTimeout(100) < 0 && !stopRequested()) throw std::runtime_error("LCM receive failed");
+      if (depth_lcm) {
+        pollfd fds[2] = {{lcm->getFileno(), POLLIN, 0}, {depth_lcm->getFileno(), POLLIN, 0}};
+        if (poll(fds, 2, 100) < 0 && errno != EINTR) throw std::runtime_error("poll failed");
+        if (fds[0].revents & POLLIN) lcm->handleTimeout(0);
+        if (fds[1].revents & POLLIN) depth_lcm->handleTimeout(0);
+      } else if (lcm->handleTimeout(100) < 0 && !stopRequested()) {
+        // A stop signal interrupts the wait and makes it return -1: that is no error.
+        throw std::runtime_error("LCM receive failed");
+      }
       status.update(wallClockMicros(), node.state(), shell.counters());
     }
     status.update(wallClockMicros(), "stopped", shell.counters(), true);

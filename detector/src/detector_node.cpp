@@ -28,7 +28,7 @@ DetectorNode::DetectorNode(DetectorConfig config, std::optional<Calibration> cal
 std::optional<DetectorOutputs> DetectorNode::onDepth(const void* data, int size, std::int64_t now_us, std::string* problem) {
   ++counters_.received;
   try {
-    depth_image_t msg;
+    depth_image_t& msg = depth_msg_;  // its data's storage reused frame after frame
     if (!decodeMessage(msg, data, size)) {
       ++counters_.rejected;
       *problem = "DEPTH message of " + std::to_string(size) + " bytes does not decode as depth_image_t";

@@ -132,6 +132,7 @@ int main(int argc, char** argv) {
     SensorDriverConfig config = config_path.empty() ? loadSensorDriverConfig(ConfigReader::fromString("{}"))
                                                     : loadSensorDriverConfig(ConfigReader::fromFile(config_path));
     if (!lcm_url.empty()) config.lcm_url = lcm_url;
+    keepFreedMemoryForFrames();
     auto lcm = openLcm(config.lcm_url);
     StatusReporter status(*lcm, "sensor_driver");
     KinectDriver driver(*lcm, config);

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <thread>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -366,15 +365,7 @@ void DepthRenderer::renderRows(const Scene& scene, const CameraPose& pose, std::
     sink(v, inverse_depth.data(), gaussian.data());
   }
   };
-  const int threads = std::clamp(model_.render_threads, 1, 16);
-  if (threads == 1) {
-    renderRange(0, height);
-    return;
-  }
-  std::vector<std::thread> workers;
-  for (int t = 1; t < threads; ++t) workers.emplace_back(renderRange, height * t / threads, height * (t + 1) / threads);
-  renderRange(0, height / threads);
-  for (auto& w : workers) w.join();
+  workers_.run(std::clamp(model_.render_threads, 1, 16), height, renderRange);
 }
 
 std::vector<RenderedPixel> DepthRenderer::renderIdeal(const Scene& scene, const CameraPose& pose, std::uint64_t seed,

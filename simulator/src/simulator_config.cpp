@@ -49,6 +49,7 @@ SimulatorConfig loadSimulatorConfig(ConfigReader r) {
   c.lockstep_give_up_s = r.getInRange("lockstep_give_up_s", c.lockstep_give_up_s, 1.0, 3600.0);
   c.command_timeout_s = r.getInRange("command_timeout_s", c.command_timeout_s, 0.01, 10.0);
   c.lcm_url = r.get<std::string>("lcm_url", c.lcm_url);
+  c.depth_lcm_url = r.get<std::string>("depth_lcm_url", c.depth_lcm_url);
   c.auth = auth::readSettings(r);
   c.status_period_s = r.getInRange("status_period_s", c.status_period_s, 0.05, 60.0);
   r.finish();

@@ -182,6 +182,9 @@ int main(int argc, char** argv) {
   app.add_option("--p2os-tcp", p2os_tcp,
                  "real time: be the robot's side of P2OS on 127.0.0.1:PORT for base_driver (instead of VELOCITY_COMMAND)");
   app.add_option("--snapshot-every-s", snapshot_every_s, "simulated seconds between snapshots")->check(CLI::PositiveNumber);
+  double snapshot_from_s = 0.0, snapshot_to_s = -1.0;
+  app.add_option("--snapshot-from-s", snapshot_from_s, "no snapshot before this simulated time")->check(CLI::NonNegativeNumber);
+  app.add_option("--snapshot-to-s", snapshot_to_s, "no snapshot after this simulated time")->check(CLI::NonNegativeNumber);
   double freeze_depth_after_s = -1.0;
   app.add_option("--freeze-depth-after-s", freeze_depth_after_s,
                  "real time: from this simulated time on, DEPTH repeats the last frame's pixels with new seq and utime "
@@ -212,7 +215,12 @@ int main(int argc, char** argv) {
     const auth::Key key = p2os_tcp.empty() ? auth::readKeyFile(config.auth.resolvedKeyPath()) : auth::Key{};
     LatestCommand command(key, intake_params);
 
+    keepFreedMemoryForFrames();
     auto lcm = openLcm(config.lcm_url);
+    // DEPTH on a bus of its own, when set: only the detector takes its 614 KB frames.
+    std::unique_ptr<lcm::LCM> depth_bus;
+    if (!config.depth_lcm_url.empty()) depth_bus = openLcm(config.depth_lcm_url);
+    lcm::LCM& depth_lcm = depth_bus ? *depth_bus : *lcm;
     if (p2os_tcp.empty()) lcm->subscribe(channels::kVelocityCommand, &LatestCommand::onCommand, &command);
     StatusReporter status(*lcm, "simulator", static_cast<std::int64_t>(config.status_period_s * 1e6));
     installStopSignalHandlers();
@@ -236,8 +244,9 @@ int main(int argc, char** argv) {
     const std::int8_t compression =
         config.compress_depth ? depth_image_t::COMPRESSION_ZSTD : depth_image_t::COMPRESSION_NONE;
     DepthImage frame;
+    depth_image_t depth_msg{};  // reused frame after frame
     std::int64_t seq = 0;
-    double next_snapshot_s = 0.0;
+    double next_snapshot_s = snapshot_from_s;
     auto next_tick = std::chrono::steady_clock::now();
     const std::int64_t wall_start = wallClockMicros();
     int exit_code = 0;
@@ -260,14 +269,13 @@ int main(int argc, char** argv) {
       const std::int64_t utime = lockstep ? kStartUtime + seq * period_us : wallClockMicros();
       frame.utime = utime;
       frame.seq = seq;  // a frozen camera still counts its frames
-      depth_image_t depth_msg{};
       bool dropped = false;
       if (!no_depth) {
-        depth_msg = depthToMessage(frame, compression);
+        depthToMessage(frame, compression, depth_msg);
         // Message loss, if asked for: the frame is rendered (the noise stream stays the same) but not sent.
         dropped = drop_depth > 0.0 && static_cast<double>(drop_random() >> 11) * 0x1.0p-53 < drop_depth;
         if (!dropped) {
-          lcm->publish(channels::kDepth, &depth_msg);
+          depth_lcm.publish(channels::kDepth, &depth_msg);
           ++counters.published;
         }
         dropped_frames += dropped;
@@ -277,7 +285,8 @@ int main(int argc, char** argv) {
       const sim_truth_t truth = truthMessage(sim, utime, seq);
       lcm->publish(channels::kSimTruth, &truth);
       ++counters.published;
-      if (!no_depth && !snapshot_dir.empty() && sim.timeS() >= next_snapshot_s - 1e-9) {
+      if (!no_depth && !snapshot_dir.empty() && sim.timeS() >= next_snapshot_s - 1e-9 &&
+          (snapshot_to_s < 0 || sim.timeS() <= snapshot_to_s + 1e-9)) {
         writeSnapshot(snapshot_dir, frame);
         next_snapshot_s += snapshot_every_s;
       }
@@ -303,7 +312,7 @@ int main(int argc, char** argv) {
             break;
           }
           if (now - last_send > static_cast<std::int64_t>(config.lockstep_republish_s * 1e6)) {
-            lcm->publish(channels::kDepth, &depth_msg);
+            depth_lcm.publish(channels::kDepth, &depth_msg);
             last_send = now;
           }
           report("waiting");

@@ -4,6 +4,8 @@
 #include <random>
 
 #include "poleguard/common/config_reader.hpp"
+#include "poleguard/simulator/world_builder.hpp"
+#include "poleguard/simulator/world_families.hpp"
 
 namespace poleguard {
 
@@ -38,28 +40,7 @@ void forEach(ConfigReader& r, const std::string& key, Each&& each) {
 }
 
 void addBox(World& w, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, bool specular) {
-  w.boxes.push_back({lo.cwiseMin(hi), lo.cwiseMax(hi), specular});
-}
-
-void addRoom(World& w, Eigen::Vector2d lo, Eigen::Vector2d hi, double height, double thickness) {
-  addBox(w, {lo.x() - thickness, lo.y() - thickness, 0}, {hi.x() + thickness, lo.y(), height}, false);
-  addBox(w, {lo.x() - thickness, hi.y(), 0}, {hi.x() + thickness, hi.y() + thickness, height}, false);
-  addBox(w, {lo.x() - thickness, lo.y(), 0}, {lo.x(), hi.y(), height}, false);
-  addBox(w, {hi.x(), lo.y(), 0}, {hi.x() + thickness, hi.y(), height}, false);
-  w.view_min = lo - Eigen::Vector2d(0.3, 0.3);
-  w.view_max = hi + Eigen::Vector2d(0.3, 0.3);
-}
-
-void addTable(World& w, Eigen::Vector2d centre, Eigen::Vector2d size, double height, double top, double leg,
-              bool specular_legs) {
-  const Eigen::Vector2d half = size / 2;
-  addBox(w, {centre.x() - half.x(), centre.y() - half.y(), height - top}, {centre.x() + half.x(), centre.y() + half.y(), height},
-         false);
-  for (int i = 0; i < 4; ++i) {
-    const double sx = (i & 1) ? 1 : -1, sy = (i & 2) ? 1 : -1;
-    const Eigen::Vector2d at(centre.x() + sx * (half.x() - leg), centre.y() + sy * (half.y() - leg));
-    w.cylinders.push_back({at, leg / 2, 0.0, height - top, specular_legs});
-  }
+  WorldBuilder(w).box(lo, hi, specular);
 }
 
 World readWorld(ConfigReader& r) {
@@ -77,7 +58,7 @@ World readWorld(ConfigReader& r) {
     ConfigReader room = r.child("room");
     const Eigen::Vector2d lo = vector2(room, "min", {0, 0}), hi = vector2(room, "max", {0, 0});
     if (!(hi.x() > lo.x() && hi.y() > lo.y())) room.fail("max", "must exceed min in x and y");
-    addRoom(w, lo, hi, room.getInRange("wall_height_m", 2.5, 0.1, 20), room.getInRange("wall_thickness_m", 0.1, 0.01, 2));
+    WorldBuilder(w).room(lo, hi, room.getInRange("wall_height_m", 2.5, 0.1, 20), room.getInRange("wall_thickness_m", 0.1, 0.01, 2));
     room.finish();
   }
   if (r.has("view")) {
@@ -100,7 +81,7 @@ World readWorld(ConfigReader& r) {
     w.cylinders.push_back({vector2(c, "at", {0, 0}), thickness / 2, bottom, top, false});
   });
   forEach(r, "tables", [&](ConfigReader& t) {
-    addTable(w, vector2(t, "centre", {0, 0}), vector2(t, "size", {1.2, 0.8}), t.getInRange("height_m", 0.75, 0.1, 3),
+    WorldBuilder(w).table(vector2(t, "centre", {0, 0}), vector2(t, "size", {1.2, 0.8}), t.getInRange("height_m", 0.75, 0.1, 3),
              t.getInRange("top_thickness_m", 0.04, 0.005, 0.5), t.getInRange("leg_m", 0.04, 0.005, 0.5),
              t.get<bool>("specular_legs", true));
   });
@@ -165,15 +146,12 @@ World loadWorldFile(const std::string& path) {
 }
 
 World randomClutteredRoom(std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  auto uniform = [&](double lo, double hi) {
-    // From the raw 64 bits, so that the room is the same with any standard library.
-    return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
-  };
+  WorldRandom random(seed);
+  auto uniform = [&](double lo, double hi) { return random.uniform(lo, hi); };
   World w;
   w.name = "random_" + std::to_string(seed);
   w.description = "a generated room of random clutter";
-  addRoom(w, {0.0, -3.0}, {8.0, 3.0}, 2.5, 0.1);
+  WorldBuilder(w).room({0.0, -3.0}, {8.0, 3.0}, 2.5, 0.1);
   w.robot_start = {1.0, 0.0, 0.0};
   const Eigen::Vector2d start(1.0, 0.0);
   int placed = 0;
@@ -188,7 +166,7 @@ World randomClutteredRoom(std::uint64_t seed) {
     } else if (kind < 0.8) {
       w.cylinders.push_back({at, uniform(0.02, 0.06), 0.0, uniform(0.4, 1.0), true});
     } else if (kind < 0.9) {
-      addTable(w, at, {uniform(0.8, 1.4), uniform(0.6, 0.9)}, 0.75, 0.04, 0.04, uniform(0, 1) < 0.5);
+      WorldBuilder(w).table(at, {uniform(0.8, 1.4), uniform(0.6, 0.9)}, 0.75, 0.04, 0.04, uniform(0, 1) < 0.5);
     } else {
       // A shelf the robot passes under.
       addBox(w, {at.x() - 0.3, at.y() - 0.6, 0.65}, {at.x() + 0.3, at.y() + 0.6, 0.75}, false);
@@ -199,12 +177,18 @@ World randomClutteredRoom(std::uint64_t seed) {
 }
 
 World loadWorld(const std::string& spec) {
-  const std::string prefix = "random:";
-  if (spec.rfind(prefix, 0) == 0) {
+  // FAMILY:SEED for a generated world (random:7, corridor:1000), else a file path.
+  const auto colon = spec.find(':');
+  if (colon != std::string::npos && spec.find('/') == std::string::npos) {
+    const std::string family = spec.substr(0, colon), seed = spec.substr(colon + 1);
+    if (seed.empty() || seed.find_first_not_of("0123456789") != std::string::npos)
+      throw ConfigError("world '" + spec + "': the seed after " + family + ": must be a number");
     try {
-      return randomClutteredRoom(std::stoull(spec.substr(prefix.size())));
-    } catch (const std::logic_error&) {
-      throw ConfigError("world '" + spec + "': the seed after random: must be a number");
+      return generatedWorld(family, std::stoull(seed));
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError("world '" + spec + "': " + e.what());
+    } catch (const std::out_of_range&) {
+      throw ConfigError("world '" + spec + "': the seed is too large");
     }
   }
   return loadWorldFile(spec);

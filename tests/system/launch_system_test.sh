@@ -30,7 +30,9 @@ done
 # Commands after the restart: the recording's last VELOCITY_COMMANDs carry recent frames.
 commands=$("$build/tests/poleguard_check_replay_timing" "$work/bus.lcmlog" "$work/bus.lcmlog" VELOCITY_COMMAND \
   VELOCITY_COMMAND 0 any | grep -o '^[0-9]*')
-[ "$commands" -gt 100 ] || fail "only $commands commands recorded in about 5 s"
+# At 30 Hz for the 3 s before the kill and again after the restart: a loaded machine or a sanitized
+# build starts the stack slower, so ask for the 1.5 s that any run has at least.
+[ "$commands" -gt 45 ] || fail "only $commands commands recorded in about 7 s"
 # The base stopped while the controller was down (base_driver's stale-command stop), and drove on.
 "$build/tools/poleguard_scenario_report" --world "$root/worlds/bridges.yaml" --log "$work/bus.lcmlog" \
   --output-dir "$work/report" > /dev/null

@@ -143,6 +143,7 @@ int main(int argc, char** argv) {
     viewer.inputs().box_x_max_m = box[1];
     viewer.inputs().box_y_min_m = box[2];
     viewer.inputs().box_y_max_m = box[3];
+    keepFreedMemoryForFrames();
     auto lcm = openLcm(lcm_url);
     lcm->subscribe(channels::kDepth, &Viewer::onDepth, &viewer);
     lcm->subscribe(channels::kGroundPlane, &Viewer::onPlane, &viewer);

@@ -15,5 +15,7 @@ std::string depthFromMessage(const depth_image_t& msg, DepthImage& frame);
 
 // Builds a DEPTH message; `compression` is one of depth_image_t::COMPRESSION_*.
 depth_image_t depthToMessage(const DepthImage& frame, std::int8_t compression = depth_image_t::COMPRESSION_NONE);
+// The same into `msg`, reusing its data's storage (a frame a publish: no 614 KB allocation each).
+void depthToMessage(const DepthImage& frame, std::int8_t compression, depth_image_t& msg);
 
 }  // namespace poleguard

@@ -26,6 +26,10 @@ std::int64_t steadyClockMicros();
 // cannot start, naming the URL.
 std::unique_ptr<lcm::LCM> openLcm(const std::string& url);
 
+// For processes that pass depth frames (614 KB each): glibc keeps freed memory instead of giving it
+// back, so that a frame's buffers are not mapped in afresh (page faults) every frame.
+void keepFreedMemoryForFrames();
+
 // SIGINT and SIGTERM set a flag that stopRequested() reads. SIGPIPE is ignored: a peer that
 // vanishes mid-write makes the write fail (EPIPE) instead of killing the process.
 void installStopSignalHandlers();

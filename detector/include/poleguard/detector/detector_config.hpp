@@ -18,6 +18,7 @@ struct DetectorConfig {
   PlaneLimits plane_limits;  // every plane, from the file or the bus, must lie within these
   auth::Settings auth;       // for GROUND_PLANE from the bus
   std::string lcm_url;       // empty: LCM_DEFAULT_URL
+  std::string depth_lcm_url;  // DEPTH on a bus of its own (another port), e.g. in lockstep sweeps; empty: lcm_url
   double status_period_s = 1.0;
 };
 

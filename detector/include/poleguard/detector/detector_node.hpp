@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "poleguard/depth_image_t.hpp"
 #include "poleguard/depth_validity_t.hpp"
 #include "poleguard/detector/detector_config.hpp"
 #include "poleguard/obstacle_grid_t.hpp"
@@ -48,6 +49,7 @@ class DetectorNode {
   std::optional<Calibration> calibration_;
   std::optional<ObstacleDetector> detector_;
   std::optional<GroundPlane> pending_plane_;  // from GROUND_PLANE before the first frame sized the mask
+  depth_image_t depth_msg_;
   DepthImage frame_, previous_frame_;  // swapped after each frame: the comparison needs no copy
   bool have_previous_ = false, sensor_frozen_ = false;
   std::optional<std::int64_t> newest_utime_;

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "poleguard/simulator/row_workers.hpp"
+
 #include <Eigen/Core>
 
 #include "poleguard/common/depth_image.hpp"
@@ -92,6 +94,7 @@ class DepthRenderer {
 
   SensorModel model_;
   std::vector<float> gaussian_table_;  // 4096 quantiles of N(0, 1)
+  mutable RowWorkers workers_;         // the rows shared with render_threads - 1 helpers
 };
 
 // The floor plane in the camera frame for `pose` (what a perfect calibration would find).

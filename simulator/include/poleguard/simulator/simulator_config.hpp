@@ -17,6 +17,7 @@ struct SimulatorConfig {
   double lockstep_give_up_s = 60.0;      // lockstep: stop with an error after this long without one
   double command_timeout_s = 0.2;        // no command this long and the robot stops, as base_driver's
   std::string lcm_url;
+  std::string depth_lcm_url;  // DEPTH on a bus of its own (another port), for the detector alone; empty: lcm_url
   double status_period_s = 1.0;
   auth::Settings auth;  // commands taken from the bus (no base_driver in the loop) must be signed with its key
 };

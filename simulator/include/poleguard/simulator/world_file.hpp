@@ -15,7 +15,7 @@ World worldFromYaml(const std::string& yaml_text, const std::string& source = "<
 // area kept clear; the same seed gives the same room.
 World randomClutteredRoom(std::uint64_t seed);
 
-// "random:SEED" for a generated room, else a file path.
+// "FAMILY:SEED" for a generated world (world_families.hpp: random, corridor, ...), else a file path.
 World loadWorld(const std::string& spec);
 
 }  // namespace poleguard
