@@ -3,7 +3,7 @@
 # each on its own private bus, in parallel through GNU parallel; then DIR/summary.csv (one row a run)
 # and DIR/report.md (per family and profile: runs, collision-free share, mean speed, time moving;
 # every collision with its top-down picture and the depth and grid of its last 2 s).
-#   scripts/run_sweep.sh --family corridor,office --seeds 1000-1099 --profile normal,high_speed
+#   scripts/run_sweep.sh --family corridor,office --seeds 1000-1099 (or 3,7,12) --profile normal,high_speed
 #       [--controller shipped,paper] [--duration-s 60] [--jobs N] [--sshloginfile FILE] --out DIR
 # Resumable: a rerun skips every run that finished (its row.csv is there) and redoes the rest. It
 # writes only into DIR, and only into a DIR that is empty, new, or a sweep's (.poleguard_sweep).
@@ -29,9 +29,16 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ -n "$out" ] || { echo "run_sweep.sh: --out DIR is required" >&2; exit 2; }
-[[ "$seeds" =~ ^[0-9]+-[0-9]+$ ]] || { echo "run_sweep.sh: --seeds wants A-B, not '$seeds'" >&2; exit 2; }
-first=${seeds%-*} last=${seeds#*-}
-[ "$first" -le "$last" ] || { echo "run_sweep.sh: --seeds $seeds is empty" >&2; exit 2; }
+if [[ "$seeds" =~ ^[0-9]+-[0-9]+$ ]]; then
+  [ "${seeds%-*}" -le "${seeds#*-}" ] || { echo "run_sweep.sh: --seeds $seeds is empty" >&2; exit 2; }
+  seed_list=$(seq -s " " "${seeds%-*}" "${seeds#*-}")
+elif [[ "$seeds" =~ ^[0-9]+(,[0-9]+)*$ ]]; then
+  seed_list=${seeds//,/ }
+else
+  echo "run_sweep.sh: --seeds wants A-B or a list A,B,C, not '$seeds'" >&2
+  exit 2
+fi
+first=${seed_list%% *}
 # Each run's stack takes about two cores' worth in bursts: one run a core keeps them busy.
 [ -n "$jobs" ] || jobs=$(nproc)
 # With POLEGUARD_BUILD_DIR given, that tree is used as it is built (the tests do so).
@@ -59,7 +66,7 @@ total=0 done_already=0
 for controller in "${controller_list[@]}"; do
   for family in "${family_list[@]}"; do
     for profile in "${profile_list[@]}"; do
-      for seed in $(seq "$first" "$last"); do
+      for seed in $seed_list; do
         echo "$controller $family $profile $seed" >> "$jobfile"
         total=$((total + 1))
         [ -f "$out/runs/$controller/$family/$profile/seed$seed/row.csv" ] && done_already=$((done_already + 1))
@@ -74,7 +81,7 @@ remote=()
 bar=()
 [ -t 2 ] && bar=(--bar)
 status=0
-parallel --will-cite --colsep ' ' --jobs "$jobs" "${remote[@]}" "${bar[@]}" --joblog "$out/joblog.txt" \
+parallel --will-cite --line-buffer --colsep ' ' --jobs "$jobs" "${remote[@]}" "${bar[@]}" --joblog "$out/joblog.txt" \
   "$root/scripts/sweep_run.sh" "$out" "$duration" {1} {2} {3} {4} < "$jobfile" |
   awk -v total="$total" '{ printf "sweep [%d/%d] %s\n", ++n, total, $0; fflush() }' || status=$?
 

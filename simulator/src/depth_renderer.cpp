@@ -294,21 +294,27 @@ void DepthRenderer::renderRows(const Scene& scene, const CameraPose& pose, std::
   const auto dropout_threshold = [](double share) {  // on 20-bit uniforms
     return static_cast<std::uint32_t>(std::llround(std::clamp(share, 0.0, 1.0) * (1 << 20)));
   };
-  const std::uint32_t floor_drop = dropout_threshold(scene.floor_dropout);
-  const std::uint32_t thin_drop = dropout_threshold(model_.thin_dropout);
-  std::vector<std::uint8_t> object_thin(1 + num_boxes + scene.cylinders.size(), 0);
-  std::vector<std::uint8_t> object_specular(object_thin.size(), 0);
-  for (int i = 0; i < num_boxes; ++i) object_specular[1 + i] = scene.boxes[i].specular;
+  // A pixel keeps its return when its 20-bit uniform draw is at least its object's threshold, by
+  // object id + 1: nothing and specular objects never return, the glossy floor and thin structures
+  // drop out at their share, the rest always return.
+  constexpr std::int32_t kNeverReturns = 1 << 21;
+  std::vector<std::int32_t> drop_threshold(2 + num_boxes + scene.cylinders.size(), 0);
+  drop_threshold[0] = kNeverReturns;
+  drop_threshold[1 + kFloor] = static_cast<std::int32_t>(dropout_threshold(scene.floor_dropout));
+  for (int i = 0; i < num_boxes; ++i) drop_threshold[2 + i] = scene.boxes[i].specular ? kNeverReturns : 0;
   for (std::size_t j = 0; j < scene.cylinders.size(); ++j) {
-    object_specular[1 + num_boxes + j] = scene.cylinders[j].specular;
-    object_thin[1 + num_boxes + j] = scene.cylinders[j].radius < model_.thin_radius_m;
+    const Cylinder& c = scene.cylinders[j];
+    drop_threshold[2 + num_boxes + j] = c.specular                          ? kNeverReturns
+                                        : c.radius < model_.thin_radius_m ? static_cast<std::int32_t>(dropout_threshold(model_.thin_dropout))
+                                                                          : 0;
   }
   // Rows [v0, v1), with their own buffers; each row draws from its own stream (seed, frame, row), so
   // the frame is the same however the rows are shared among threads.
   auto renderRange = [&](int v0, int v1) {
   RowBuffers row(width);
-  std::vector<std::uint8_t> shadowed(width);
-  std::vector<float> inverse_depth(row.depth.size()), gaussian(row.depth.size());
+  const std::size_t padded = row.depth.size();
+  std::vector<std::int32_t> shadowed(padded), bits(padded), threshold(padded);
+  std::vector<float> inverse_depth(padded), gaussian(padded);
   for (int v = v0; v < v1; ++v) {
     Random random{(seed * 0x2545F4914F6CDD1Dull ^ static_cast<std::uint64_t>(seq) * 0x9E3779B97F4A7C15ull) +
                   static_cast<std::uint64_t>(v) * 0xD1B54A32D192ED03ull};
@@ -334,7 +340,7 @@ void DepthRenderer::renderRows(const Scene& scene, const CameraPose& pose, std::
       for (int u = width - 1; u >= 0; --u) {
         if (row.id[u] == kNothing) continue;
         const float projector_u = u - shadow_shift * inverse_depth[u];
-        if (projector_u >= seen) shadowed[u] = 1;
+        if (projector_u >= seen) shadowed[u] = -1;
         else seen = projector_u;
       }
     } else if (shadow_shift < 0.0f) {
@@ -342,25 +348,26 @@ void DepthRenderer::renderRows(const Scene& scene, const CameraPose& pose, std::
       for (int u = 0; u < width; ++u) {
         if (row.id[u] == kNothing) continue;
         const float projector_u = u - shadow_shift * inverse_depth[u];
-        if (projector_u <= seen) shadowed[u] = 1;
+        if (projector_u <= seen) shadowed[u] = -1;
         else seen = projector_u;
       }
     }
     // One 64-bit draw for two pixels: for each, 12 bits pick a normal quantile, 20 a uniform.
     for (int u = 0; u < width; u += 2) {
       const std::uint64_t draw = random.next();
-      for (int half = 0; half < 2 && u + half < width; ++half) {
-        const auto bits = static_cast<std::uint32_t>(draw >> (32 * half));
-        const std::uint32_t uniform = bits & 0xFFFFF;
-        const std::int32_t id = row.id[u + half];
-        const float z = row.depth[u + half];
-        bool returned = id != kNothing && !shadowed[u + half] && !object_specular[id] && z >= min_range &&
-                        z <= max_range && row.cosine[u + half] >= grazing;
-        if (returned && id == kFloor && uniform < floor_drop) returned = false;
-        if (returned && object_thin[id] && uniform < thin_drop) returned = false;
-        gaussian[u + half] = gaussian_table_[bits >> (32 - kGaussianTableBits)];
-        if (!returned) inverse_depth[u + half] = 0.0f;
-      }
+      bits[u] = static_cast<std::int32_t>(static_cast<std::uint32_t>(draw));
+      bits[u + 1] = static_cast<std::int32_t>(static_cast<std::uint32_t>(draw >> 32));
+    }
+    for (int u = 0; u < width; ++u) {
+      gaussian[u] = gaussian_table_[static_cast<std::uint32_t>(bits[u]) >> (32 - kGaussianTableBits)];
+      threshold[u] = drop_threshold[row.id[u] + 1];
+    }
+    for (int u = 0; u < width; u += kLanes) {
+      const Floats z = load<Floats>(&row.depth[u]);
+      const Ints returned = (load<Ints>(&shadowed[u]) == 0) & (z >= min_range) & (z <= max_range) &
+                            (load<Floats>(&row.cosine[u]) >= grazing) &
+                            ((load<Ints>(&bits[u]) & 0xFFFFF) >= load<Ints>(&threshold[u]));
+      store(&inverse_depth[u], pick(returned, load<Floats>(&inverse_depth[u]), splat(0.0f)));
     }
     sink(v, inverse_depth.data(), gaussian.data());
   }
@@ -407,7 +414,16 @@ void DepthRenderer::renderInto(const Scene& scene, const CameraPose& pose, std::
     const float top = float(DepthEncoding::kRawNoReading - 1);
     renderRows(scene, pose, seed, seq, [&](int v, const float* inverse_depth, const float* gaussian) {
       std::uint16_t* out = frame.pixels.data() + static_cast<std::size_t>(v) * width;
-      for (int u = 0; u < width; ++u) {
+      // As std::clamp((d - offset) / slope + sigma g, 0, top) rounded, a group of pixels at a time.
+      int u = 0;
+      for (; u + kLanes <= width; u += kLanes) {
+        const Floats d = load<Floats>(&inverse_depth[u]);
+        const Floats x = (d - offset) * inverse_slope + sigma_raw * load<Floats>(&gaussian[u]);
+        const Floats raw = pick(x < 0.0f, splat(0.0f), pick(top < x, splat(top), x));
+        const Ints sample = pick(d > 0.0f, __builtin_convertvector(raw + 0.5f, Ints), splat(std::int32_t{DepthEncoding::kRawNoReading}));
+        for (int lane = 0; lane < kLanes; ++lane) out[u + lane] = static_cast<std::uint16_t>(sample[lane]);
+      }
+      for (; u < width; ++u) {
         const float raw = std::clamp((inverse_depth[u] - offset) * inverse_slope + sigma_raw * gaussian[u], 0.0f, top);
         const auto sample = static_cast<std::uint16_t>(static_cast<int>(raw + 0.5f));  // rounded, raw >= 0
         out[u] = inverse_depth[u] > 0.0f ? sample : DepthEncoding::kRawNoReading;
