@@ -23,14 +23,17 @@ cat "$work/straight.log"
 echo ":" > "$work/logins"  # GNU parallel's name for this host
 "$root/scripts/run_sweep.sh" "${args[@]}" --sshloginfile "$work/logins" --out "$work/resumed" > "$work/first.log" 2>&1 &
 sweep_pid=$!
+# A run is done once its folder holds row.csv; a .partial folder (a run still going, or a collided
+# run's rerun for its pictures) holds one before that, and is not counted.
+runs_done() { find "$work/resumed/runs" -name '*.partial' -prune -o -name row.csv -print 2>/dev/null | wc -l; }
 for _ in $(seq 600); do
-  [ "$(find "$work/resumed/runs" -name row.csv 2>/dev/null | wc -l)" -ge 2 ] && break
+  [ "$(runs_done)" -ge 2 ] && break
   sleep 0.1
 done
 kill -TERM "$sweep_pid" 2>/dev/null || true
 pkill -TERM -f "sweep_run.sh $work/resumed" 2>/dev/null || true
 wait "$sweep_pid" 2>/dev/null || true
-done_first=$(find "$work/resumed/runs" -name row.csv | wc -l)
+done_first=$(runs_done)
 echo "cut short with $done_first runs done"
 [ "$done_first" -ge 2 ] && [ "$done_first" -lt 8 ] || fail "the cut did not fall between runs ($done_first done)"
 "$root/scripts/run_sweep.sh" "${args[@]}" --sshloginfile "$work/logins" --out "$work/resumed" > "$work/second.log" 2>&1 ||
