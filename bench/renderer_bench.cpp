@@ -42,6 +42,26 @@ void BM_RenderFrame(benchmark::State& state, const std::string& spec, int thread
   state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// The same frames through one vector path (the renderer picks the widest; all give the same bits).
+void BM_RenderPath(benchmark::State& state, const std::string& spec, DepthRenderer::VectorPath path) {
+  Simulation sim(loadWorld(spec), RobotParams{}, SensorModel{}, 1);
+  std::vector<std::pair<Scene, CameraPose>> views;
+  for (int i = 0; i < 8; ++i) {
+    views.emplace_back(sim.scene(), sim.cameraPose());
+    sim.advance(0.3, i % 2 ? 0.6 : -0.4, 1.0);
+  }
+  DepthRenderer renderer{SensorModel{}};
+  renderer.setVectorPath(path);
+  DepthImage frame;
+  std::int64_t seq = 0;
+  for (auto _ : state) {
+    const auto& [scene, pose] = views[seq % views.size()];
+    renderer.renderInto(scene, pose, 1, 0, seq, frame);
+    ++seq;
+    benchmark::DoNotOptimize(frame.pixels.data());
+  }
+}
+
 }  // namespace
 
 
@@ -70,6 +90,14 @@ int main(int argc, char** argv) {
       ->UseRealTime()
       ->Repetitions(15)
       ->ReportAggregatesOnly(true);
+  for (const auto path : DepthRenderer::availableVectorPaths()) {
+    std::string name = toString(path);
+    name = name.substr(0, name.find(' '));
+    benchmark::RegisterBenchmark(("render_path/" + name + "/random:7").c_str(), BM_RenderPath, std::string("random:7"), path)
+        ->Unit(benchmark::kMillisecond)
+        ->Repetitions(15)
+        ->ReportAggregatesOnly(true);
+  }
   int n = static_cast<int>(args.size());
   benchmark::Initialize(&n, args.data());
   MedianCollector reporter;

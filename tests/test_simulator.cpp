@@ -91,6 +91,34 @@ TEST(SensorModel, ThreadsShareTheRowsWithoutChangingTheFrame) {
   EXPECT_EQ(a.pixels, b.pixels);
 }
 
+// Every vector path this CPU runs renders the same bits as the baseline, in every shipped world and
+// every family, along a drive (boxes, cylinders, thin and specular things, people, glossy floors).
+TEST(SensorModel, EveryVectorPathRendersTheSameFrames) {
+  std::vector<std::string> specs;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(POLEGUARD_SOURCE_DIR) + "/worlds"))
+    if (e.path().extension() == ".yaml") specs.push_back(e.path().string());
+  for (const char* family : {"random:7", "corridor:1", "office:3", "clutter:5", "alcoves:2", "glossy:2", "crowd:4", "mixed:6"})
+    specs.push_back(family);
+  const auto paths = DepthRenderer::availableVectorPaths();
+  for (const auto& spec : specs) {
+    Simulation sim(loadWorld(spec), RobotParams{}, SensorModel{}, 3);
+    for (int step = 0; step < 6; ++step) {
+      const Scene scene = sim.scene();
+      DepthRenderer baseline(SensorModel{});
+      baseline.setVectorPath(DepthRenderer::VectorPath::kBaseline);
+      const DepthImage expected = baseline.render(scene, sim.cameraPose(), 9, 0, step);
+      for (const auto path : paths) {
+        DepthRenderer renderer(SensorModel{});
+        renderer.setVectorPath(path);
+        ASSERT_EQ(renderer.render(scene, sim.cameraPose(), 9, 0, step).pixels, expected.pixels)
+            << spec << " step " << step << ": " << toString(path);
+      }
+      sim.advance(0.3, step % 2 ? 0.6 : -0.4, 0.5);
+    }
+  }
+  std::printf("vector paths compared on %zu worlds: %zu\n", specs.size(), paths.size());
+}
+
 TEST(SensorModel, AWallCloserThanTheMinimumRangeIsInvalid) {
   Scene scene;
   scene.boxes.push_back({{0.3, -5, 0}, {0.4, 5, 3}, false});  // 0.3 m ahead of the camera

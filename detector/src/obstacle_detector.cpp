@@ -364,13 +364,7 @@ inline unsigned leBits(f32 a, f32 b) { return signBits(a <= b); }
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define POLEGUARD_HAVE_AVX2_PATH 1
-// GCC takes a target pragma for a region; clang (the fuzz build) an attribute on every function in it.
-#if defined(__clang__)
-#pragma clang attribute push(__attribute__((target("avx2,popcnt"))), apply_to = function)
-#else
-#pragma GCC push_options
-#pragma GCC target("avx2,popcnt")
-#endif
+POLEGUARD_TARGET_BEGIN("avx2,popcnt")
 namespace avx2 {
 constexpr int N = 8;
 using f32 = float __attribute__((vector_size(32)));
@@ -388,20 +382,11 @@ inline unsigned geBits(f32 a, f32 b) { return cmpBits(_mm256_cmp_ps(a, b, _CMP_G
 inline unsigned leBits(f32 a, f32 b) { return cmpBits(_mm256_cmp_ps(a, b, _CMP_LE_OQ)); }
 #include "detector_kernels.inl"
 }  // namespace avx2
-#if defined(__clang__)
-#pragma clang attribute pop
-#else
-#pragma GCC pop_options
-#endif
+POLEGUARD_TARGET_END
 
 // AVX-512F only: with AVX-512BW, GCC keeps the 64-bit bit-plane arithmetic in mask registers and
 // moves it back and forth.
-#if defined(__clang__)
-#pragma clang attribute push(__attribute__((target("avx512f,popcnt"))), apply_to = function)
-#else
-#pragma GCC push_options
-#pragma GCC target("avx512f,popcnt")
-#endif
+POLEGUARD_TARGET_BEGIN("avx512f,popcnt")
 // GCC 12's own AVX-512 headers trip this warning (PR 105593).
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
@@ -425,11 +410,7 @@ inline unsigned leBits(f32 a, f32 b) { return _mm512_cmp_ps_mask(a, b, _CMP_LE_O
 #include "detector_kernels.inl"
 }  // namespace avx512
 #pragma GCC diagnostic pop
-#if defined(__clang__)
-#pragma clang attribute pop
-#else
-#pragma GCC pop_options
-#endif
+POLEGUARD_TARGET_END
 #endif
 }  // namespace detector_kernels
 
@@ -443,27 +424,12 @@ ObstacleDetector::VectorPath ObstacleDetector::bestVectorPath() {
 }
 
 std::vector<ObstacleDetector::VectorPath> ObstacleDetector::availableVectorPaths() {
-  std::vector<VectorPath> paths{VectorPath::kBaseline};
-  const VectorPath best = bestVectorPath();
-  if (best == VectorPath::kAvx2 || best == VectorPath::kAvx512) paths.push_back(VectorPath::kAvx2);
-  if (best == VectorPath::kAvx512) paths.push_back(VectorPath::kAvx512);
-  return paths;
+  return pathsUpTo(bestVectorPath());
 }
 
 void ObstacleDetector::setVectorPath(VectorPath path) {
-  const auto available = availableVectorPaths();
-  if (std::find(available.begin(), available.end(), path) == available.end())
-    throw std::invalid_argument(std::string("this CPU cannot run the ") + toString(path) + " path");
+  requireRunnable(path, bestVectorPath());
   vector_path_ = path;
-}
-
-const char* toString(ObstacleDetector::VectorPath path) {
-  switch (path) {
-    case ObstacleDetector::VectorPath::kBaseline: return "baseline (4 lanes)";
-    case ObstacleDetector::VectorPath::kAvx2: return "avx2 (8 lanes)";
-    case ObstacleDetector::VectorPath::kAvx512: return "avx512 (16 lanes)";
-  }
-  return "unknown";
 }
 
 void ObstacleDetector::detect(const DepthImage& frame, FrameDetection& out, std::vector<PixelClass>* classes) {

@@ -236,8 +236,9 @@ int main(int argc, char** argv) {
       pioneer = std::make_unique<PioneerLink>(p2os_tcp, params);
       spdlog::info("the robot's P2OS side listens on {}", p2os_tcp);
     }
-    spdlog::info("world {} ({} boxes, {} cylinders, {} people), {} mode, seed {}", world.name, world.boxes.size(),
-                 world.cylinders.size(), world.people.size(), mode, seed);
+    spdlog::info("world {} ({} boxes, {} cylinders, {} people), {} mode, seed {}; rendering with the {} path", world.name,
+                 world.boxes.size(), world.cylinders.size(), world.people.size(), mode, seed,
+                 toString(DepthRenderer::bestVectorPath()));
     const bool lockstep = mode == "lockstep";
     const double period_s = 1.0 / config.frame_rate_hz;
     const auto period_us = static_cast<std::int64_t>(std::llround(period_s * 1e6));

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "poleguard/common/depth_image.hpp"
+#include "poleguard/common/vector_path.hpp"
 #include "poleguard/detector/ground_plane.hpp"
 
 namespace poleguard {
@@ -114,7 +115,7 @@ class ObstacleDetector {
   const CalibrationMask& mask() const { return mask_; }
   void setPlane(const GroundPlane& plane);
   // Which instruction set the per-pixel loop uses; every path gives bit-identical results.
-  enum class VectorPath { kBaseline, kAvx2, kAvx512 };
+  using VectorPath = poleguard::VectorPath;
   static VectorPath bestVectorPath();  // the widest this CPU runs
   static std::vector<VectorPath> availableVectorPaths();
   VectorPath vectorPath() const { return vector_path_; }
@@ -177,8 +178,6 @@ class ObstacleDetector {
   std::vector<std::uint64_t> row_bits_;
   std::vector<std::uint32_t> row_ranks_;
 };
-
-const char* toString(ObstacleDetector::VectorPath path);
 
 // Where a floor (or pole) pixel goes in the grid.
 enum class FloorCellRule {

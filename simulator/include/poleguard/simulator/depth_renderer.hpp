@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "poleguard/common/depth_image.hpp"
+#include "poleguard/common/vector_path.hpp"
 
 namespace poleguard {
 
@@ -88,11 +89,21 @@ class DepthRenderer {
 
   const SensorModel& model() const { return model_; }
 
+  // The per-row work is compiled for baseline x86-64 (4 lanes), AVX2 (8) and AVX-512 (16); every
+  // path renders the same bits. A renderer starts on the widest this CPU runs.
+  using VectorPath = poleguard::VectorPath;
+  static VectorPath bestVectorPath();
+  static std::vector<VectorPath> availableVectorPaths();
+  VectorPath vectorPath() const { return vector_path_; }
+  // Throws std::invalid_argument for a path this CPU cannot run.
+  void setVectorPath(VectorPath path);
+
  private:
-  template <typename Sink>
-  void renderRows(const Scene& scene, const CameraPose& pose, std::uint64_t seed, std::int64_t seq, Sink&& sink) const;
+  void renderRows(const Scene& scene, const CameraPose& pose, std::uint64_t seed, std::int64_t seq,
+                  std::uint16_t* raw_out, void (*sink)(void*, int, const float*, const float*), void* sink_context) const;
 
   SensorModel model_;
+  VectorPath vector_path_ = bestVectorPath();
   std::vector<float> gaussian_table_;  // 4096 quantiles of N(0, 1)
   mutable RowWorkers workers_;         // the rows shared with render_threads - 1 helpers
 };
