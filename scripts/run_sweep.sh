@@ -77,13 +77,14 @@ done
 echo "sweep: $total runs ($done_already done already), $jobs at a time, ${duration} s each, into $out"
 remote=()
 [ -z "$sshloginfile" ] || remote=(--sshloginfile "$sshloginfile")
-# Progress: each run prints a line as it ends, numbered here; on a terminal, parallel's bar too.
+# Progress: each run prints a line as it ends, numbered here as it comes (mawk would hold it in its
+# input buffer); on a terminal, parallel's bar too.
 bar=()
 [ -t 2 ] && bar=(--bar)
 status=0
 parallel --will-cite --line-buffer --colsep ' ' --jobs "$jobs" "${remote[@]}" "${bar[@]}" --joblog "$out/joblog.txt" \
   "$root/scripts/sweep_run.sh" "$out" "$duration" {1} {2} {3} {4} < "$jobfile" |
-  awk -v total="$total" '{ printf "sweep [%d/%d] %s\n", ++n, total, $0; fflush() }' || status=$?
+  { n=0; while IFS= read -r line; do n=$((n + 1)); echo "sweep [$n/$total] $line"; done; } || status=$?
 
 # The table, from every finished run of this sweep's choice, in a fixed order.
 {

@@ -26,8 +26,9 @@ sweep_pid=$!
 # A run is done once its folder holds row.csv; a .partial folder (a run still going, or a collided
 # run's rerun for its pictures) holds one before that, and is not counted.
 runs_done() { find "$work/resumed/runs" -name '*.partial' -prune -o -name row.csv -print 2>/dev/null | wc -l; }
+# Each run's progress line shows as it ends, not when the sweep does: the cut waits for one.
 for _ in $(seq 600); do
-  [ "$(runs_done)" -ge 2 ] && break
+  [ "$(runs_done)" -ge 2 ] && grep -q '^sweep \[' "$work/first.log" && break
   sleep 0.1
 done
 kill -TERM "$sweep_pid" 2>/dev/null || true
