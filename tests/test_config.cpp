@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "poleguard/common/process_shell.hpp"
 #include "poleguard/launch/launch_config.hpp"
 #include "poleguard/simulator/simulator_config.hpp"
 
@@ -196,3 +197,22 @@ TEST(RestartPolicy, RestartsAfterTheDelayUntilItCrashesTooOften) {
 
 }  // namespace
 }  // namespace poleguard
+
+// A flood of one kind of warning cannot hide another: each kind has its own limiter.
+TEST(WarningLimiter, AFloodOfOneKindLeavesAnotherKindItsOwnBurst) {
+  EXPECT_EQ(poleguard::warningKind("DEPTH frame 12 rejected: utime went backwards"), "DEPTH frame  rejected");
+  EXPECT_EQ(poleguard::warningKind("DEPTH frame 13 rejected: frozen"), poleguard::warningKind("DEPTH frame 9 rejected: x"));
+  EXPECT_NE(poleguard::warningKind("GROUND_PLANE rejected: bad MAC"),
+            poleguard::warningKind("GROUND_PLANE from 'calibrate' rejected as implausible: it points down"));
+  poleguard::WarningLimiter limiter;
+  std::int64_t suppressed = 0;
+  auto& forged = limiter.forKind("GROUND_PLANE rejected");
+  for (int i = 0; i < 5; ++i) EXPECT_TRUE(forged.allow(1000, &suppressed));
+  EXPECT_FALSE(limiter.forKind("GROUND_PLANE rejected").allow(1000, &suppressed));
+  EXPECT_TRUE(limiter.forKind("GROUND_PLANE from 'x' rejected as implausible").allow(1000, &suppressed));
+  // Kinds beyond the cap share one limiter, so forged names cannot grow it without bound.
+  for (std::size_t i = 0; i < 2 * poleguard::WarningLimiter::kMaxKinds; ++i) limiter.forKind("kind " + std::string(i + 1, 'x'));
+  auto& a = limiter.forKind("yet another");
+  auto& b = limiter.forKind("and one more");
+  EXPECT_EQ(&a, &b);
+}

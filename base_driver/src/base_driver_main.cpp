@@ -73,7 +73,7 @@ class CommandInput {
   BaseLink& link_;
   CommandIntake& intake_;
   ProcessCounters& counters_;
-  LogRateLimiter limit_;
+  WarningLimiter limit_;
   int accepted_this_turn_ = 0;
 };
 

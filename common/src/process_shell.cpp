@@ -24,9 +24,22 @@ std::int64_t steadyClockMicros() {
   return duration_cast<microseconds>(steady_clock::now().time_since_epoch()).count();
 }
 
-void warnLimited(LogRateLimiter& limiter, const std::string& what) {
+std::string warningKind(const std::string& what) {
+  std::string kind;
+  for (char c : what.substr(0, what.find(':')))
+    if (c < '0' || c > '9') kind += c;
+  return kind;
+}
+
+LogRateLimiter& WarningLimiter::forKind(const std::string& kind) {
+  if (auto it = by_kind_.find(kind); it != by_kind_.end()) return it->second;
+  if (by_kind_.size() >= kMaxKinds) return others_;
+  return by_kind_[kind];
+}
+
+void warnLimited(WarningLimiter& limiter, const std::string& what) {
   std::int64_t suppressed = 0;
-  if (!limiter.allow(wallClockMicros(), &suppressed)) return;
+  if (!limiter.forKind(warningKind(what)).allow(wallClockMicros(), &suppressed)) return;
   if (suppressed > 0) spdlog::warn("({} similar messages suppressed)", suppressed);
   spdlog::warn("{}", what);
 }

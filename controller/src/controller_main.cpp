@@ -44,7 +44,7 @@ class ControllerShell {
   lcm::LCM& lcm_;
   ControllerNode& node_;
   auth::Signer signer_;
-  LogRateLimiter log_limit_;
+  WarningLimiter log_limit_;
 };
 
 }  // namespace

@@ -68,7 +68,7 @@ class DetectorShell {
   DetectorNode& node_;
   std::optional<auth::Verifier> plane_verifier_;
   std::int64_t unauthenticated_ = 0, lost_ = 0;
-  LogRateLimiter log_limit_;
+  WarningLimiter log_limit_;
 };
 
 }  // namespace

@@ -42,7 +42,7 @@ struct LatestCommand {
   double linear = 0.0, angular = 0.0;
   std::int64_t utime = -1;
   ProcessCounters counters;
-  LogRateLimiter log_limit;
+  WarningLimiter log_limit;
   void onCommand(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     ++counters.received;
     const IntakeResult result = intake.onMessage(rbuf->data, static_cast<int>(rbuf->data_size), now_us);

@@ -11,10 +11,12 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 write_stack_launch "$build" "$root/worlds/bridges.yaml" 8105 1.5 "SIM_TRUTH|VELOCITY_COMMAND|BASE_STATE"
 "$build/launch/poleguard_launch" "$work/launch.yaml" > "$work/launch.log" 2>&1 &
 launch_pid=$!
+# Timed from the launch log, not from the start: a sanitized build on a busy machine starts slower.
+# The robot is driving 3 s after the controller started, and again 4 s after its restart.
+wait_for_launch_line "controller started (pid" || { cat "$work/launch.log"; fail "the controller never started"; }
 sleep 3
-controller=$(pid_of controller)
-[ -n "$controller" ] || { cat "$work/launch.log"; fail "the controller never started"; }
-kill -KILL "$controller"
+kill -KILL "$(pid_of controller)"
+wait_for_launch_line "controller started (pid [0-9]*, again)" || { cat "$work/launch.log"; fail "the controller was not restarted"; }
 sleep 4
 kill -INT "$launch_pid"
 status=0
@@ -30,8 +32,8 @@ done
 # Commands after the restart: the recording's last VELOCITY_COMMANDs carry recent frames.
 commands=$("$build/tests/poleguard_check_replay_timing" "$work/bus.lcmlog" "$work/bus.lcmlog" VELOCITY_COMMAND \
   VELOCITY_COMMAND 0 any | grep -o '^[0-9]*')
-# At 30 Hz for the 3 s before the kill and again after the restart: a loaded machine or a sanitized
-# build starts the stack slower, so ask for the 1.5 s that any run has at least.
+# At 30 Hz for the 3 s before the kill and the 4 s after the restart: a loaded machine or a sanitized
+# build runs the stack slower, so ask for the 1.5 s that any run has at least.
 [ "$commands" -gt 45 ] || fail "only $commands commands recorded in about 7 s"
 # The base stopped while the controller was down (base_driver's stale-command stop), and drove on.
 "$build/tools/poleguard_scenario_report" --world "$root/worlds/bridges.yaml" --log "$work/bus.lcmlog" \

@@ -58,6 +58,14 @@ YAML
 }
 # pid_of NAME: the pid poleguard_launch last reported for NAME in $work/launch.log.
 pid_of() { grep -o "$1 started (pid [0-9]*" "$work/launch.log" | tail -n 1 | grep -o '[0-9]*$'; }
+# Waits (up to 60 s) until poleguard_launch's log holds a line matching the pattern; false if never.
+wait_for_launch_line() {
+  for _ in $(seq 600); do
+    grep -q "$1" "$work/launch.log" 2> /dev/null && return 0
+    sleep 0.1
+  done
+  return 1
+}
 # stop_launch_unrestarted PID: SIGINT to poleguard_launch, its log printed; fails if it exited with an
 # error or restarted any process meanwhile.
 stop_launch_unrestarted() {

@@ -112,7 +112,7 @@ class Viewer {
   std::optional<ObstacleDetector> detector_;
   bool changed_ = false;
   std::int64_t rejected_ = 0, received_ = 0;
-  LogRateLimiter log_limit_;
+  WarningLimiter log_limit_;
 };
 
 }  // namespace

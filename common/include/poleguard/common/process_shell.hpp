@@ -4,6 +4,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -64,7 +65,23 @@ class LogRateLimiter {
   std::int64_t suppressed_ = 0;
 };
 
-// Logs `what` as a warning unless `limiter` holds it back, saying how many were held back before.
-void warnLimited(LogRateLimiter& limiter, const std::string& what);
+// A LogRateLimiter for each kind of warning, so that a flood of one kind (forged commands, say)
+// cannot hide another (a signed but implausible plane). A warning's kind is its text up to the first
+// ':' with digits left out ("DEPTH frame 12 rejected: ..." and "DEPTH frame 13 rejected: ..." are one
+// kind). At most kMaxKinds kinds are kept; the rest share one limiter.
+class WarningLimiter {
+ public:
+  static constexpr std::size_t kMaxKinds = 64;
+  LogRateLimiter& forKind(const std::string& kind);
+
+ private:
+  std::map<std::string, LogRateLimiter> by_kind_;
+  LogRateLimiter others_;
+};
+std::string warningKind(const std::string& what);
+
+// Logs `what` as a warning unless its kind's limiter holds it back, saying how many of its kind were
+// held back before.
+void warnLimited(WarningLimiter& limiter, const std::string& what);
 
 }  // namespace poleguard
