@@ -25,6 +25,10 @@ mkdir -p "$reports"
 export ASAN_OPTIONS="log_path=$reports/asan:detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="log_path=$reports/ubsan:print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/sanitizer_suppressions.txt:print_suppressions=0"
+# Sanitized processes run several times slower and, two tests at a time on a shared machine, stall
+# for hundreds of ms: the fault tests' time bounds (check_fault_stop) are doubled here; the plain
+# pass checks them as stated.
+export POLEGUARD_TIMING_SLACK=2
 status=0
 skip='^fuzz\.|^scenario\.lose_|^scenario\.sample\.|^scenario\.(open_room\.high_speed|hanging_cables\.normal|bridges\.high_speed|specular_table\.normal)$'
 (cd "$build_dir" && ctest --output-on-failure -j"$(nproc)" -E "$skip" "$@") || status=$?

@@ -4,10 +4,14 @@
 // command must have reached the robot within that long: its wheels began to brake (SIM_TRUTH, a
 // frame's resolution), whether the zero came from the controller or from base_driver's stale stop.
 //   poleguard_check_fault_stop LOG KILL_UTIME ALLOWED_S WITHIN_S [ZERO_WITHIN_S]
+// POLEGUARD_TIMING_SLACK (default 1) multiplies ALLOWED_S and ZERO_WITHIN_S: the sanitized pass sets
+// it, its processes running several times slower and stalling on a shared machine; the plain pass
+// checks the bounds as given.
 #include <lcm/lcm-cpp.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <vector>
 #include <cstdio>
 #include <string>
@@ -28,8 +32,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::int64_t kill = std::stoll(argv[2]);
-  const double allowed = std::stod(argv[3]), within = std::stod(argv[4]);
-  const double zero_within = argc == 6 ? std::stod(argv[5]) : -1.0;
+  const char* slack_text = std::getenv("POLEGUARD_TIMING_SLACK");
+  const double slack = slack_text ? std::stod(slack_text) : 1.0;
+  if (!(slack >= 1.0 && slack <= 5.0))
+    return std::fprintf(stderr, "POLEGUARD_TIMING_SLACK must be in [1, 5], not %s\n", slack_text), 2;
+  if (slack != 1.0) std::printf("time bounds times %.1f (POLEGUARD_TIMING_SLACK)\n", slack);
+  const double allowed = slack * std::stod(argv[3]), within = std::stod(argv[4]);
+  const double zero_within = argc == 6 ? slack * std::stod(argv[5]) : -1.0;
   lcm::LogFile log(argv[1], "r");
   if (!log.good()) return std::fprintf(stderr, "%s: cannot open the LCM log\n", argv[1]), 2;
   // The truth in time order; the zero command's arrival.
