@@ -102,7 +102,6 @@ struct Placed {
   int index;  // box index, or num_boxes + cylinder index
   float radius;
 };
-using RowSink = void (*)(void* context, int v, const float* inverse_depth, const float* gaussian);
 struct FrameJob {
   int width = 0;
   const Scene* scene = nullptr;
@@ -120,7 +119,7 @@ struct FrameJob {
   // goes to sink.
   std::uint16_t* raw_out = nullptr;
   float raw_offset = 0, raw_inverse_slope = 0, raw_sigma = 0, raw_top = 0;
-  RowSink sink = nullptr;
+  DepthRenderer::RowSink sink = nullptr;
   void* sink_context = nullptr;
 };
 
@@ -238,8 +237,7 @@ void DepthRenderer::setVectorPath(VectorPath path) {
 // Renders row by row: raw 11-bit frames into raw_out, anything else row by row into sink(context,
 // v, inverse depth (0: no return), gaussian draws).
 void DepthRenderer::renderRows(const Scene& scene, const CameraPose& pose, std::uint64_t seed, std::int64_t seq,
-                               std::uint16_t* raw_out, void (*sink)(void*, int, const float*, const float*),
-                               void* sink_context) const {
+                               std::uint16_t* raw_out, RowSink sink, void* sink_context) const {
   const auto& k = model_.intrinsics;
   const int width = model_.width, height = model_.height;
   const Eigen::Matrix3d r = pose.cameraToWorldRotation();

@@ -98,9 +98,12 @@ class DepthRenderer {
   // Throws std::invalid_argument for a path this CPU cannot run.
   void setVectorPath(VectorPath path);
 
+  // Takes a rendered row: its index, inverse depths (0: no return) and gaussian draws.
+  using RowSink = void (*)(void* context, int v, const float* inverse_depth, const float* gaussian);
+
  private:
   void renderRows(const Scene& scene, const CameraPose& pose, std::uint64_t seed, std::int64_t seq,
-                  std::uint16_t* raw_out, void (*sink)(void*, int, const float*, const float*), void* sink_context) const;
+                  std::uint16_t* raw_out, RowSink sink, void* sink_context) const;
 
   SensorModel model_;
   VectorPath vector_path_ = bestVectorPath();
