@@ -28,6 +28,15 @@ near_memory:                   # cells seen near the robot, carried along by its
   keep_s: 3.0                  # forgotten after this long unseen (at once where floor is seen)
   region_m: 1.2                # remembered this close to the robot's centre
   horizon_s: 0.4               # a command's arc is checked this far ahead
+odometry_max_age_s: 0.5        # BASE_STATE moves the memory by the measured motion; older or none: the commands do
+recovery:                      # stuck: motion commanded, none measured (or stalled wheels)
+  enabled: true
+  stuck_after_s: 0.6           # that long, commanding at least...
+  stuck_min_command_mps: 0.05  # ...this, while the wheels measure under...
+  stuck_max_speed_mps: 0.02    # ...this: then
+  backoff_mps: 0.1             # back off at this speed...
+  backoff_s: 0.8               # ...for this long, the way it came (unless something is remembered there)
+  turn_rad: 1.0                # and turn in place this far, away from what it remembers
 stale_after_s: 0.2             # no grid or validity for this long: zero command
 frame_period_s: 0.0333
 lcm_url: ""

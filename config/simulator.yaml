@@ -11,6 +11,9 @@ robot:                         # a P3-AT-sized robot with a Kinect at its front
   linear_accel_mps2: 1.0
   linear_decel_mps2: 1.5
   angular_accel_radps2: 6.0
+  odometry_linear_noise: 0.02  # BASE_STATE (without base_driver): each step's motion times 1 + N(0, this)
+  odometry_angular_noise: 0.05
+  odometry_angular_drift_radps: 0.005  # and a slow turn while it moves
 sensor:                        # Kinect v1 (shared/KINECT.md)
   intrinsics: [594.2, 591.0, 339.3, 242.7]
   format: raw_11bit            # or millimetres

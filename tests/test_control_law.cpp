@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "poleguard/controller/control_law.hpp"
 
@@ -277,6 +278,93 @@ TEST(ControlLaw, RateLimitsBoundTheChangeOfTheCommand) {
   const auto cmd = Step{f}(g);
   EXPECT_NEAR(cmd.angular_radps, -5.6, 1e-12);
   EXPECT_NEAR(cmd.linear_mps, 0.8 * 0.125, 1e-12);  // the cell's nearest point is 0.125 m to the left
+}
+
+}  // namespace
+}  // namespace poleguard
+
+namespace poleguard {
+namespace {
+
+// Odometry as base_driver (or the simulator) publishes it, for the frame of `grid`.
+OdometryView odometryAt(const GridView& grid, double x, double linear, bool stalled = false) {
+  OdometryView o;
+  o.x_m = x;
+  o.linear_mps = linear;
+  o.stalled = stalled;
+  o.utime = grid.utime;
+  return o;
+}
+
+TEST(ControlLaw, StuckAgainstSomethingItBacksOffTheWayItCameThenTurnsAway) {
+  // Cruise commanded into a clear box (what it pushes against is in the blind spot), and the
+  // wheels say it does not move: after 0.6 s it backs off for 0.8 s, turns 1 rad, then drives on.
+  Controller c(unlimited());
+  Step step{c};
+  std::vector<VelocityCommand> commands;
+  for (int i = 0; i < 120; ++i) {
+    const GridView g = emptyGrid(i);
+    const bool backing = !commands.empty() && commands.back().linear_mps < 0.0;
+    c.onOdometry(odometryAt(g, 0.0, backing ? -0.1 : 0.0, !backing));
+    commands.push_back(step(g));
+  }
+  // The first recovery: backing, then turning, then the law again (which, still stuck, recovers again).
+  int first_recover = -1, backing = 0, turning = 0, cruising_after = 0;
+  for (int i = 0; i < static_cast<int>(commands.size()); ++i) {
+    const auto& cmd = commands[i];
+    if (cmd.reason == CommandReason::kRecover && first_recover < 0) first_recover = i;
+    if (first_recover < 0) continue;
+    if (cruising_after == 0 && cmd.reason == CommandReason::kRecover && cmd.linear_mps < 0.0) ++backing;
+    if (cruising_after == 0 && cmd.reason == CommandReason::kRecover && cmd.linear_mps == 0.0 && cmd.angular_radps != 0.0)
+      ++turning;
+    if (cmd.reason == CommandReason::kCruise) ++cruising_after;
+  }
+  // Stuck once 0.6 s of commanded motion went unmeasured: frame 18 or 19 (the first command starts it).
+  EXPECT_GE(first_recover, 18);
+  EXPECT_LE(first_recover, 20);
+  EXPECT_NEAR(commands[first_recover].linear_mps, -0.1, 1e-9);
+  EXPECT_NE(commands[first_recover].detail.find("backing off"), std::string::npos) << commands[first_recover].detail;
+  EXPECT_GE(backing, 23);  // 0.8 s at 30 Hz
+  EXPECT_LE(backing, 25);
+  EXPECT_GE(turning, 25);  // 1 rad at 1 rad/s, at least
+  EXPECT_GT(cruising_after, 0);
+}
+
+TEST(ControlLaw, MovingWithTheWheelsIsNotStuckAndWithoutOdometryNothingIsAssumed) {
+  Controller moving(unlimited());
+  Step step{moving};
+  for (int i = 0; i < 60; ++i) {
+    const GridView g = emptyGrid(i);
+    moving.onOdometry(odometryAt(g, 0.2 * i * kFrame * 1e-6, 0.2));
+    EXPECT_EQ(step(g).reason, CommandReason::kCruise) << i;
+  }
+  Controller blind_to_wheels(unlimited());
+  Step step2{blind_to_wheels};
+  for (int i = 0; i < 60; ++i) EXPECT_EQ(step2(emptyGrid(i)).reason, CommandReason::kCruise) << i;
+}
+
+TEST(ControlLaw, OdometryGivesTheMotionInTheRobotsOldFrame) {
+  // From (1, 2) heading 90 deg to (1, 2.5) heading 135 deg: 0.5 m forward, nothing sideways, 45 deg left.
+  OdometryView a, b;
+  a.x_m = 1.0;
+  a.y_m = 2.0;
+  a.theta_rad = M_PI / 2;
+  b.x_m = 1.0;
+  b.y_m = 2.5;
+  b.theta_rad = 3 * M_PI / 4;
+  const Motion m = motionBetween(a, b);
+  EXPECT_NEAR(m.x, 0.5, 1e-12);
+  EXPECT_NEAR(m.y, 0.0, 1e-12);
+  EXPECT_NEAR(m.theta, M_PI / 4, 1e-12);
+  // Across the +-pi seam the turn is the short way round; sideways slip shows as y.
+  a.theta_rad = 3.1;
+  b.theta_rad = -3.1;
+  b.x_m = 1.0 + 0.1 * std::sin(3.1);  // 0.1 m to the robot's right: (sin, -cos) of its heading
+  b.y_m = 2.0 - 0.1 * std::cos(3.1);
+  const Motion n = motionBetween(a, b);
+  EXPECT_NEAR(n.theta, 2 * M_PI - 6.2, 1e-12);
+  EXPECT_NEAR(n.x, 0.0, 1e-12);
+  EXPECT_NEAR(n.y, -0.1, 1e-12);
 }
 
 }  // namespace

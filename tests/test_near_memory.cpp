@@ -21,12 +21,12 @@ GridView gridWith(std::initializer_list<std::pair<int, int>> occupied) {
 TEST(NearMemory, CellsMoveWithTheRobotsCommands) {
   NearMemory m{NearMemoryParams{}};
   // Cell (5, 20): centre (0.6875, 0.0625), 0.9075 m ahead of the robot's centre.
-  m.update(gridWith({{5, 20}}), 0.0, 0.0, 0.0, 0);
+  m.update(gridWith({{5, 20}}), arcMotion(0.0, 0.0, 0.0), 0);
   EXPECT_EQ(m.size(), 1u);
   EXPECT_FALSE(m.sweepHits(0.2, 0.0));  // 8 cm of the 0.565 m to the grown front
   // 0.5 m on (out of the camera's near range now, the grid empty): 0.4075 m ahead of the centre,
   // 6.5 cm beyond the grown front. 0.2 m/s for 0.4 s covers 8 cm, 0.1 m/s 4 cm.
-  m.update(gridWith({}), 0.5, 0.0, 1.0, 1'000'000);
+  m.update(gridWith({}), arcMotion(0.5, 0.0, 1.0), 1'000'000);
   EXPECT_EQ(m.size(), 1u);
   EXPECT_TRUE(m.sweepHits(0.2, 0.0));
   EXPECT_FALSE(m.sweepHits(0.1, 0.0));
@@ -39,8 +39,8 @@ TEST(NearMemory, ATurnThatSwingsACornerIntoACellIsCaughtAndTheOtherWayIsNot) {
   // robot's centre: 1.5 cm ahead of the grown front, right of the axis, 41 deg off it, 0.475 m out,
   // inside the 0.484 m the grown corners reach. Turning left swings the front-right corner's
   // diagonal (-45 deg) through it; turning right takes it away.
-  m.update(gridWith({{4, 17}}), 0.0, 0.0, 0.0, 0);
-  m.update(gridWith({}), 0.425, 0.0, 1.0, 1'000'000);
+  m.update(gridWith({{4, 17}}), arcMotion(0.0, 0.0, 0.0), 0);
+  m.update(gridWith({}), arcMotion(0.425, 0.0, 1.0), 1'000'000);
   EXPECT_TRUE(m.sweepHits(0.0, 1.0));
   EXPECT_FALSE(m.sweepHits(0.0, -1.0));
   EXPECT_TRUE(m.sweepHits(0.2, 0.0));  // straight on takes the front into it
@@ -48,9 +48,9 @@ TEST(NearMemory, ATurnThatSwingsACornerIntoACellIsCaughtAndTheOtherWayIsNot) {
   // by its rear-right corner (-131 deg). Driving on leaves it behind; turning left on swings that
   // corner's diagonal (-135 deg) into it, turning right takes the corner away.
   NearMemory q{NearMemoryParams{}};
-  q.update(gridWith({{4, 17}}), 0.0, 0.0, 0.0, 0);
-  q.update(gridWith({}), 0.425, 0.0, 1.0, 1'000'000);
-  q.update(gridWith({}), 0.0, M_PI / 2, 1.0, 2'000'000);
+  q.update(gridWith({{4, 17}}), arcMotion(0.0, 0.0, 0.0), 0);
+  q.update(gridWith({}), arcMotion(0.425, 0.0, 1.0), 1'000'000);
+  q.update(gridWith({}), arcMotion(0.0, M_PI / 2, 1.0), 2'000'000);
   EXPECT_FALSE(q.sweepHits(0.2, 0.0));
   EXPECT_TRUE(q.sweepHits(0.0, 1.0));
   EXPECT_FALSE(q.sweepHits(0.0, -1.0));
@@ -61,15 +61,15 @@ TEST(NearMemory, ACellNotSeenAgainIsForgottenAfterKeepSAndFarOnesAreNotKept) {
   p.keep_s = 2.0;
   NearMemory m{p};
   // (5, 20) is near; (20, 20), 2.7 m ahead, is beyond region_m (1.2 m) and never kept.
-  m.update(gridWith({{5, 20}, {20, 20}}), 0.0, 0.0, 0.0, 0);
+  m.update(gridWith({{5, 20}, {20, 20}}), arcMotion(0.0, 0.0, 0.0), 0);
   EXPECT_EQ(m.size(), 1u);
-  m.update(gridWith({}), 0.0, 0.0, 1.0, 2'000'000);
+  m.update(gridWith({}), arcMotion(0.0, 0.0, 1.0), 2'000'000);
   EXPECT_EQ(m.size(), 1u);
-  m.update(gridWith({}), 0.0, 0.0, 1.0, 2'000'001);
+  m.update(gridWith({}), arcMotion(0.0, 0.0, 1.0), 2'000'001);
   EXPECT_EQ(m.size(), 0u);
   // Seen again, it is remembered afresh, once.
-  m.update(gridWith({{5, 20}}), 0.0, 0.0, 0.0, 3'000'000);
-  m.update(gridWith({{5, 20}}), 0.0, 0.0, 0.0, 3'033'000);
+  m.update(gridWith({{5, 20}}), arcMotion(0.0, 0.0, 0.0), 3'000'000);
+  m.update(gridWith({{5, 20}}), arcMotion(0.0, 0.0, 0.0), 3'033'000);
   EXPECT_EQ(m.size(), 1u);
 }
 

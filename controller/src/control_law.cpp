@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace poleguard {
@@ -18,6 +19,7 @@ const char* toString(CommandReason reason) {
     case CommandReason::kBlindTurn: return "blind turn";
     case CommandReason::kStale: return "stale input stop";
     case CommandReason::kStop: return "stop";
+    case CommandReason::kRecover: return "recovering";
   }
   return "unknown";
 }
@@ -57,6 +59,84 @@ void Controller::onValidity(ValidityView validity, std::int64_t now_us) {
   validity_ = validity;
   validity_received_us_ = now_us;
   matchInputs(now_us);
+}
+
+void Controller::onOdometry(const OdometryView& odometry) { odometry_ = odometry; }
+
+Motion motionBetween(const OdometryView& a, const OdometryView& b) {
+  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
+  const double c = std::cos(a.theta_rad), s = std::sin(a.theta_rad);
+  return {c * dx + s * dy, -s * dx + c * dy, std::remainder(b.theta_rad - a.theta_rad, 2.0 * M_PI)};
+}
+
+Motion Controller::motionSinceUpdate(std::int64_t frame_utime, std::int64_t now_us, double since_s) {
+  // The odometry pose at the frame's capture time: the newest reading, carried on by its measured
+  // speeds for the little time between them (base_driver reads the base 10 times a second).
+  std::optional<OdometryView> at_frame;
+  const auto max_age_us = static_cast<std::int64_t>(params_.odometry_max_age_s * 1e6);
+  if (odometry_ && now_us - odometry_->utime <= max_age_us) {
+    OdometryView o = *odometry_;
+    const double dt = std::clamp((frame_utime - o.utime) * 1e-6, 0.0, 0.2);
+    o.x_m += o.linear_mps * std::cos(o.theta_rad) * dt;
+    o.y_m += o.linear_mps * std::sin(o.theta_rad) * dt;
+    o.theta_rad += o.angular_radps * dt;
+    at_frame = o;
+  }
+  Motion moved;
+  if (at_frame && odometry_at_update_) {
+    moved = motionBetween(*odometry_at_update_, *at_frame);
+  } else {
+    moved = arcMotion(last_linear_, last_angular_, since_s);
+  }
+  odometry_at_update_ = at_frame;
+  return moved;
+}
+
+std::optional<VelocityCommand> Controller::recovery(const GridView& grid, std::int64_t now_us, double since_s) {
+  if (!params_.recover_when_stuck) return std::nullopt;
+  VelocityCommand c;
+  c.reason = CommandReason::kRecover;
+  c.utime = grid.utime;
+  c.seq = grid.seq;
+  if (recovery_ == Recovery::kNone) {
+    // Stuck: motion commanded, the wheels still (or stalled), for stuck_after_s.
+    const bool fresh = odometry_ && now_us - odometry_->utime <= static_cast<std::int64_t>(params_.odometry_max_age_s * 1e6);
+    const bool commanding = std::abs(last_linear_) >= params_.stuck_min_command_mps;
+    const bool still = fresh && (std::abs(odometry_->linear_mps) <= params_.stuck_max_speed_mps || odometry_->stalled);
+    if (!(commanding && still)) {
+      stuck_since_us_.reset();
+      return std::nullopt;
+    }
+    if (!stuck_since_us_) stuck_since_us_ = now_us;
+    if (now_us - *stuck_since_us_ < static_cast<std::int64_t>(params_.stuck_after_s * 1e6)) return std::nullopt;
+    stuck_since_us_.reset();
+    recovery_ = Recovery::kBackingOff;
+    recovery_since_us_ = now_us;
+    recovery_direction_ = turnSide(grid, std::nullopt);
+    recovery_turned_rad_ = 0.0;
+  }
+  if (recovery_ == Recovery::kBackingOff) {
+    const bool done = now_us - recovery_since_us_ >= static_cast<std::int64_t>(params_.backoff_s * 1e6);
+    const bool blocked = memory_.sweepHits(-params_.backoff_mps, 0.0);
+    if (!done && !blocked) {
+      c.linear_mps = -params_.backoff_mps;
+      c.detail = "stuck: commanded motion, none measured: backing off the way it came";
+      return c;
+    }
+    recovery_ = Recovery::kTurning;
+    recovery_since_us_ = now_us;
+  }
+  recovery_turned_rad_ += std::abs(last_angular_) * since_s;
+  if (recovery_turned_rad_ >= params_.recover_turn_rad) {
+    recovery_ = Recovery::kNone;
+    return std::nullopt;
+  }
+  c.angular_radps = recovery_direction_ * params_.blind_turn_radps;
+  char detail[96];
+  std::snprintf(detail, sizeof detail, "stuck: turning away, %.0f of %.0f deg", recovery_turned_rad_ * 180 / M_PI,
+                params_.recover_turn_rad * 180 / M_PI);
+  c.detail = detail;
+  return c;
 }
 
 void Controller::matchInputs(std::int64_t now_us) {
@@ -111,9 +191,15 @@ VelocityCommand Controller::lawFor(const GridView& grid, const ValidityView& val
   VelocityCommand wanted;
   wanted.utime = grid.utime;
   wanted.seq = grid.seq;
-  // Where the robot has gone since the last command, by that command; then what is near now.
+  // Where the robot has gone since the last command, by its odometry (or that command); then what
+  // is near now.
   const double since_s = last_update_us_ ? std::max<std::int64_t>(0, now_us - *last_update_us_) * 1e-6 : 0.0;
-  memory_.update(grid, last_linear_, last_angular_, since_s, now_us);
+  memory_.update(grid, motionSinceUpdate(grid.utime, now_us, since_s), now_us);
+  if (auto recovering = recovery(grid, now_us, since_s)) {
+    const VelocityCommand safe = guarded(*recovering);
+    if (safe.linear_mps != 0.0 || safe.angular_radps != 0.0) return rateLimited(safe, now_us);
+    recovery_ = Recovery::kNone;  // no way out that touches nothing: the law decides again
+  }
 
   const bool blind = validity.invalid_ratio > params_.blind_invalid_ratio;
   if (blind_turn_begun_) blind_turned_rad_ += std::abs(last_angular_) * since_s;

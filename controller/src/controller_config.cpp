@@ -67,6 +67,18 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     m.finish();
   }
   p.frame_period_s = r.getInRange("frame_period_s", p.frame_period_s, 0.001, 1.0);
+  p.odometry_max_age_s = r.getInRange("odometry_max_age_s", p.odometry_max_age_s, 0.0, 5.0);
+  {
+    ConfigReader k = r.child("recovery");
+    p.recover_when_stuck = k.get<bool>("enabled", p.recover_when_stuck);
+    p.stuck_after_s = k.getInRange("stuck_after_s", p.stuck_after_s, 0.1, 10.0);
+    p.stuck_min_command_mps = k.getInRange("stuck_min_command_mps", p.stuck_min_command_mps, 0.0, 1.0);
+    p.stuck_max_speed_mps = k.getInRange("stuck_max_speed_mps", p.stuck_max_speed_mps, 0.0, 0.5);
+    p.backoff_mps = k.getInRange("backoff_mps", p.backoff_mps, 0.0, 0.5);
+    p.backoff_s = k.getInRange("backoff_s", p.backoff_s, 0.0, 10.0);
+    p.recover_turn_rad = k.getInRange("turn_rad", p.recover_turn_rad, 0.0, 2 * M_PI);
+    k.finish();
+  }
   if (p.min_avoid_angular_radps > p.max_angular_radps)
     r.fail("min_avoid_angular_radps", "must not exceed max_angular_radps");
   c.lcm_url = r.get<std::string>("lcm_url", "");

@@ -26,6 +26,11 @@ class ControllerShell {
     node_.onValidity(rbuf->data, static_cast<int>(rbuf->data_size), wallClockMicros(), &problem);
     afterInput(problem);
   }
+  void onBaseState(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    std::string problem;
+    node_.onBaseState(rbuf->data, static_cast<int>(rbuf->data_size), wallClockMicros(), &problem);
+    if (!problem.empty()) warnLimited(log_limit_, problem);
+  }
   void publishDue() {
     const std::int64_t wall_us = wallClockMicros();
     if (auto command = node_.poll(wall_us)) publish(*command, node_.now(wall_us));
@@ -71,6 +76,7 @@ int main(int argc, char** argv) {
     ControllerShell shell(*lcm, node, std::move(signer));
     lcm->subscribe(channels::kObstacleGrid, &ControllerShell::onGrid, &shell);
     lcm->subscribe(channels::kDepthValidity, &ControllerShell::onValidity, &shell);
+    lcm->subscribe(channels::kBaseState, &ControllerShell::onBaseState, &shell);
     StatusReporter status(*lcm, "controller", static_cast<std::int64_t>(config.status_period_s * 1e6));
     installStopSignalHandlers();
     const int wait_ms = std::max(1, static_cast<int>(config.stale_check_period_s * 1000));

@@ -49,7 +49,8 @@ velocity_command_t commandToMessage(const VelocityCommand& c) {
                 int(CommandReason::kBlindStop) == velocity_command_t::REASON_BLIND_STOP &&
                 int(CommandReason::kBlindTurn) == velocity_command_t::REASON_BLIND_TURN &&
                 int(CommandReason::kStale) == velocity_command_t::REASON_STALE &&
-                int(CommandReason::kStop) == velocity_command_t::REASON_STOP);
+                int(CommandReason::kStop) == velocity_command_t::REASON_STOP &&
+                int(CommandReason::kRecover) == velocity_command_t::REASON_RECOVER);
   return msg;
 }
 

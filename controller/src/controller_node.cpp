@@ -1,8 +1,10 @@
 #include "poleguard/controller/controller_node.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "poleguard/common/message_checks.hpp"
+#include "poleguard/base_state_t.hpp"
 #include "poleguard/controller/controller_messages.hpp"
 
 namespace poleguard {
@@ -53,6 +55,29 @@ void ControllerNode::onValidity(const void* data, int size, std::int64_t now_us,
   }
   latest_input_utime_ = std::max(latest_input_utime_, msg.utime);
   controller_.onValidity(validity, now(now_us));
+}
+
+void ControllerNode::onBaseState(const void* data, int size, std::int64_t now_us, std::string* problem) {
+  ++counters_.received;
+  base_state_t msg;
+  if (!decodeMessage(msg, data, size)) {
+    ++counters_.rejected;
+    *problem = "BASE_STATE message of " + std::to_string(size) + " bytes does not decode";
+    return;
+  }
+  if (!std::isfinite(msg.x_m) || !std::isfinite(msg.y_m) || !std::isfinite(msg.theta_rad) ||
+      !std::isfinite(msg.linear_mps) || !std::isfinite(msg.angular_radps) || std::abs(msg.linear_mps) > 10.0f ||
+      std::abs(msg.angular_radps) > 50.0f) {
+    ++counters_.rejected;
+    *problem = "BASE_STATE rejected: its odometry holds NaN, Inf or speeds no base has";
+    return;
+  }
+  if (msg.link_state != base_state_t::LINK_CONNECTED || !base_order_.accept(msg.utime, now(now_us))) {
+    ++counters_.dropped;  // the base is not talking (its last odometry is old), or the message is
+    return;
+  }
+  controller_.onOdometry({msg.x_m, msg.y_m, msg.theta_rad, msg.linear_mps, msg.angular_radps,
+                          msg.stall_left || msg.stall_right, msg.utime});
 }
 
 std::optional<velocity_command_t> ControllerNode::poll(std::int64_t wall_us) {

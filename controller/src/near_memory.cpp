@@ -23,13 +23,17 @@ void arcPose(double v, double w, double t, double& x, double& y, double& theta) 
 }
 }  // namespace
 
-void NearMemory::update(const GridView& grid, double linear_mps, double angular_radps, double dt_s,
-                        std::int64_t now_us) {
+Motion arcMotion(double linear_mps, double angular_radps, double t_s) {
+  Motion m;
+  if (t_s > 0.0) arcPose(linear_mps, angular_radps, t_s, m.x, m.y, m.theta);
+  return m;
+}
+
+void NearMemory::update(const GridView& grid, const Motion& moved, std::int64_t now_us) {
   half_cell_m_ = grid.cell_size_m / 2.0;
   const double c = params_.centre_behind_origin_m;
-  if (dt_s > 0.0 && (linear_mps != 0.0 || angular_radps != 0.0)) {
-    double mx, my, mt;
-    arcPose(linear_mps, angular_radps, dt_s, mx, my, mt);
+  if (!moved.none()) {
+    const double mx = moved.x, my = moved.y, mt = moved.theta;
     const double cos_t = std::cos(mt), sin_t = std::sin(mt);
     for (Cell& cell : cells_) {
       // Into the centre's old frame, then into its new one: p' = R(-theta) (p - m).

@@ -90,7 +90,8 @@ double footprintDistanceToCircle(const RobotParams& robot, const RobotState& sta
 }
 
 Simulation::Simulation(World world, RobotParams robot, SensorModel sensor, std::uint64_t seed)
-    : world_(std::move(world)), robot_(robot), renderer_(sensor), seed_(seed) {
+    : world_(std::move(world)), robot_(robot), renderer_(sensor), seed_(seed),
+      odometry_random_(seed * 0x9E3779B97F4A7C15ull + 0x0D0E7E5ull) {
   truth_.robot.x = world_.robot_start.x();
   truth_.robot.y = world_.robot_start.y();
   truth_.robot.theta = world_.robot_start.z();
@@ -290,6 +291,26 @@ void Simulation::advance(double commanded_linear, double commanded_angular, doub
     movePeople(dt);
   }
   time_s_ += dt_s;
+  // The wheels: the step's true motion, with noise drawn per step (splitmix64; Box-Muller).
+  {
+    auto uniform = [&] {
+      std::uint64_t z = (odometry_random_ += 0x9E3779B97F4A7C15ull);
+      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+      z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+      return (static_cast<double>((z ^ (z >> 31)) >> 11) + 0.5) * 0x1.0p-53;
+    };
+    const double radius = std::sqrt(-2.0 * std::log(uniform())), angle = 2.0 * M_PI * uniform();
+    const double n1 = radius * std::cos(angle), n2 = radius * std::sin(angle);
+    Odometry& o = truth_.odometry;
+    o.linear_mps = truth_.robot.linear_mps * (1.0 + robot_.odometry_linear_noise * n1);
+    o.angular_radps = truth_.robot.angular_radps * (1.0 + robot_.odometry_angular_noise * n2) +
+                      (truth_.robot.angular_radps != 0.0 || truth_.robot.linear_mps != 0.0 ? robot_.odometry_angular_drift_radps : 0.0);
+    const double mid = o.theta + o.angular_radps * dt_s / 2;
+    o.x += o.linear_mps * std::cos(mid) * dt_s;
+    o.y += o.linear_mps * std::sin(mid) * dt_s;
+    o.theta = std::remainder(o.theta + o.angular_radps * dt_s, 2 * M_PI);
+    o.stalled = blocked_any;
+  }
   truth_.in_collision = blocked_any;
   truth_.clearance_m = bodyClearance(truth_.robot);
   // Under something the robot could not pass if it were taller.

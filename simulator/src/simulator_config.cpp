@@ -20,6 +20,9 @@ SimulatorConfig loadSimulatorConfig(ConfigReader r) {
     p.linear_accel_mps2 = robot.getInRange("linear_accel_mps2", p.linear_accel_mps2, 0.01, 20.0);
     p.linear_decel_mps2 = robot.getInRange("linear_decel_mps2", p.linear_decel_mps2, 0.01, 20.0);
     p.angular_accel_radps2 = robot.getInRange("angular_accel_radps2", p.angular_accel_radps2, 0.01, 100.0);
+    p.odometry_linear_noise = robot.getInRange("odometry_linear_noise", p.odometry_linear_noise, 0.0, 0.5);
+    p.odometry_angular_noise = robot.getInRange("odometry_angular_noise", p.odometry_angular_noise, 0.0, 0.5);
+    p.odometry_angular_drift_radps = robot.getInRange("odometry_angular_drift_radps", p.odometry_angular_drift_radps, -0.5, 0.5);
     robot.finish();
   }
   {

@@ -23,6 +23,7 @@
 #include "poleguard/common/process_shell.hpp"
 #include "poleguard/detector/calibration.hpp"
 #include "poleguard/detector/plane_file.hpp"
+#include "poleguard/base_state_t.hpp"
 #include "poleguard/sim_truth_t.hpp"
 #include "poleguard/simulator/simulator_config.hpp"
 #include "poleguard/simulator/world_file.hpp"
@@ -105,6 +106,23 @@ class PioneerLink {
   p2os::EmulatedPioneer robot_;
   int listener_ = -1, client_ = -1;
 };
+
+// The wheels' odometry as base_driver would publish it, when the simulator is the base.
+base_state_t baseStateMessage(const Simulation& sim, std::int64_t utime) {
+  const Odometry& o = sim.truth().odometry;
+  base_state_t m{};
+  m.utime = utime;
+  m.x_m = o.x;
+  m.y_m = o.y;
+  m.theta_rad = o.theta;
+  m.linear_mps = static_cast<float>(o.linear_mps);
+  m.angular_radps = static_cast<float>(o.angular_radps);
+  m.battery_v = 12.5f;
+  m.stall_left = m.stall_right = o.stalled;
+  m.motors_enabled = true;
+  m.link_state = base_state_t::LINK_CONNECTED;
+  return m;
+}
 
 sim_truth_t truthMessage(const Simulation& sim, std::int64_t utime, std::int64_t seq) {
   const auto& t = sim.truth();
@@ -270,6 +288,13 @@ int main(int argc, char** argv) {
       const std::int64_t utime = lockstep ? kStartUtime + seq * period_us : wallClockMicros();
       frame.utime = utime;
       frame.seq = seq;  // a frozen camera still counts its frames
+      if (!pioneer) {
+        // The base's odometry as of this frame, before the frame: the controller has it when the
+        // frame's grid arrives (with base_driver in the loop, base_driver publishes it).
+        const base_state_t base = baseStateMessage(sim, utime);
+        lcm->publish(channels::kBaseState, &base);
+        ++counters.published;
+      }
       bool dropped = false;
       if (!no_depth) {
         depthToMessage(frame, compression, depth_msg);

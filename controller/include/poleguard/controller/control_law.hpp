@@ -22,6 +22,17 @@ struct GridView {
   std::int64_t seq = 0;
 };
 
+// BASE_STATE as the controller needs it: the wheels' odometry (odometry frame) and whether they stall.
+struct OdometryView {
+  double x_m = 0.0, y_m = 0.0, theta_rad = 0.0;
+  double linear_mps = 0.0, angular_radps = 0.0;  // measured
+  bool stalled = false;
+  std::int64_t utime = 0;  // when the base's status was read
+};
+
+// How the robot moved from odometry reading a to b, in a's frame (forward, left, turned the short way).
+Motion motionBetween(const OdometryView& a, const OdometryView& b);
+
 struct ValidityView {
   double invalid_ratio = 0.0;
   std::int64_t utime = 0;  // source frame
@@ -35,6 +46,7 @@ enum class CommandReason : std::int8_t {
   kBlindTurn = 3,  // too much invalid depth: turning in place
   kStale = 4,      // inputs missing, old or from different frames
   kStop = 5,       // stopped on request or at shutdown
+  kRecover = 6,    // stuck (commanded motion, none measured): backing off, then turning away
 };
 const char* toString(CommandReason reason);
 
@@ -81,6 +93,19 @@ struct ControllerParams {
   bool guard_sweep = true;
   NearMemoryParams near_memory;
   double frame_period_s = 1.0 / 30.0;  // the step the rate limits allow before any earlier command
+  // Odometry (BASE_STATE) moves the near memory by the robot's measured motion; older than this, or
+  // none, and the commands given stand in for it.
+  double odometry_max_age_s = 0.5;
+  // Stuck: commanded at least stuck_min_command_mps for stuck_after_s while the wheels measure under
+  // stuck_max_speed_mps (or stall). Then back off along the way it came for backoff_s (unless the
+  // memory holds something behind), and turn in place recover_turn_rad away from what it remembers.
+  bool recover_when_stuck = true;
+  double stuck_after_s = 0.6;
+  double stuck_min_command_mps = 0.05;
+  double stuck_max_speed_mps = 0.02;
+  double backoff_mps = 0.1;
+  double backoff_s = 0.8;
+  double recover_turn_rad = 1.0;
 };
 
 // Occupied cells (obstacle or pole) whose centre lies in the box.
@@ -97,6 +122,8 @@ class Controller {
 
   void onGrid(GridView grid, std::int64_t now_us);
   void onValidity(ValidityView validity, std::int64_t now_us);
+  // The base's odometry: the robot's measured motion, and whether it moves at all.
+  void onOdometry(const OdometryView& odometry);
   // The command for now: the control law on the newest frame whose grid and validity ratio have both
   // arrived, if that was within stale_after_s; otherwise a zero command with reason kStale.
   VelocityCommand update(std::int64_t now_us);
@@ -114,6 +141,10 @@ class Controller {
   VelocityCommand rateLimited(VelocityCommand wanted, std::int64_t now_us);
   // The wanted command, or the nearest one whose sweep touches nothing remembered.
   VelocityCommand guarded(VelocityCommand wanted) const;
+  // How the robot moved since the last update: by odometry when it is fresh, else by the commands.
+  Motion motionSinceUpdate(std::int64_t frame_utime, std::int64_t now_us, double since_s);
+  // The recovery's command while one is under way (stuck, or backing off, or turning away).
+  std::optional<VelocityCommand> recovery(const GridView& grid, std::int64_t now_us, double since_s);
 
   ControllerParams params_;
   void matchInputs(std::int64_t now_us);
@@ -136,6 +167,13 @@ class Controller {
   int turnSide(const GridView& grid, const std::optional<BoxOccupancy>& box) const;
   std::optional<std::int64_t> last_update_us_;
   NearMemory memory_;
+  std::optional<OdometryView> odometry_;            // the newest
+  std::optional<OdometryView> odometry_at_update_;  // where the robot was, by odometry, at the last update
+  std::optional<std::int64_t> stuck_since_us_;
+  enum class Recovery { kNone, kBackingOff, kTurning } recovery_ = Recovery::kNone;
+  std::int64_t recovery_since_us_ = 0;
+  double recovery_turned_rad_ = 0.0;
+  int recovery_direction_ = 1;
 };
 
 }  // namespace poleguard

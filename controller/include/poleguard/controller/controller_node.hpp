@@ -42,6 +42,8 @@ class ControllerNode {
   // as is one whose utime goes back (dropped).
   void onGrid(const void* data, int size, std::int64_t now_us, std::string* problem);
   void onValidity(const void* data, int size, std::int64_t now_us, std::string* problem);
+  // BASE_STATE: the odometry, while the base's link is up.
+  void onBaseState(const void* data, int size, std::int64_t now_us, std::string* problem);
   // The command to publish now, if any: one per frame whose grid and validity have both arrived,
   // and, while the inputs are stale, a zero command every stale_check_period_s.
   std::optional<velocity_command_t> poll(std::int64_t now_us);
@@ -57,7 +59,7 @@ class ControllerNode {
   ControllerCounters counters_;
   std::optional<std::int64_t> last_stale_publish_us_;
   std::int64_t latest_input_utime_ = 0;
-  InputOrder grid_order_, validity_order_;
+  InputOrder grid_order_, validity_order_, base_order_;
 };
 
 // Replay: each frame's grid and validity reach the node `latency_us` after the frame's capture time,

@@ -11,6 +11,14 @@ namespace poleguard {
 
 struct GridView;
 
+// How the robot's centre moved between two frames, in its old frame: forward x, left y, turned theta.
+struct Motion {
+  double x = 0.0, y = 0.0, theta = 0.0;
+  bool none() const { return x == 0.0 && y == 0.0 && theta == 0.0; }
+};
+// Driving (v, w) for t: an arc, or a line.
+Motion arcMotion(double linear_mps, double angular_radps, double t_s);
+
 struct NearMemoryParams {
   // The footprint, in the grid's frame (origin on the floor under the sensor, x forward, y left).
   double centre_behind_origin_m = 0.22;  // the robot's centre (its turning point) is this far behind
@@ -27,10 +35,10 @@ class NearMemory {
  public:
   explicit NearMemory(NearMemoryParams params) : params_(params) {}
 
-  // The robot moved under (linear, angular) for dt_s: remembered cells move the other way. Then the
-  // grid of now: its occupied cells (obstacles, poles) near the robot are remembered as of now_us,
-  // and cells older than keep_s or farther than region_m are dropped.
-  void update(const GridView& grid, double linear_mps, double angular_radps, double dt_s, std::int64_t now_us);
+  // The robot moved by `moved` (by its odometry, or by its commands when it has none): remembered
+  // cells move the other way. Then the grid of now: its occupied cells (obstacles, poles) near the
+  // robot are remembered as of now_us, and cells older than keep_s or farther than region_m are dropped.
+  void update(const GridView& grid, const Motion& moved, std::int64_t now_us);
   // Whether driving (linear, angular) for horizon_s brings the footprint, grown by half a cell and
   // the margin, over a remembered cell's centre.
   bool sweepHits(double linear_mps, double angular_radps) const;

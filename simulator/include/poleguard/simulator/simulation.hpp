@@ -59,6 +59,19 @@ struct RobotParams {
   double linear_accel_mps2 = 1.0;
   double linear_decel_mps2 = 1.5;
   double angular_accel_radps2 = 6.0;
+  // Its wheel odometry (BASE_STATE when no base_driver is in the loop): the true motion of each step
+  // scaled by 1 + a normal draw of these shares (wheel slip, tyre wear), and a slow turn drift.
+  double odometry_linear_noise = 0.02;
+  double odometry_angular_noise = 0.05;
+  double odometry_angular_drift_radps = 0.005;
+};
+
+// What the wheels say: the pose integrated from the measured speeds, in the odometry frame (the
+// start pose, x forward), and whether they are stalled (pushing against something).
+struct Odometry {
+  double x = 0.0, y = 0.0, theta = 0.0;
+  double linear_mps = 0.0, angular_radps = 0.0;
+  bool stalled = false;
 };
 
 struct RobotState {
@@ -83,6 +96,7 @@ struct SimulationTruth {
   bool in_collision = false;     // the robot pushed into an obstacle during the last step
   int collisions_total = 0;      // entries into contact
   ObstacleRef contact;           // what the latest contact was with (kNone before the first)
+  Odometry odometry;
   double distance_travelled_m = 0.0;
   bool under_passable = false;   // the body is under something higher than it
 };
@@ -132,6 +146,7 @@ class Simulation {
   double time_s_ = 0.0;
   SimulationTruth truth_;
   bool contact_ = false;  // the last substep pushed against an obstacle
+  std::uint64_t odometry_random_;
   std::vector<PersonState> people_;
 };
 
