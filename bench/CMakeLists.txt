@@ -10,3 +10,6 @@ target_compile_definitions(poleguard_renderer_bench PRIVATE POLEGUARD_SOURCE_DIR
 
 add_executable(poleguard_message_auth_bench message_auth_bench.cpp)
 target_link_libraries(poleguard_message_auth_bench PRIVATE poleguard::message_auth benchmark::benchmark)
+
+add_executable(poleguard_local_map_bench local_map_bench.cpp)
+target_link_libraries(poleguard_local_map_bench PRIVATE poleguard::controller_core benchmark::benchmark)

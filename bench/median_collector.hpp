@@ -19,4 +19,16 @@ class MedianCollector : public benchmark::ConsoleReporter {
   }
 };
 
+// Takes `flag` out of argv (before benchmark::Initialize sees it): the arguments left, and whether
+// it was there.
+inline std::vector<char*> withoutFlag(int argc, char** argv, const std::string& flag, bool& present) {
+  std::vector<char*> args;
+  present = false;
+  for (int i = 0; i < argc; ++i) {
+    if (argv[i] == flag) present = true;
+    else args.push_back(argv[i]);
+  }
+  return args;
+}
+
 }  // namespace poleguard

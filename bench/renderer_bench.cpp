@@ -70,11 +70,7 @@ constexpr double kTargetFramesPerS = 300.0;
 int main(int argc, char** argv) {
   // --check: exit 1 when a world's median misses 300 frames/s on one core (run under taskset -c 0).
   bool check = false;
-  std::vector<char*> args;
-  for (int i = 0; i < argc; ++i) {
-    if (std::string(argv[i]) == "--check") check = true;
-    else args.push_back(argv[i]);
-  }
+  std::vector<char*> args = withoutFlag(argc, argv, "--check", check);
   for (const auto& spec : worldSpecs()) {
     const std::string name = std::filesystem::path(spec).stem().string();
     benchmark::RegisterBenchmark(("render/" + name).c_str(), BM_RenderFrame, spec, 1)

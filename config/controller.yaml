@@ -19,8 +19,23 @@ blind_invalid_ratio: 0.4       # tau_v: above it, stop and turn in place
 blind_stop_s: 0.3
 blind_turn_radps: 1.0
 blind_turn_min_rad: 1.3        # a blind turn, once begun, turns at least this far (75 deg): then what was ahead is beside
-guard_sweep: true              # hold a command whose sweep would touch a cell seen near the robot lately
-near_memory:                   # cells seen near the robot, carried along by its commands
+guard_sweep: true              # no command may sweep the footprint into what the map (or memory) holds
+local_map:                     # what was seen around the robot, in the odometry frame (LOCAL_MAP)
+  enabled: false               # off until it holds on the sweep (issue 15); false: the near memory below
+  resolution_m: 0.05
+  size_cells: 160              # an 8 m window, rolling with the robot
+  recentre_after_m: 1.0
+  clear_after_frames: 4        # an obstacle cell needs its floor seen this many frames to clear
+  near_clear_range_m: 0.8      # not blind: unknown floor ahead nearer than this is free (the 40 % rule)
+  start_disc_free: true        # the turning circle where the robot was put down is free
+  turning_disc_free: true      # not blind: unknown cells of the turning circle are free
+motion_check:                  # a command's sweep: as now for the latency, the command for commit_s, then braking
+  margin_m: 0.05
+  latency_s: 0.15
+  commit_s: 0.3
+  linear_decel_mps2: 1.0
+trapped_after_s: 1.5           # nothing admissible this long: turn in place through unseen (never occupied) space
+near_memory:                   # the footprint (also the map's); without the map: cells seen near the robot lately
   centre_behind_sensor_m: 0.22 # the robot's turning centre, behind the sensor (the simulator's robot)
   robot_length_m: 0.5          # the footprint swept (a real P3-AT body: 0.63 x 0.51)
   robot_width_m: 0.5
@@ -30,7 +45,7 @@ near_memory:                   # cells seen near the robot, carried along by its
   horizon_s: 0.4               # a command's arc is checked this far ahead
 odometry_max_age_s: 0.5        # BASE_STATE moves the memory by the measured motion; older or none: the commands do
 recovery:                      # stuck: motion commanded, none measured (or stalled wheels)
-  enabled: true
+  enabled: false               # off: measured worse on the tuning seeds so far
   stuck_after_s: 0.6           # that long, commanding at least...
   stuck_min_command_mps: 0.05  # ...this, while the wheels measure under...
   stuck_max_speed_mps: 0.02    # ...this: then
@@ -43,4 +58,5 @@ lcm_url: ""
 key_file: ""                   # the bus key commands are signed with; "" = $POLEGUARD_KEY_FILE, else ~/.config/poleguard/bus.key
 stale_check_period_s: 0.05
 status_period_s: 1.0
+map_period_s: 0.2              # LOCAL_MAP this often (0: never)
 clock: wall                    # wall, or message: time is the inputs' utime (lockstep simulation)

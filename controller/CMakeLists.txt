@@ -1,5 +1,5 @@
 # The controller's core: the standard library only.
-add_library(poleguard_controller_core src/control_law.cpp src/near_memory.cpp)
+add_library(poleguard_controller_core src/control_law.cpp src/local_map.cpp src/motion_check.cpp src/near_memory.cpp)
 add_library(poleguard::controller_core ALIAS poleguard_controller_core)
 target_include_directories(poleguard_controller_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 

@@ -7,6 +7,7 @@ poleguard_add_lcmtypes(poleguard_lcmtypes
     depth_image_t.lcm
     depth_validity_t.lcm
     ground_plane_t.lcm
+    local_map_t.lcm
     obstacle_grid_t.lcm
     process_status_t.lcm
     sim_truth_t.lcm

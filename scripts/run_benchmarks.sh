@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # The benchmarks, one thread each: the detector's per-frame core beside the literal eq. 4-7 and one
-# read of the frame (medians and ratios), the simulator's renderer, message authentication; then
+# read of the frame (medians and ratios), the simulator's renderer, message authentication, the
+# controller's local map and motion check; then
 # the whole stack in lockstep (scripts/measure_lockstep.sh).
 #   scripts/run_benchmarks.sh [--check | --check-ratios] [benchmark arguments]
 # --check: exit non-zero when a stated target is missed (the detector's 150 us, the renderer's
-#   300 frames/s, the lockstep stack's 20x real time), as absolute times: for an idle machine.
+#   300 frames/s, the local map's 1 ms a frame, the lockstep stack's 20x real time), as absolute
+#   times: for an idle machine.
 # --check-ratios (CI): only the detector, its target as ratios measured in the same interleaved run
 #   (at most 10 reads of the frame, at least 30 times the literal equations), which a loaded
 #   machine slows on both sides alike.
@@ -23,6 +25,7 @@ status=0
 taskset -c 0 "$build_dir/bench/poleguard_detector_bench" ${mode:+--check=absolute} "$@" || status=1
 taskset -c 0 "$build_dir/bench/poleguard_renderer_bench" ${mode:+--check} || status=1
 taskset -c 0 "$build_dir/bench/poleguard_message_auth_bench"
+taskset -c 0 "$build_dir/bench/poleguard_local_map_bench" ${mode:+--check} || status=1
 # The whole stack in lockstep (both cores): target >= 20x real time.
 POLEGUARD_BUILD_DIR=$build_dir "$root/scripts/measure_lockstep.sh" ${mode:+--check} || status=1
 exit "$status"

@@ -5,6 +5,7 @@ add_executable(poleguard_unit_tests
   test_config.cpp
   test_control_law.cpp
   test_depth_io.cpp
+  test_local_map.cpp
   test_messages.cpp
   test_near_memory.cpp
   test_obstacle_detector.cpp

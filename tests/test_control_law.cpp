@@ -299,7 +299,9 @@ OdometryView odometryAt(const GridView& grid, double x, double linear, bool stal
 TEST(ControlLaw, StuckAgainstSomethingItBacksOffTheWayItCameThenTurnsAway) {
   // Cruise commanded into a clear box (what it pushes against is in the blind spot), and the
   // wheels say it does not move: after 0.6 s it backs off for 0.8 s, turns 1 rad, then drives on.
-  Controller c(unlimited());
+  ControllerParams p = unlimited();
+  p.recover_when_stuck = true;  // off by default until it measures better on the sweep
+  Controller c(p);
   Step step{c};
   std::vector<VelocityCommand> commands;
   for (int i = 0; i < 120; ++i) {

@@ -4,12 +4,23 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 
 namespace poleguard {
 
 namespace {
 constexpr std::uint8_t kOccupiedFlags = 1 | 2;  // CELL_OBSTACLE | CELL_POLE
+
+// What stopped a sweep and where, from the robot: "occupied space at 0.30 m ahead, -0.05 m left".
+std::string describe(const SweepVerdict& verdict, const Pose2& robot) {
+  const double dx = verdict.x - robot.x, dy = verdict.y - robot.y;
+  const double ahead = std::cos(robot.theta) * dx + std::sin(robot.theta) * dy;
+  const double left = -std::sin(robot.theta) * dx + std::cos(robot.theta) * dy;
+  char text[96];
+  std::snprintf(text, sizeof text, "%s space at %.2f m ahead, %.2f m left", toString(verdict.blocker), ahead, left);
+  return verdict.ok() ? std::string("clear") : std::string(text);
 }
+}  // namespace
 
 const char* toString(CommandReason reason) {
   switch (reason) {
@@ -117,7 +128,8 @@ std::optional<VelocityCommand> Controller::recovery(const GridView& grid, std::i
   }
   if (recovery_ == Recovery::kBackingOff) {
     const bool done = now_us - recovery_since_us_ >= static_cast<std::int64_t>(params_.backoff_s * 1e6);
-    const bool blocked = memory_.sweepHits(-params_.backoff_mps, 0.0);
+    const bool blocked = params_.use_local_map ? !sweepOf(-params_.backoff_mps, 0.0).ok()
+                                               : memory_.sweepHits(-params_.backoff_mps, 0.0);
     if (!done && !blocked) {
       c.linear_mps = -params_.backoff_mps;
       c.detail = "stuck: commanded motion, none measured: backing off the way it came";
@@ -194,9 +206,15 @@ VelocityCommand Controller::lawFor(const GridView& grid, const ValidityView& val
   // Where the robot has gone since the last command, by its odometry (or that command); then what
   // is near now.
   const double since_s = last_update_us_ ? std::max<std::int64_t>(0, now_us - *last_update_us_) * 1e-6 : 0.0;
-  memory_.update(grid, motionSinceUpdate(grid.utime, now_us, since_s), now_us);
+  const Motion moved = motionSinceUpdate(grid.utime, now_us, since_s);
+  memory_.update(grid, moved, now_us);
+  pose_ = compose(pose_, moved);
+  if (params_.use_local_map) {
+    map_.update(grid, pose_, validity.invalid_ratio > params_.blind_invalid_ratio);
+    mapped_frame_ = {grid.utime, grid.seq};
+  }
   if (auto recovering = recovery(grid, now_us, since_s)) {
-    const VelocityCommand safe = guarded(*recovering);
+    const VelocityCommand safe = guarded(*recovering, now_us);
     if (safe.linear_mps != 0.0 || safe.angular_radps != 0.0) return rateLimited(safe, now_us);
     recovery_ = Recovery::kNone;  // no way out that touches nothing: the law decides again
   }
@@ -226,7 +244,7 @@ VelocityCommand Controller::lawFor(const GridView& grid, const ValidityView& val
     blind_turn_begun_ = true;
     wanted.reason = CommandReason::kBlindTurn;
     wanted.angular_radps = turn_direction_ * params_.blind_turn_radps;
-    return rateLimited(guarded(wanted), now_us);
+    return rateLimited(guarded(wanted, now_us), now_us);
   }
   blind_since_us_.reset();
   blind_turn_begun_ = false;
@@ -237,7 +255,7 @@ VelocityCommand Controller::lawFor(const GridView& grid, const ValidityView& val
     turn_direction_ = 0;
     wanted.reason = CommandReason::kCruise;
     wanted.linear_mps = params_.max_linear_mps;
-    return rateLimited(guarded(wanted), now_us);
+    return rateLimited(guarded(wanted, now_us), now_us);
   }
   // Turn away from the centroid; once turning, keep the direction until the box is clear.
   if (turn_direction_ == 0) turn_direction_ = turnSide(grid, box);
@@ -251,11 +269,108 @@ VelocityCommand Controller::lawFor(const GridView& grid, const ValidityView& val
   std::snprintf(detail, sizeof detail, "%d cells in the box, nearest %.2f m, centroid %.0f deg", box.occupied_cells,
                 box.nearest_m, box.centroid_angle_rad * 180.0 / M_PI);
   wanted.detail = detail;
-  return rateLimited(guarded(wanted), now_us);
+  return rateLimited(guarded(wanted, now_us), now_us);
 }
 
-VelocityCommand Controller::guarded(VelocityCommand wanted) const {
-  if (!params_.guard_sweep || !memory_.sweepHits(wanted.linear_mps, wanted.angular_radps)) return wanted;
+VelocityCommand Controller::guarded(VelocityCommand wanted, std::int64_t now_us) {
+  if (!params_.guard_sweep) return wanted;
+  return params_.use_local_map ? guardedByMap(std::move(wanted), now_us) : guardedByMemory(std::move(wanted));
+}
+
+SweepVerdict Controller::sweepOf(double v, double w, bool unknown_ok) const {
+  const bool fresh = odometry_ && last_update_us_ &&
+                     *last_update_us_ - odometry_->utime <= static_cast<std::int64_t>(params_.odometry_max_age_s * 1e6);
+  const double v_now = fresh ? odometry_->linear_mps : last_linear_;
+  const double w_now = fresh ? odometry_->angular_radps : last_angular_;
+  return checkSweep(map_, pose_, v_now, w_now, v, w, params_.motion_check, unknown_ok);
+}
+
+std::optional<VelocityCommand> Controller::escaping(VelocityCommand wanted, std::int64_t now_us) {
+  const double since_s = (now_us - escape_since_us_) * 1e-6;
+  const double turn = params_.blind_turn_radps;
+  if (escape_ == Escape::kBacking) {
+    for (int side : {escape_direction_, -escape_direction_})
+      if (sweepOf(0.0, side * turn).ok()) {
+        escape_ = Escape::kTurning;
+        escape_since_us_ = now_us;
+        escape_direction_ = side;
+        break;
+      }
+    if (escape_ == Escape::kBacking) {
+      if (since_s < params_.escape_back_max_s && sweepOf(-params_.backoff_mps, 0.0).ok()) {
+        wanted.linear_mps = -params_.backoff_mps;
+        wanted.angular_radps = 0.0;
+        wanted.detail += (wanted.detail.empty() ? "" : "; ") + std::string("backing off until it can turn");
+        return wanted;
+      }
+      escape_ = Escape::kNone;
+      return std::nullopt;
+    }
+  }
+  if (escape_ == Escape::kTurning) {
+    const bool wish_ok = since_s >= params_.escape_turn_min_s && sweepOf(wanted.linear_mps, wanted.angular_radps).ok();
+    if (!wish_ok && sweepOf(0.0, escape_direction_ * turn).ok()) {
+      wanted.linear_mps = 0.0;
+      wanted.angular_radps = escape_direction_ * turn;
+      if (turn_direction_ != 0) turn_direction_ = escape_direction_;
+      wanted.detail += (wanted.detail.empty() ? "" : "; ") + std::string("turning in place until the way is open");
+      return wanted;
+    }
+    escape_ = Escape::kNone;
+  }
+  return std::nullopt;
+}
+
+VelocityCommand Controller::guardedByMap(VelocityCommand wanted, std::int64_t now_us) {
+  if (auto escape = escaping(wanted, now_us)) return *escape;
+  const SweepVerdict first = sweepOf(wanted.linear_mps, wanted.angular_radps);
+  if (first.ok()) {
+    trapped_since_us_.reset();
+    return wanted;
+  }
+  const std::string why = describe(first, pose_);
+  auto say = [&](const char* what) {
+    wanted.detail += (wanted.detail.empty() ? "" : "; ") + std::string(what) + ": " + why;
+  };
+  for (const Candidate& c : candidatesNear(wanted.linear_mps, wanted.angular_radps, params_.max_linear_mps,
+                                           std::max(params_.max_angular_radps, params_.blind_turn_radps), params_.backoff_mps)) {
+    if (c.linear_mps == 0.0 && c.angular_radps == 0.0) continue;
+    if (!sweepOf(c.linear_mps, c.angular_radps).ok()) continue;
+    trapped_since_us_.reset();
+    if (c.angular_radps != 0.0 && turn_direction_ != 0 && c.angular_radps * turn_direction_ < 0.0)
+      turn_direction_ = -turn_direction_;  // the way the check found open is the way the turn goes on
+    wanted.linear_mps = c.linear_mps;
+    wanted.angular_radps = c.angular_radps;
+    if (c.linear_mps < 0.0 || (c.linear_mps == 0.0 && c.angular_radps != 0.0)) {
+      escape_ = c.linear_mps < 0.0 ? Escape::kBacking : Escape::kTurning;
+      escape_since_us_ = now_us;
+      escape_direction_ = c.angular_radps > 0.0 ? 1 : c.angular_radps < 0.0 ? -1 : (turn_direction_ != 0 ? turn_direction_ : 1);
+    }
+    char what[96];
+    std::snprintf(what, sizeof what, "instead %.2f m/s, %.2f rad/s", c.linear_mps, c.angular_radps);
+    say(what);
+    return wanted;
+  }
+  if (!trapped_since_us_) trapped_since_us_ = now_us;
+  if (now_us - *trapped_since_us_ >= static_cast<std::int64_t>(params_.trapped_after_s * 1e6)) {
+    for (int side : {turn_direction_ != 0 ? turn_direction_ : 1, turn_direction_ != 0 ? -turn_direction_ : -1}) {
+      const double w = side * params_.blind_turn_radps * 0.5;
+      if (!sweepOf(0.0, w, true).ok()) continue;
+      wanted.linear_mps = 0.0;
+      wanted.angular_radps = w;
+      say("trapped: turning in place through unseen space");
+      return wanted;
+    }
+  }
+  wanted.linear_mps = wanted.angular_radps = 0.0;
+  wanted.detail += "; backing: " + describe(sweepOf(-params_.backoff_mps, 0.0), pose_) +
+                   "; turning left: " + describe(sweepOf(0.0, 1.0), pose_) + "; turning right: " + describe(sweepOf(0.0, -1.0), pose_);
+  say("holding still: every motion would touch");
+  return wanted;
+}
+
+VelocityCommand Controller::guardedByMemory(VelocityCommand wanted) const {
+  if (!memory_.sweepHits(wanted.linear_mps, wanted.angular_radps)) return wanted;
   auto say = [&](const char* what) {
     wanted.detail += (wanted.detail.empty() ? "" : "; ") + std::string(what) + " one of " +
                      std::to_string(memory_.size()) + " cells near";

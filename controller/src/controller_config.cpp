@@ -48,6 +48,8 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
   p.stop_distance_m = r.getInRange("stop_distance_m", p.stop_distance_m, 0.0, 5.0);
   p.linear_accel_mps2 = r.getInRange("linear_accel_mps2", p.linear_accel_mps2, 0.01, 20.0);
   p.angular_accel_radps2 = r.getInRange("angular_accel_radps2", p.angular_accel_radps2, 0.01, 100.0);
+  p.motion_check.linear_accel_mps2 = p.linear_accel_mps2;
+  p.motion_check.angular_accel_radps2 = p.angular_accel_radps2;
   p.blind_invalid_ratio = r.getInRange("blind_invalid_ratio", p.blind_invalid_ratio, 0.0, 1.0);
   p.blind_stop_s = r.getInRange("blind_stop_s", p.blind_stop_s, 0.0, 10.0);
   p.blind_turn_radps = r.getInRange("blind_turn_radps", p.blind_turn_radps, 0.0, 10.0);
@@ -66,6 +68,30 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     n.horizon_s = m.getInRange("horizon_s", n.horizon_s, 0.05, 3.0);
     m.finish();
   }
+  {
+    ConfigReader m = r.child("local_map");
+    auto& l = p.local_map;
+    p.use_local_map = m.get<bool>("enabled", p.use_local_map);
+    l.resolution_m = m.getInRange("resolution_m", l.resolution_m, 0.01, 0.5);
+    l.size_cells = m.getIntInRange("size_cells", l.size_cells, 16, 1024);
+    l.recentre_after_m = m.getInRange("recentre_after_m", l.recentre_after_m, 0.0, 10.0);
+    l.clear_after_frames = m.getIntInRange("clear_after_frames", l.clear_after_frames, 1, 255);
+    l.near_clear_range_m = m.getInRange("near_clear_range_m", l.near_clear_range_m, 0.0, 3.0);
+    l.start_disc_free = m.get<bool>("start_disc_free", l.start_disc_free);
+    l.turning_disc_free = m.get<bool>("turning_disc_free", l.turning_disc_free);
+    if (l.recentre_after_m > l.resolution_m * l.size_cells / 4) m.fail("recentre_after_m", "must be at most a quarter of the window's side");
+    m.finish();
+  }
+  {
+    ConfigReader m = r.child("motion_check");
+    auto& k = p.motion_check;
+    k.margin_m = m.getInRange("margin_m", k.margin_m, 0.0, 0.5);
+    k.latency_s = m.getInRange("latency_s", k.latency_s, 0.0, 2.0);
+    k.commit_s = m.getInRange("commit_s", k.commit_s, 0.0, 3.0);
+    k.linear_decel_mps2 = m.getInRange("linear_decel_mps2", k.linear_decel_mps2, 0.05, 20.0);
+    m.finish();
+  }
+  p.trapped_after_s = r.getInRange("trapped_after_s", p.trapped_after_s, 0.0, 60.0);
   p.frame_period_s = r.getInRange("frame_period_s", p.frame_period_s, 0.001, 1.0);
   p.odometry_max_age_s = r.getInRange("odometry_max_age_s", p.odometry_max_age_s, 0.0, 5.0);
   {
@@ -84,6 +110,7 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
   c.lcm_url = r.get<std::string>("lcm_url", "");
   c.stale_check_period_s = r.getInRange("stale_check_period_s", c.stale_check_period_s, 0.005, 1.0);
   c.status_period_s = r.getInRange("status_period_s", c.status_period_s, 0.05, 60.0);
+  c.map_period_s = r.getInRange("map_period_s", c.map_period_s, 0.0, 60.0);
   const std::string clock = r.get<std::string>("clock", "wall");
   if (clock != "wall" && clock != "message") r.fail("clock", "must be wall or message, not '" + clock + "'");
   c.message_clock = clock == "message";

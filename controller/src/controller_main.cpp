@@ -34,6 +34,7 @@ class ControllerShell {
   void publishDue() {
     const std::int64_t wall_us = wallClockMicros();
     if (auto command = node_.poll(wall_us)) publish(*command, node_.now(wall_us));
+    if (auto map = node_.localMapDue(wall_us)) lcm_.publish(channels::kLocalMap, &*map);
   }
   // Signed on the node's clock (the simulated one in lockstep), which the base checks it against.
   void publish(velocity_command_t& command, std::int64_t now_us) {

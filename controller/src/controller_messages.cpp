@@ -65,4 +65,24 @@ VelocityCommand commandFromMessage(const velocity_command_t& msg) {
   return c;
 }
 
+local_map_t localMapToMessage(const LocalMap& map, const Pose2& robot, std::int64_t utime, std::int64_t seq) {
+  static_assert(int(MapCell::kUnknown) == local_map_t::CELL_UNKNOWN && int(MapCell::kFree) == local_map_t::CELL_FREE &&
+                int(MapCell::kDriven) == local_map_t::CELL_DRIVEN && int(MapCell::kObstacle) == local_map_t::CELL_OBSTACLE &&
+                int(MapCell::kPole) == local_map_t::CELL_POLE);
+  local_map_t msg;
+  msg.utime = utime;
+  msg.seq = seq;
+  msg.resolution_m = static_cast<float>(map.params().resolution_m);
+  msg.origin_x_m = map.originX();
+  msg.origin_y_m = map.originY();
+  msg.num_x = msg.num_y = static_cast<std::int16_t>(map.size());
+  msg.robot_x_m = robot.x;
+  msg.robot_y_m = robot.y;
+  msg.robot_theta_rad = robot.theta;
+  msg.num_cells = static_cast<std::int32_t>(map.cells().size());
+  msg.cells.resize(map.cells().size());
+  for (std::size_t k = 0; k < map.cells().size(); ++k) msg.cells[k] = static_cast<std::uint8_t>(map.cells()[k]);
+  return msg;
+}
+
 }  // namespace poleguard

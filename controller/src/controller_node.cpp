@@ -95,6 +95,16 @@ std::optional<velocity_command_t> ControllerNode::poll(std::int64_t wall_us) {
   return commandToMessage(controller_.update(now_us));
 }
 
+std::optional<local_map_t> ControllerNode::localMapDue(std::int64_t wall_us) {
+  const std::int64_t now_us = now(wall_us);
+  const LocalMap& map = controller_.localMap();
+  if (config_.map_period_s <= 0.0 || !config_.law.use_local_map || map.empty()) return std::nullopt;
+  if (last_map_publish_us_ && now_us - *last_map_publish_us_ < static_cast<std::int64_t>(config_.map_period_s * 1e6))
+    return std::nullopt;
+  last_map_publish_us_ = now_us;
+  return localMapToMessage(map, controller_.pose(), controller_.mappedFrame().first, controller_.mappedFrame().second);
+}
+
 std::vector<velocity_command_t> controlFrames(const std::vector<std::pair<obstacle_grid_t, depth_validity_t>>& frames,
                                               ControllerNode& node, std::int64_t latency_us) {
   std::vector<velocity_command_t> commands;

@@ -4,8 +4,11 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "poleguard/controller/local_map.hpp"
+#include "poleguard/controller/motion_check.hpp"
 #include "poleguard/controller/near_memory.hpp"
 
 namespace poleguard {
@@ -92,6 +95,16 @@ struct ControllerParams {
   // still instead. false: the paper's law alone.
   bool guard_sweep = true;
   NearMemoryParams near_memory;
+  // The guard's map and check: true, the local map on odometry with the braking sweep of the
+  // footprint (MotionCheck); false, the near memory of the last seconds.
+  bool use_local_map = false;
+  LocalMapParams local_map;
+  MotionCheckParams motion_check;
+  // Held still by the check this long with nothing admissible: turning in place through unseen (never
+  // occupied) space is allowed, the robot's last resort.
+  double trapped_after_s = 1.5;
+  double escape_back_max_s = 1.5;   // backing goes on until a turn in place is admissible, at most this long
+  double escape_turn_min_s = 0.6;   // a turn in place chosen by the check goes on at least this long
   double frame_period_s = 1.0 / 30.0;  // the step the rate limits allow before any earlier command
   // Odometry (BASE_STATE) moves the near memory by the robot's measured motion; older than this, or
   // none, and the commands given stand in for it.
@@ -99,7 +112,7 @@ struct ControllerParams {
   // Stuck: commanded at least stuck_min_command_mps for stuck_after_s while the wheels measure under
   // stuck_max_speed_mps (or stall). Then back off along the way it came for backoff_s (unless the
   // memory holds something behind), and turn in place recover_turn_rad away from what it remembers.
-  bool recover_when_stuck = true;
+  bool recover_when_stuck = false;
   double stuck_after_s = 0.6;
   double stuck_min_command_mps = 0.05;
   double stuck_max_speed_mps = 0.02;
@@ -118,7 +131,15 @@ BoxOccupancy occupancyInBox(const GridView& grid, const ControllerParams& params
 
 class Controller {
  public:
-  explicit Controller(ControllerParams params) : params_(params), memory_(params.near_memory) {}
+  explicit Controller(ControllerParams params)
+      : params_(params),
+        memory_(params.near_memory),
+        map_(params.local_map, {params.near_memory.centre_behind_origin_m, params.near_memory.half_length_m,
+                                params.near_memory.half_width_m}) {}
+  const LocalMap& localMap() const { return map_; }
+  const Pose2& pose() const { return pose_; }
+  // The frame (utime, seq) the map and pose are as of.
+  std::pair<std::int64_t, std::int64_t> mappedFrame() const { return mapped_frame_; }
 
   void onGrid(GridView grid, std::int64_t now_us);
   void onValidity(ValidityView validity, std::int64_t now_us);
@@ -140,7 +161,11 @@ class Controller {
   VelocityCommand lawFor(const GridView& grid, const ValidityView& validity, std::int64_t now_us);
   VelocityCommand rateLimited(VelocityCommand wanted, std::int64_t now_us);
   // The wanted command, or the nearest one whose sweep touches nothing remembered.
-  VelocityCommand guarded(VelocityCommand wanted) const;
+  VelocityCommand guarded(VelocityCommand wanted, std::int64_t now_us);
+  VelocityCommand guardedByMemory(VelocityCommand wanted) const;
+  VelocityCommand guardedByMap(VelocityCommand wanted, std::int64_t now_us);
+  // Whether (v, w) from here sweeps nothing the map holds.
+  SweepVerdict sweepOf(double v, double w, bool unknown_ok = false) const;
   // How the robot moved since the last update: by odometry when it is fresh, else by the commands.
   Motion motionSinceUpdate(std::int64_t frame_utime, std::int64_t now_us, double since_s);
   // The recovery's command while one is under way (stuck, or backing off, or turning away).
@@ -167,6 +192,16 @@ class Controller {
   int turnSide(const GridView& grid, const std::optional<BoxOccupancy>& box) const;
   std::optional<std::int64_t> last_update_us_;
   NearMemory memory_;
+  LocalMap map_;
+  Pose2 pose_;  // the robot's centre at the newest frame, odometry frame (by the commands without odometry)
+  std::optional<std::int64_t> trapped_since_us_;
+  std::pair<std::int64_t, std::int64_t> mapped_frame_{0, 0};
+  // Once the check has had to back the robot off or turn it in place, it goes on doing so for a while
+  // rather than taking the wish again each frame (creeping at an obstacle, then backing, by turns).
+  enum class Escape { kNone, kBacking, kTurning } escape_ = Escape::kNone;
+  std::int64_t escape_since_us_ = 0;
+  int escape_direction_ = 1;
+  std::optional<VelocityCommand> escaping(VelocityCommand wanted, std::int64_t now_us);
   std::optional<OdometryView> odometry_;            // the newest
   std::optional<OdometryView> odometry_at_update_;  // where the robot was, by odometry, at the last update
   std::optional<std::int64_t> stuck_since_us_;

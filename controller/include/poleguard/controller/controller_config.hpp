@@ -15,6 +15,7 @@ struct ControllerConfig {
   std::string lcm_url;
   double stale_check_period_s = 0.05;  // how often the process checks for stale input
   double status_period_s = 1.0;
+  double map_period_s = 0.2;  // LOCAL_MAP this often (0: never)
   // "wall": time is the host's clock. "message": time is the utime of the latest input, so that a
   // lockstep simulation runs the same at any speed (stale input is then never noticed by waiting).
   bool message_clock = false;

@@ -4,6 +4,7 @@
 
 #include "poleguard/controller/control_law.hpp"
 #include "poleguard/depth_validity_t.hpp"
+#include "poleguard/local_map_t.hpp"
 #include "poleguard/obstacle_grid_t.hpp"
 #include "poleguard/velocity_command_t.hpp"
 
@@ -15,5 +16,7 @@ std::string validityFromMessage(const depth_validity_t& msg, ValidityView& valid
 
 velocity_command_t commandToMessage(const VelocityCommand& command);
 VelocityCommand commandFromMessage(const velocity_command_t& msg);
+// The map's window and the robot's pose in it, as of frame (utime, seq).
+local_map_t localMapToMessage(const LocalMap& map, const Pose2& robot, std::int64_t utime, std::int64_t seq);
 
 }  // namespace poleguard

@@ -8,6 +8,7 @@
 
 #include "poleguard/controller/controller_config.hpp"
 #include "poleguard/depth_validity_t.hpp"
+#include "poleguard/local_map_t.hpp"
 #include "poleguard/obstacle_grid_t.hpp"
 #include "poleguard/velocity_command_t.hpp"
 
@@ -48,6 +49,9 @@ class ControllerNode {
   // and, while the inputs are stale, a zero command every stale_check_period_s.
   std::optional<velocity_command_t> poll(std::int64_t now_us);
 
+  // LOCAL_MAP, every map_period_s of the node's clock while the map is in use and holds a frame.
+  std::optional<local_map_t> localMapDue(std::int64_t wall_us);
+
   const ControllerCounters& counters() const { return counters_; }
   // The time the node goes by: `wall_us`, or with the message clock the latest input's utime.
   std::int64_t now(std::int64_t wall_us) const { return config_.message_clock ? latest_input_utime_ : wall_us; }
@@ -58,6 +62,7 @@ class ControllerNode {
   Controller controller_;
   ControllerCounters counters_;
   std::optional<std::int64_t> last_stale_publish_us_;
+  std::optional<std::int64_t> last_map_publish_us_;
   std::int64_t latest_input_utime_ = 0;
   InputOrder grid_order_, validity_order_, base_order_;
 };

@@ -1,0 +1,87 @@
+// The local map's cost a frame (issue target: <= 1 ms on one core for the map's update), and the
+// motion check's: one sweep, and the worst case of a frame, every candidate tried and refused.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "median_collector.hpp"
+#include "poleguard/controller/control_law.hpp"
+#include "poleguard/controller/local_map.hpp"
+#include "poleguard/controller/motion_check.hpp"
+
+namespace {
+using namespace poleguard;
+
+// The detector's grid (0.125 m cells, x [0, 5), y [-2.5, 2.5)): floor in the camera's 57 degree view
+// beyond 0.6 m, a wall of obstacle cells at 3 m and a few posts, as a room looks.
+GridView roomGrid() {
+  GridView g;
+  g.num_x = g.num_y = 40;
+  g.cells.assign(1600, 0);
+  for (int ix = 0; ix < g.num_x; ++ix)
+    for (int iy = 0; iy < g.num_y; ++iy) {
+      const double x = (ix + 0.5) * 0.125, y = -2.5 + (iy + 0.5) * 0.125;
+      if (x < 0.6 || std::abs(std::atan2(y, x)) > 0.497) continue;
+      std::uint8_t& cell = g.cells[static_cast<std::size_t>(ix) * g.num_y + iy];
+      cell = x > 3.0 ? 1 : 4;
+      if ((ix == 10 && iy == 18) || (ix == 14 && iy == 23) || (ix == 8 && iy == 25)) cell = 1 | 4;
+    }
+  return g;
+}
+
+void BM_LocalMapUpdate(benchmark::State& state) {
+  LocalMap map(LocalMapParams{}, Footprint{});
+  const GridView grid = roomGrid();
+  Pose2 pose;
+  for (auto _ : state) {
+    pose = compose(pose, arcMotion(0.8, 0.5, 1.0 / 30));  // moving at the high-speed profile's top speed
+    map.update(grid, pose, false);
+    benchmark::DoNotOptimize(map.cells().data());
+  }
+}
+BENCHMARK(BM_LocalMapUpdate)->Unit(benchmark::kMicrosecond)->Repetitions(15)->ReportAggregatesOnly(true);
+
+void BM_OneSweep(benchmark::State& state) {
+  LocalMap map(LocalMapParams{}, Footprint{});
+  map.update(roomGrid(), {}, false);
+  for (auto _ : state) benchmark::DoNotOptimize(checkSweep(map, {}, 0.8, 0.0, 0.8, 0.5, MotionCheckParams{}).blocker);
+}
+BENCHMARK(BM_OneSweep)->Unit(benchmark::kMicrosecond)->Repetitions(15)->ReportAggregatesOnly(true);
+
+void BM_EveryCandidateRefused(benchmark::State& state) {
+  // Nothing seen at all: every sweep meets unknown space at once, the cheapest refusal; then with a
+  // box of obstacle cells just ahead of the front, which refuses each after some poses.
+  LocalMapParams p;
+  p.near_clear_range_m = 2.0;
+  LocalMap map(p, Footprint{});
+  GridView g = roomGrid();
+  for (int ix = 0; ix < 3; ++ix)
+    for (int iy = 14; iy < 26; ++iy) g.cells[static_cast<std::size_t>(ix) * g.num_y + iy] = 1;
+  map.update(g, {}, false);
+  const auto candidates = candidatesNear(0.8, 0.5, 0.8, 5.6, 0.1);
+  for (auto _ : state) {
+    int refused = 0;
+    for (const Candidate& c : candidates) refused += !checkSweep(map, {}, 0.8, 0.0, c.linear_mps, c.angular_radps, MotionCheckParams{}).ok();
+    benchmark::DoNotOptimize(refused);
+  }
+  state.counters["candidates"] = static_cast<double>(candidates.size());
+}
+BENCHMARK(BM_EveryCandidateRefused)->Unit(benchmark::kMicrosecond)->Repetitions(15)->ReportAggregatesOnly(true);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool check = false;
+  std::vector<char*> args = withoutFlag(argc, argv, "--check", check);
+  int n = static_cast<int>(args.size());
+  benchmark::Initialize(&n, args.data());
+  MedianCollector reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  const double update_us = reporter.median["BM_LocalMapUpdate"];
+  const bool met = update_us > 0.0 && update_us <= 1000.0;
+  std::printf("local map update %.1f us a frame; target <= 1000 us on one core: %s\n", update_us, met ? "met" : "MISSED");
+  return check && !met ? 1 : 0;
+}

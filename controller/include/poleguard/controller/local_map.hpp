@@ -1,0 +1,96 @@
+#pragma once
+// What the camera has seen around the robot, kept in the odometry frame in a window that rolls with
+// the robot, so that what has left the 57 degree view (beside a front corner, behind a blind turn) is
+// still there when a command would sweep the robot into it. A cell changes only on evidence: an
+// obstacle or pole seen in it, its floor seen again, the robot's own footprint over it. What was never
+// seen is unknown, not free. Pure: no clock, no LCM; poses and grids come in as arguments.
+#include <cstdint>
+#include <vector>
+
+#include "poleguard/controller/near_memory.hpp"
+
+namespace poleguard {
+
+struct GridView;
+
+// A pose in the odometry frame: the robot's centre (its turning point), heading counter-clockwise.
+struct Pose2 {
+  double x = 0.0, y = 0.0, theta = 0.0;
+};
+// `from` moved by `m` (given in from's own frame).
+Pose2 compose(const Pose2& from, const Motion& m);
+
+// The robot's outline about its centre, and where the sensor's floor origin (the grid's origin) sits.
+struct Footprint {
+  double centre_behind_origin_m = 0.22;
+  double half_length_m = 0.25;
+  double half_width_m = 0.25;
+};
+
+enum class MapCell : std::uint8_t {
+  kUnknown = 0,   // never seen
+  kFree = 1,      // its floor seen (or in view just ahead of the robot in a frame that was not blind)
+  kDriven = 2,    // the robot's own footprint has been over it
+  kObstacle = 3,  // obstacle points seen in it
+  kPole = 4,      // an infinite pole: floor next to invalid depth
+};
+inline bool occupied(MapCell c) { return c == MapCell::kObstacle || c == MapCell::kPole; }
+
+struct LocalMapParams {
+  double resolution_m = 0.05;
+  int size_cells = 160;            // the window's side: 8 m at 5 cm
+  double recentre_after_m = 1.0;   // the window is moved when the robot is this far from its centre
+  // An obstacle or pole cell needs its floor seen, with nothing on it, in this many frames to clear:
+  // a thin leg that one frame loses to drop-out is not forgotten.
+  int clear_after_frames = 4;
+  // In a frame that is not blind, unknown floor ahead of the robot, in view (or in front of its
+  // footprint) and nearer than this to the sensor, is taken as free: something standing there fills
+  // the image with invalid depth (the 40 % rule) or shows as obstacle points. The camera sees no
+  // floor nearer than about 0.6 m.
+  double near_clear_range_m = 0.8;
+  double view_half_angle_rad = 0.497;  // half of 57 degrees
+  // In a frame that is not blind, unknown cells of the robot's turning circle are taken as free; in a
+  // blind one nothing is assumed, and a blind turn needs known free space.
+  bool turning_disc_free = true;
+  // At the first frame the robot's turning circle is taken as free: it was put down there.
+  bool start_disc_free = true;
+};
+
+class LocalMap {
+ public:
+  LocalMap(LocalMapParams params, Footprint footprint);
+
+  // One frame's grid, seen with the robot's centre at `centre` (odometry frame); `blind` when its
+  // validity ratio was over the limit. Then the footprint at `centre` is marked driven.
+  void update(const GridView& grid, const Pose2& centre, bool blind);
+  // The cell holding an odometry-frame point; unknown outside the window.
+  MapCell at(double x, double y) const;
+  // The window: size_cells x size_cells, cell (i, j) covers x in [origin_x + i*res, +res), likewise y;
+  // index i * size + j.
+  double originX() const { return origin_i_ * params_.resolution_m; }
+  double originY() const { return origin_j_ * params_.resolution_m; }
+  int size() const { return params_.size_cells; }
+  const std::vector<MapCell>& cells() const { return cells_; }
+  const LocalMapParams& params() const { return params_; }
+  const Footprint& footprint() const { return footprint_; }
+  bool empty() const { return !started_; }
+  std::size_t count(MapCell kind) const;
+
+ private:
+  // Cell index of a point, or -1 outside the window.
+  long indexOf(double x, double y) const;
+  void recentre(const Pose2& centre);
+  void markDisc(const Pose2& centre, double radius, MapCell kind, bool only_unknown);
+  void markFootprint(const Pose2& centre);
+
+  LocalMapParams params_;
+  Footprint footprint_;
+  std::vector<MapCell> cells_;
+  std::vector<std::uint8_t> confidence_;  // of an occupied cell: frames of floor still needed to clear it
+  std::vector<std::uint32_t> touched_;    // the frame that last changed a cell's confidence
+  std::uint32_t frame_ = 0;
+  long origin_i_ = 0, origin_j_ = 0;  // the window's lower corner, in cells from the odometry origin
+  bool started_ = false;
+};
+
+}  // namespace poleguard

@@ -1,0 +1,45 @@
+#pragma once
+// Whether a command is safe on the local map: the robot's outline, grown by a margin, swept along what
+// the robot would do: go on as it moves now for the latency, follow the command for commit_s, then
+// brake to rest at the base's limits. Admissible when that sweep enters no occupied cell, no unknown
+// cell, and, backing up, only space the robot has driven through. Pure: no clock.
+#include <string>
+#include <vector>
+
+#include "poleguard/controller/local_map.hpp"
+
+namespace poleguard {
+
+struct MotionCheckParams {
+  double margin_m = 0.05;
+  double latency_s = 0.15;           // from the frame's capture to the wheels answering a command
+  double commit_s = 0.3;             // a command is checked as if held this long before braking
+  double linear_decel_mps2 = 1.0;    // the base brakes at least this hard (the P3-AT: 1.5)
+  double linear_accel_mps2 = 0.6;    // and speeds up at most this (the controller's own limit)
+  double angular_accel_radps2 = 6.0;
+  double step_s = 0.02;
+};
+
+enum class Blocker : std::int8_t { kNone, kOccupied, kUnknown, kNotDriven };
+const char* toString(Blocker b);
+
+struct SweepVerdict {
+  Blocker blocker = Blocker::kNone;
+  double x = 0.0, y = 0.0;  // where, odometry frame
+  bool ok() const { return blocker == Blocker::kNone; }
+};
+
+// The sweep of command (v, w) from `centre`, moving now at (v_now, w_now). With `unknown_ok` unknown
+// cells do not block (a trapped robot's last resort); occupied ones always do. A cell already inside
+// the grown outline at the start does not block as long as the motion goes no deeper into it.
+SweepVerdict checkSweep(const LocalMap& map, const Pose2& centre, double v_now, double w_now, double v, double w,
+                        const MotionCheckParams& params, bool unknown_ok = false);
+
+struct Candidate {
+  double linear_mps = 0.0, angular_radps = 0.0;
+};
+// The commands tried instead of a wish, nearest first: slower, turning more or less or the other way,
+// turning in place either way, backing straight.
+std::vector<Candidate> candidatesNear(double wish_v, double wish_w, double max_v, double max_w, double backoff_v);
+
+}  // namespace poleguard

@@ -1,0 +1,168 @@
+#include "poleguard/controller/local_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "poleguard/controller/control_law.hpp"
+
+namespace poleguard {
+
+namespace {
+constexpr std::uint8_t kObstacleFlag = 1, kPoleFlag = 2, kFloorFlag = 4;  // OBSTACLE_GRID's CELL_*
+}
+
+Pose2 compose(const Pose2& from, const Motion& m) {
+  const double c = std::cos(from.theta), s = std::sin(from.theta);
+  return {from.x + c * m.x - s * m.y, from.y + s * m.x + c * m.y, std::remainder(from.theta + m.theta, 2.0 * M_PI)};
+}
+
+LocalMap::LocalMap(LocalMapParams params, Footprint footprint) : params_(params), footprint_(footprint) {
+  if (!(params_.resolution_m > 0.0) || params_.size_cells < 8)
+    throw std::invalid_argument("local map: resolution must be positive and the window at least 8 cells");
+  const auto n = static_cast<std::size_t>(params_.size_cells) * params_.size_cells;
+  cells_.assign(n, MapCell::kUnknown);
+  confidence_.assign(n, 0);
+  touched_.assign(n, 0);
+}
+
+long LocalMap::indexOf(double x, double y) const {
+  const double fi = std::floor(x / params_.resolution_m) - origin_i_, fj = std::floor(y / params_.resolution_m) - origin_j_;
+  if (!(fi >= 0.0 && fj >= 0.0 && fi < params_.size_cells && fj < params_.size_cells)) return -1;
+  return static_cast<long>(fi) * params_.size_cells + static_cast<long>(fj);
+}
+
+MapCell LocalMap::at(double x, double y) const {
+  const long k = indexOf(x, y);
+  return k < 0 ? MapCell::kUnknown : cells_[static_cast<std::size_t>(k)];
+}
+
+std::size_t LocalMap::count(MapCell kind) const { return static_cast<std::size_t>(std::count(cells_.begin(), cells_.end(), kind)); }
+
+void LocalMap::recentre(const Pose2& centre) {
+  const int n = params_.size_cells;
+  const double res = params_.resolution_m;
+  const long want_i = static_cast<long>(std::floor(centre.x / res)) - n / 2;
+  const long want_j = static_cast<long>(std::floor(centre.y / res)) - n / 2;
+  if (started_) {
+    const double cx = (origin_i_ + n / 2) * res, cy = (origin_j_ + n / 2) * res;
+    if (std::hypot(centre.x - cx, centre.y - cy) <= params_.recentre_after_m) return;
+  }
+  const long di = want_i - origin_i_, dj = want_j - origin_j_;
+  std::vector<MapCell> cells(cells_.size(), MapCell::kUnknown);
+  std::vector<std::uint8_t> confidence(cells_.size(), 0);
+  if (started_)
+    for (int i = 0; i < n; ++i) {
+      const long oi = i + di;
+      if (oi < 0 || oi >= n) continue;
+      for (int j = 0; j < n; ++j) {
+        const long oj = j + dj;
+        if (oj < 0 || oj >= n) continue;
+        const auto from = static_cast<std::size_t>(oi * n + oj), to = static_cast<std::size_t>(i) * n + j;
+        cells[to] = cells_[from];
+        confidence[to] = confidence_[from];
+      }
+    }
+  cells_.swap(cells);
+  confidence_.swap(confidence);
+  std::fill(touched_.begin(), touched_.end(), 0u);
+  origin_i_ = want_i;
+  origin_j_ = want_j;
+}
+
+void LocalMap::markDisc(const Pose2& centre, double radius, MapCell kind, bool only_unknown) {
+  const double res = params_.resolution_m;
+  for (double x = -radius; x <= radius; x += res / 2)
+    for (double y = -radius; y <= radius; y += res / 2) {
+      if (x * x + y * y > radius * radius) continue;
+      const long k = indexOf(centre.x + x, centre.y + y);
+      if (k < 0) continue;
+      auto& cell = cells_[static_cast<std::size_t>(k)];
+      if (!only_unknown || cell == MapCell::kUnknown) cell = kind;
+    }
+}
+
+void LocalMap::markFootprint(const Pose2& centre) {
+  const double res = params_.resolution_m, c = std::cos(centre.theta), s = std::sin(centre.theta);
+  for (double bx = -footprint_.half_length_m; bx <= footprint_.half_length_m; bx += res / 2)
+    for (double by = -footprint_.half_width_m; by <= footprint_.half_width_m; by += res / 2) {
+      const long k = indexOf(centre.x + c * bx - s * by, centre.y + s * bx + c * by);
+      if (k < 0) continue;
+      cells_[static_cast<std::size_t>(k)] = MapCell::kDriven;
+      confidence_[static_cast<std::size_t>(k)] = 0;
+    }
+}
+
+void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
+  recentre(centre);
+  if (!started_) {
+    started_ = true;
+    if (params_.start_disc_free) {
+      const double r = std::hypot(footprint_.half_length_m, footprint_.half_width_m) + 2 * params_.resolution_m;
+      markDisc(centre, r, MapCell::kFree, true);
+    }
+  }
+  ++frame_;
+  const double c = std::cos(centre.theta), s = std::sin(centre.theta);
+  const double ox = centre.x + c * footprint_.centre_behind_origin_m, oy = centre.y + s * footprint_.centre_behind_origin_m;
+  // Each grid cell is sampled at the map's resolution, so that every map cell under it is reached.
+  const int per_side = std::max(1, static_cast<int>(std::ceil(grid.cell_size_m / params_.resolution_m * 1.5)));
+  auto forEachPoint = [&](int ix, int iy, auto&& visit) {
+    for (int a = 0; a < per_side; ++a)
+      for (int b = 0; b < per_side; ++b) {
+        const double gx = grid.x_min_m + (ix + (a + 0.5) / per_side) * grid.cell_size_m;
+        const double gy = grid.y_min_m + (iy + (b + 0.5) / per_side) * grid.cell_size_m;
+        const long k = indexOf(ox + c * gx - s * gy, oy + s * gx + c * gy);
+        if (k >= 0) visit(static_cast<std::size_t>(k));
+      }
+  };
+  // Floor first, obstacles second: a map cell that straddles both in one frame stays occupied.
+  for (int ix = 0; ix < grid.num_x; ++ix)
+    for (int iy = 0; iy < grid.num_y; ++iy) {
+      const std::uint8_t flags = grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy];
+      if (!(flags & kFloorFlag) || (flags & (kObstacleFlag | kPoleFlag))) continue;
+      forEachPoint(ix, iy, [&](std::size_t k) {
+        MapCell& cell = cells_[k];
+        if (cell == MapCell::kUnknown) {
+          cell = MapCell::kFree;
+        } else if (occupied(cell) && touched_[k] != frame_) {
+          touched_[k] = frame_;
+          if (confidence_[k] > 0) --confidence_[k];
+          if (confidence_[k] == 0) cell = MapCell::kFree;
+        }
+      });
+    }
+  const auto full = static_cast<std::uint8_t>(std::clamp(params_.clear_after_frames, 1, 255));
+  for (int ix = 0; ix < grid.num_x; ++ix)
+    for (int iy = 0; iy < grid.num_y; ++iy) {
+      const std::uint8_t flags = grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy];
+      if (!(flags & (kObstacleFlag | kPoleFlag))) continue;
+      const MapCell kind = (flags & kObstacleFlag) ? MapCell::kObstacle : MapCell::kPole;
+      forEachPoint(ix, iy, [&](std::size_t k) {
+        if (cells_[k] != MapCell::kObstacle) cells_[k] = kind;  // an obstacle seen is not downgraded to a pole
+        confidence_[k] = full;
+        touched_[k] = frame_;
+      });
+    }
+  if (!blind && params_.turning_disc_free) {
+    // With the image mostly valid nothing stands in the blind spot ahead; what is beside the robot
+    // was mostly in view on the way here, and what was seen there is kept (only unknown cells change).
+    const double r = std::hypot(footprint_.half_length_m, footprint_.half_width_m) + 2 * params_.resolution_m;
+    markDisc(centre, r, MapCell::kFree, true);
+  }
+  if (!blind) {
+    // Unknown floor just ahead, in view or in front of the footprint, nearer than the camera's floor.
+    const double r = params_.near_clear_range_m, res = params_.resolution_m;
+    const double half_w = footprint_.half_width_m + 2 * res;
+    for (double gx = res / 2; gx <= r; gx += res / 2)
+      for (double gy = -r; gy <= r; gy += res / 2) {
+        const bool in_view = std::abs(std::atan2(gy, gx)) <= params_.view_half_angle_rad;
+        if (!(in_view || std::abs(gy) <= half_w) || gx * gx + gy * gy > r * r) continue;
+        const long k = indexOf(ox + c * gx - s * gy, oy + s * gx + c * gy);
+        if (k >= 0 && cells_[static_cast<std::size_t>(k)] == MapCell::kUnknown) cells_[static_cast<std::size_t>(k)] = MapCell::kFree;
+      }
+  }
+  markFootprint(centre);
+}
+
+}  // namespace poleguard
