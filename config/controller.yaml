@@ -43,7 +43,7 @@ near_memory:                   # the footprint (also the map's); without the map
   keep_s: 3.0                  # forgotten after this long unseen (at once where floor is seen)
   region_m: 1.2                # remembered this close to the robot's centre
   horizon_s: 0.4               # a command's arc is checked this far ahead
-odometry_max_age_s: 0.5        # BASE_STATE moves the memory by the measured motion; older or none: the commands do
+odometry_max_age_s: 0.5        # BASE_STATE moves the local map by the measured motion; older or none: the commands do (the near memory always goes by them)
 recovery:                      # stuck: motion commanded, none measured (or stalled wheels)
   enabled: false               # off: measured worse on the tuning seeds so far
   stuck_after_s: 0.6           # that long, commanding at least...

@@ -94,7 +94,10 @@ Motion Controller::motionSinceUpdate(std::int64_t frame_utime, std::int64_t now_
     at_frame = o;
   }
   Motion moved;
-  if (at_frame && odometry_at_update_) {
+  // The near memory alone goes by the commands, as the scenario suite was built on: moved by the
+  // noisy odometry it collided in a suite world (lose_10_percent_of_depth.hanging_cables.high_speed).
+  // The local map goes by the odometry.
+  if (at_frame && odometry_at_update_ && params_.use_local_map) {
     moved = motionBetween(*odometry_at_update_, *at_frame);
   } else {
     moved = arcMotion(last_linear_, last_angular_, since_s);

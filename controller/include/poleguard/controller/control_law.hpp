@@ -106,7 +106,7 @@ struct ControllerParams {
   double escape_back_max_s = 1.5;   // backing goes on until a turn in place is admissible, at most this long
   double escape_turn_min_s = 0.6;   // a turn in place chosen by the check goes on at least this long
   double frame_period_s = 1.0 / 30.0;  // the step the rate limits allow before any earlier command
-  // Odometry (BASE_STATE) moves the near memory by the robot's measured motion; older than this, or
+  // Odometry (BASE_STATE) moves the local map by the robot's measured motion; older than this, or
   // none, and the commands given stand in for it.
   double odometry_max_age_s = 0.5;
   // Stuck: commanded at least stuck_min_command_mps for stuck_after_s while the wheels measure under
