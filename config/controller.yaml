@@ -21,12 +21,13 @@ blind_turn_radps: 1.0
 blind_turn_min_rad: 1.3        # a blind turn, once begun, turns at least this far (75 deg): then what was ahead is beside
 guard_sweep: true              # no command may sweep the footprint into what the map (or memory) holds
 local_map:                     # what was seen around the robot, in the odometry frame (LOCAL_MAP)
-  enabled: false               # off until it holds on the sweep (issue 15); false: the near memory below
+  enabled: true                # false: the near memory below instead
   resolution_m: 0.05
   size_cells: 160              # an 8 m window, rolling with the robot
   recentre_after_m: 1.0
   clear_after_frames: 4        # an obstacle cell needs its floor seen this many frames to clear
-  near_clear_range_m: 0.8      # not blind: unknown floor ahead nearer than this is free (the 40 % rule)
+  near_clear_range_m: 0.8      # not blind: unknown floor in view nearer than this is free (the 40 % rule)
+  near_clear_in_front: false   # and the strip in front of the footprint outside the view (collided: off)
   start_disc_free: true        # the turning circle where the robot was put down is free
   turning_disc_free: true      # not blind: unknown cells of the turning circle are free
 motion_check:                  # a command's sweep: as now for the latency, the command for commit_s, then braking
@@ -35,6 +36,7 @@ motion_check:                  # a command's sweep: as now for the latency, the 
   commit_s: 0.3
   linear_decel_mps2: 1.0
 trapped_after_s: 1.5           # nothing admissible this long: turn in place through unseen (never occupied) space
+escape_turn_radps: 1.5         # the check's turns in place (out of a nook: back off, then turn) go this fast
 near_memory:                   # the footprint (also the map's); without the map: cells seen near the robot lately
   centre_behind_sensor_m: 0.22 # the robot's turning centre, behind the sensor (the simulator's robot)
   robot_length_m: 0.5          # the footprint swept (a real P3-AT body: 0.63 x 0.51)

@@ -11,10 +11,11 @@ namespace {
 constexpr std::int64_t kFrame = 33'333;  // us
 
 // The detector's default grid: 40 x 40 cells of 0.125 m, x from 0, y from -2.5.
+// Clear floor seen in every cell (CELL_FLOOR), as the local map needs to let the robot drive.
 GridView emptyGrid(std::int64_t seq) {
   GridView g;
   g.num_x = g.num_y = 40;
-  g.cells.assign(1600, 0);
+  g.cells.assign(1600, 4);
   g.seq = seq;
   g.utime = 1000 + seq * kFrame;
   return g;
@@ -211,6 +212,9 @@ TEST(ControlLaw, SlowingDownIsNotRateLimited) {
   ControllerParams p;  // 0.6 m/s^2: 0.02 m/s a frame
   p.max_linear_mps = 0.8;
   p.linear_gain_per_s = 0.8;
+  // The rate limiter alone: at 0.8 m/s the object 0.5 m ahead lies inside the braking sweep, and the
+  // local map's check would brake at once (MotionCheck's tests).
+  p.use_local_map = false;
   Controller c(p);
   Step step{c};
   double v = 0.0;
@@ -301,6 +305,7 @@ TEST(ControlLaw, StuckAgainstSomethingItBacksOffTheWayItCameThenTurnsAway) {
   // wheels say it does not move: after 0.6 s it backs off for 0.8 s, turns 1 rad, then drives on.
   ControllerParams p = unlimited();
   p.recover_when_stuck = true;  // off by default until it measures better on the sweep
+  p.use_local_map = false;      // it never moved: the map holds no driven space to back into
   Controller c(p);
   Step step{c};
   std::vector<VelocityCommand> commands;

@@ -118,14 +118,20 @@ TEST(ControllerReplay, CommandsMatchTheRecordedExpectedCommands) {
   // The box starts 1.5 m ahead and the robot drives 3 cm a frame: it cruises, then the box enters the
   // 1 m control box and it slows down and turns left, away from the box's centre, which is right of
   // the robot's axis (y -0.3 to 0.1).
+  // The local map has seen nothing beside the robot yet (it starts 0.5 m into the scene): the
+  // turn left is taken only as far as the check lets the front-left corner into seen space, and
+  // when not at all it says so.
   EXPECT_EQ(commands[1].reason, velocity_command_t::REASON_CRUISE);
-  int avoiding = 0;
+  int avoiding = 0, turning_left = 0;
   for (const auto& c : commands)
     if (c.reason == velocity_command_t::REASON_AVOID) {
       ++avoiding;
-      EXPECT_GT(c.angular_radps, 0.0f);
+      EXPECT_GE(c.angular_radps, 0.0f);  // never toward the box
+      turning_left += c.angular_radps > 0.0f;
+      if (c.angular_radps == 0.0f) EXPECT_NE(c.reason_text.find("unseen space"), std::string::npos) << c.reason_text;
     }
   EXPECT_GT(avoiding, 3);
+  EXPECT_GE(turning_left, 2);
   EXPECT_EQ(commands.back().reason, velocity_command_t::REASON_AVOID);
   EXPECT_LT(commands.back().linear_mps, 0.2f);
 }

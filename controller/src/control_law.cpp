@@ -223,6 +223,7 @@ VelocityCommand Controller::lawFor(const GridView& grid, const ValidityView& val
   }
 
   const bool blind = validity.invalid_ratio > params_.blind_invalid_ratio;
+  blind_now_ = blind;
   if (blind_turn_begun_) blind_turned_rad_ += std::abs(last_angular_) * since_s;
   const bool finishing_turn = !blind && blind_turn_begun_ && blind_turned_rad_ < params_.blind_turn_min_rad;
   if (blind || finishing_turn) {
@@ -290,23 +291,28 @@ SweepVerdict Controller::sweepOf(double v, double w, bool unknown_ok) const {
 
 std::optional<VelocityCommand> Controller::escaping(VelocityCommand wanted, std::int64_t now_us) {
   const double since_s = (now_us - escape_since_us_) * 1e-6;
-  const double turn = params_.blind_turn_radps;
+  const double turn = params_.escape_turn_radps;
   if (escape_ == Escape::kBacking) {
-    for (int side : {escape_direction_, -escape_direction_})
+    // Back until the turn it was making opens again; only when backing is done or blocked, the other way.
+    const bool can_back = since_s < params_.escape_back_max_s && sweepOf(-params_.backoff_mps, 0.0).ok();
+    for (int side : {escape_direction_, -escape_direction_}) {
+      if (side != escape_direction_ && can_back) break;
       if (sweepOf(0.0, side * turn).ok()) {
         escape_ = Escape::kTurning;
         escape_since_us_ = now_us;
         escape_direction_ = side;
         break;
       }
+    }
     if (escape_ == Escape::kBacking) {
-      if (since_s < params_.escape_back_max_s && sweepOf(-params_.backoff_mps, 0.0).ok()) {
+      if (can_back) {
         wanted.linear_mps = -params_.backoff_mps;
         wanted.angular_radps = 0.0;
         wanted.detail += (wanted.detail.empty() ? "" : "; ") + std::string("backing off until it can turn");
         return wanted;
       }
       escape_ = Escape::kNone;
+      escape_ended_us_ = now_us;
       return std::nullopt;
     }
   }
@@ -319,7 +325,18 @@ std::optional<VelocityCommand> Controller::escaping(VelocityCommand wanted, std:
       wanted.detail += (wanted.detail.empty() ? "" : "; ") + std::string("turning in place until the way is open");
       return wanted;
     }
+    if (!wish_ok && sweepOf(-params_.backoff_mps, 0.0).ok()) {
+      // Turned as far as it can this way and the wish is still closed: a nook. Back out the way it
+      // came rather than turn back the other way (which, in a nook, closes as well).
+      escape_ = Escape::kBacking;
+      escape_since_us_ = now_us;
+      wanted.linear_mps = -params_.backoff_mps;
+      wanted.angular_radps = 0.0;
+      wanted.detail += (wanted.detail.empty() ? "" : "; ") + std::string("backing off until it can turn");
+      return wanted;
+    }
     escape_ = Escape::kNone;
+    escape_ended_us_ = now_us;
   }
   return std::nullopt;
 }
@@ -335,9 +352,13 @@ VelocityCommand Controller::guardedByMap(VelocityCommand wanted, std::int64_t no
   auto say = [&](const char* what) {
     wanted.detail += (wanted.detail.empty() ? "" : "; ") + std::string(what) + ": " + why;
   };
+  const bool escaped_lately = escape_ended_us_ && now_us - *escape_ended_us_ < static_cast<std::int64_t>(params_.escape_turn_min_s * 3e6);
   for (const Candidate& c : candidatesNear(wanted.linear_mps, wanted.angular_radps, params_.max_linear_mps,
-                                           std::max(params_.max_angular_radps, params_.blind_turn_radps), params_.backoff_mps)) {
+                                           std::max(params_.max_angular_radps, params_.blind_turn_radps), params_.backoff_mps,
+                                           blind_now_ ? 0.0 : std::min(0.1, params_.max_linear_mps))) {
     if (c.linear_mps == 0.0 && c.angular_radps == 0.0) continue;
+    // Just out of a turn in place that way, turning in place back the other way is dithering: back off.
+    if (escaped_lately && c.linear_mps == 0.0 && c.angular_radps * escape_direction_ < 0.0) continue;
     if (!sweepOf(c.linear_mps, c.angular_radps).ok()) continue;
     trapped_since_us_.reset();
     if (c.angular_radps != 0.0 && turn_direction_ != 0 && c.angular_radps * turn_direction_ < 0.0)

@@ -79,6 +79,7 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     l.near_clear_range_m = m.getInRange("near_clear_range_m", l.near_clear_range_m, 0.0, 3.0);
     l.start_disc_free = m.get<bool>("start_disc_free", l.start_disc_free);
     l.turning_disc_free = m.get<bool>("turning_disc_free", l.turning_disc_free);
+    l.near_clear_in_front = m.get<bool>("near_clear_in_front", l.near_clear_in_front);
     if (l.recentre_after_m > l.resolution_m * l.size_cells / 4) m.fail("recentre_after_m", "must be at most a quarter of the window's side");
     m.finish();
   }
@@ -92,6 +93,7 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     m.finish();
   }
   p.trapped_after_s = r.getInRange("trapped_after_s", p.trapped_after_s, 0.0, 60.0);
+  p.escape_turn_radps = r.getInRange("escape_turn_radps", p.escape_turn_radps, 0.1, 10.0);
   p.frame_period_s = r.getInRange("frame_period_s", p.frame_period_s, 0.001, 1.0);
   p.odometry_max_age_s = r.getInRange("odometry_max_age_s", p.odometry_max_age_s, 0.0, 5.0);
   {

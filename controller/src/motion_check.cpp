@@ -86,17 +86,24 @@ SweepVerdict checkSweep(const LocalMap& map, const Pose2& centre, double v_now, 
   return {};
 }
 
-std::vector<Candidate> candidatesNear(double wish_v, double wish_w, double max_v, double max_w, double backoff_v) {
+std::vector<Candidate> candidatesNear(double wish_v, double wish_w, double max_v, double max_w, double backoff_v,
+                                      double creep_v) {
   std::vector<Candidate> out;
+  // A wish to turn in place that cannot be had may be had by creeping forward out of where it is.
+  if (wish_v == 0.0 && creep_v > 0.0)
+    for (double w : {wish_w, 0.0, 0.5, -0.5}) out.push_back({creep_v, w});
   const double turn_rates[] = {0.0, 0.5, 1.0, 1.5, 2.0, 3.0};
   const double speed_fractions[] = {1.0, 0.7, 0.4, 0.15, 0.0};
   const double v0 = std::max(0.0, wish_v);
   for (double fraction : speed_fractions) {
     const double v = v0 * fraction;
+    // Creeping straight on, slower than this, makes no way: backing off and turning does.
+    if (v > 0.0 && v < 0.05 && fraction < 1.0) continue;
     out.push_back({v, wish_w});
     for (double rate : turn_rates) {
       for (int side : {1, -1}) {
         const double w = side * std::min(rate, max_w);
+        if (w == 0.0 && v > 0.0 && v < 0.05) continue;
         if (w != wish_w && !(rate == 0.0 && side < 0)) out.push_back({v, w});
       }
     }
@@ -109,6 +116,7 @@ std::vector<Candidate> candidatesNear(double wish_v, double wish_w, double max_v
     if (wish_w != 0.0 && c.angular_radps * wish_w < 0.0) cost += 0.5;
     if (c.linear_mps < 0.0) cost += 1.5;
     if (c.linear_mps == 0.0 && c.angular_radps == 0.0) cost += 4.0;  // holding still is the last resort
+    if (wish_v == 0.0 && c.linear_mps > 0.0) cost += 0.75;           // after turning in place either way
     return cost;
   };
   std::stable_sort(out.begin(), out.end(), [&](const Candidate& a, const Candidate& b) { return cost(a) < cost(b); });

@@ -97,7 +97,7 @@ struct ControllerParams {
   NearMemoryParams near_memory;
   // The guard's map and check: true, the local map on odometry with the braking sweep of the
   // footprint (MotionCheck); false, the near memory of the last seconds.
-  bool use_local_map = false;
+  bool use_local_map = true;
   LocalMapParams local_map;
   MotionCheckParams motion_check;
   // Held still by the check this long with nothing admissible: turning in place through unseen (never
@@ -105,6 +105,7 @@ struct ControllerParams {
   double trapped_after_s = 1.5;
   double escape_back_max_s = 1.5;   // backing goes on until a turn in place is admissible, at most this long
   double escape_turn_min_s = 0.6;   // a turn in place chosen by the check goes on at least this long
+  double escape_turn_radps = 1.5;   // and turns this fast
   double frame_period_s = 1.0 / 30.0;  // the step the rate limits allow before any earlier command
   // Odometry (BASE_STATE) moves the local map by the robot's measured motion; older than this, or
   // none, and the commands given stand in for it.
@@ -201,6 +202,8 @@ class Controller {
   enum class Escape { kNone, kBacking, kTurning } escape_ = Escape::kNone;
   std::int64_t escape_since_us_ = 0;
   int escape_direction_ = 1;
+  std::optional<std::int64_t> escape_ended_us_;
+  bool blind_now_ = false;  // the newest frame's validity ratio is over the limit
   std::optional<VelocityCommand> escaping(VelocityCommand wanted, std::int64_t now_us);
   std::optional<OdometryView> odometry_;            // the newest
   std::optional<OdometryView> odometry_at_update_;  // where the robot was, by odometry, at the last update

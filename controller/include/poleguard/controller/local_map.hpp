@@ -49,6 +49,8 @@ struct LocalMapParams {
   // floor nearer than about 0.6 m.
   double near_clear_range_m = 0.8;
   double view_half_angle_rad = 0.497;  // half of 57 degrees
+  // Also the strip in front of the footprint outside the view (what stands there is not in the image).
+  bool near_clear_in_front = false;
   // In a frame that is not blind, unknown cells of the robot's turning circle are taken as free; in a
   // blind one nothing is assumed, and a blind turn needs known free space.
   bool turning_disc_free = true;

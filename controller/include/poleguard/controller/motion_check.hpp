@@ -39,7 +39,9 @@ struct Candidate {
   double linear_mps = 0.0, angular_radps = 0.0;
 };
 // The commands tried instead of a wish, nearest first: slower, turning more or less or the other way,
-// turning in place either way, backing straight.
-std::vector<Candidate> candidatesNear(double wish_v, double wish_w, double max_v, double max_w, double backoff_v);
+// turning in place either way, backing straight; for a wish to turn in place, with creep_v > 0, also
+// creeping forward at creep_v (not while blind: what filled the image is just ahead).
+std::vector<Candidate> candidatesNear(double wish_v, double wish_w, double max_v, double max_w, double backoff_v,
+                                      double creep_v = 0.0);
 
 }  // namespace poleguard
