@@ -97,7 +97,7 @@ struct ControllerParams {
   NearMemoryParams near_memory;
   // The guard's map and check: true, the local map on odometry with the braking sweep of the
   // footprint (MotionCheck); false, the near memory of the last seconds.
-  bool use_local_map = true;
+  bool use_local_map = false;
   LocalMapParams local_map;
   MotionCheckParams motion_check;
   // Held still by the check this long with nothing admissible: turning in place through unseen (never
