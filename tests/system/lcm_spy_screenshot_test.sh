@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # lcm-spy, with poleguard's types, under Xvfb, and the viewer (headless, PNG snapshots) watching a live run: the simulator (real time, the
 # robot's side of P2OS), base_driver, the detector, the controller and GROUND_PLANE from a log, on a
-# private bus. Writes the screenshot to OUT_PNG and checks that lcm-spy found all 9 types, that all 8
+# private bus. Writes the screenshot to OUT_PNG and checks that lcm-spy found all 10 types, that all 9
 # channels were live while it watched, and that the picture is a window, not a blank screen.
 #   lcm_spy_screenshot_test.sh BUILD_DIR FIXTURES OUT_PNG
 set -euo pipefail
@@ -20,7 +20,8 @@ sleep 1
 sleep 0.5
 "$build/base_driver/poleguard_base_driver" --tcp 127.0.0.1:8103 > "$work/base_driver.log" 2>&1 &
 "$build/detector/poleguard_detector" --plane "$work/plane.yaml" > "$work/detector.log" 2>&1 &
-"$build/controller/poleguard_controller" > "$work/controller.log" 2>&1 &
+printf 'local_map: {enabled: true}\n' > "$work/controller.yaml"  # so that LOCAL_MAP is live too
+"$build/controller/poleguard_controller" --config "$work/controller.yaml" > "$work/controller.log" 2>&1 &
 # The log's lone GROUND_PLANE, once each time round (every 0.8 s).
 "$build/logplayer/poleguard_logplayer" -q --loop 0 --channels GROUND_PLANE "$fixtures/detector_replay_input.lcmlog" \
   > "$work/logplayer.log" 2>&1 &
@@ -47,12 +48,12 @@ grep -q "viewer: a window" "$work/viewer_window.log" || fail "the viewer did not
 window_colours=$(pngtopnm "$(dirname "$out_png")/viewer_window.png" | ppmhist -noheader | wc -l)
 [ "$window_colours" -gt 20 ] || fail "the viewer's window shows $window_colours colours: nothing drawn"
 cat "$work/spy.log" "$work/viewer.log"
-grep -q "Found 9 LCM types" "$work/spy.log" || fail "lcm-spy did not find poleguard's 9 types (8 channels' and auth_tag_t)"
+grep -q "Found 10 LCM types" "$work/spy.log" || fail "lcm-spy did not find poleguard's 10 types (9 channels' and auth_tag_t)"
 # Every message on the bus while lcm-spy watched, decoded by lcm-spy's own type lookup and our jar:
 # every channel live, none with an undecodable message.
 javac -d "$work/java" -cp /usr/share/java/lcm.jar "$root/tests/SpyDecodes.java"
 java -cp "/usr/share/java/lcm.jar:$build/lcmtypes/poleguard_lcmtypes_java.jar:$work/java" SpyDecodes "$work/live.lcmlog" \
-  DEPTH GROUND_PLANE OBSTACLE_GRID DEPTH_VALIDITY VELOCITY_COMMAND BASE_STATE SIM_TRUTH PROCESS_STATUS ||
+  DEPTH GROUND_PLANE OBSTACLE_GRID DEPTH_VALIDITY VELOCITY_COMMAND BASE_STATE SIM_TRUTH PROCESS_STATUS LOCAL_MAP ||
   fail "a channel was not live, or lcm-spy could not decode all of it"
 colours=$(pngtopnm "$out_png" | ppmhist -noheader | wc -l)
 [ "$colours" -gt 20 ] || fail "the screenshot has $colours colours: no window"
@@ -63,4 +64,4 @@ pngtopnm "${snapshots[-1]}" > "$work/snapshot.pnm"
 size=$(pnmfile "$work/snapshot.pnm" | grep -o '[0-9]* by [0-9]*')
 [ "$size" = "1128 by 508" ] || fail "a viewer snapshot is $size, not 1128 by 508"
 cp "${snapshots[-1]}" "$(dirname "$out_png")/viewer.png"
-echo "lcm-spy screenshot: $out_png ($colours colours), 9 types, 8 live channels; viewer: ${#snapshots[@]} snapshots"
+echo "lcm-spy screenshot: $out_png ($colours colours), 10 types, 9 live channels; viewer: ${#snapshots[@]} snapshots"
