@@ -11,6 +11,11 @@ namespace poleguard {
 namespace {
 constexpr std::uint8_t kOccupiedFlags = 1 | 2;  // CELL_OBSTACLE | CELL_POLE
 
+// A clause added to a command's reason text: "avoid: ...; turning in place until the way is open".
+void addDetail(VelocityCommand& command, const std::string& clause) {
+  command.detail += (command.detail.empty() ? "" : "; ") + clause;
+}
+
 // What stopped a sweep and where, from the robot: "occupied space at 0.30 m ahead, -0.05 m left".
 std::string describe(const SweepVerdict& verdict, const Pose2& robot) {
   const double dx = verdict.x - robot.x, dy = verdict.y - robot.y;
@@ -290,6 +295,12 @@ SweepVerdict Controller::sweepOf(double v, double w, bool unknown_ok) const {
 }
 
 std::optional<VelocityCommand> Controller::escaping(VelocityCommand wanted, std::int64_t now_us) {
+  auto backingOff = [&](VelocityCommand c) {
+    c.linear_mps = -params_.backoff_mps;
+    c.angular_radps = 0.0;
+    addDetail(c, "backing off until it can turn");
+    return c;
+  };
   const double since_s = (now_us - escape_since_us_) * 1e-6;
   const double turn = params_.escape_turn_radps;
   if (escape_ == Escape::kBacking) {
@@ -305,12 +316,7 @@ std::optional<VelocityCommand> Controller::escaping(VelocityCommand wanted, std:
       }
     }
     if (escape_ == Escape::kBacking) {
-      if (can_back) {
-        wanted.linear_mps = -params_.backoff_mps;
-        wanted.angular_radps = 0.0;
-        wanted.detail += (wanted.detail.empty() ? "" : "; ") + std::string("backing off until it can turn");
-        return wanted;
-      }
+      if (can_back) return backingOff(wanted);
       escape_ = Escape::kNone;
       escape_ended_us_ = now_us;
       return std::nullopt;
@@ -322,7 +328,7 @@ std::optional<VelocityCommand> Controller::escaping(VelocityCommand wanted, std:
       wanted.linear_mps = 0.0;
       wanted.angular_radps = escape_direction_ * turn;
       if (turn_direction_ != 0) turn_direction_ = escape_direction_;
-      wanted.detail += (wanted.detail.empty() ? "" : "; ") + std::string("turning in place until the way is open");
+      addDetail(wanted, "turning in place until the way is open");
       return wanted;
     }
     if (!wish_ok && sweepOf(-params_.backoff_mps, 0.0).ok()) {
@@ -330,10 +336,7 @@ std::optional<VelocityCommand> Controller::escaping(VelocityCommand wanted, std:
       // came rather than turn back the other way (which, in a nook, closes as well).
       escape_ = Escape::kBacking;
       escape_since_us_ = now_us;
-      wanted.linear_mps = -params_.backoff_mps;
-      wanted.angular_radps = 0.0;
-      wanted.detail += (wanted.detail.empty() ? "" : "; ") + std::string("backing off until it can turn");
-      return wanted;
+      return backingOff(wanted);
     }
     escape_ = Escape::kNone;
     escape_ended_us_ = now_us;
@@ -350,7 +353,7 @@ VelocityCommand Controller::guardedByMap(VelocityCommand wanted, std::int64_t no
   }
   const std::string why = describe(first, pose_);
   auto say = [&](const char* what) {
-    wanted.detail += (wanted.detail.empty() ? "" : "; ") + std::string(what) + ": " + why;
+    addDetail(wanted, std::string(what) + ": " + why);
   };
   const bool escaped_lately = escape_ended_us_ && now_us - *escape_ended_us_ < static_cast<std::int64_t>(params_.escape_turn_min_s * 3e6);
   for (const Candidate& c : candidatesNear(wanted.linear_mps, wanted.angular_radps, params_.max_linear_mps,
@@ -396,8 +399,8 @@ VelocityCommand Controller::guardedByMap(VelocityCommand wanted, std::int64_t no
 VelocityCommand Controller::guardedByMemory(VelocityCommand wanted) const {
   if (!memory_.sweepHits(wanted.linear_mps, wanted.angular_radps)) return wanted;
   auto say = [&](const char* what) {
-    wanted.detail += (wanted.detail.empty() ? "" : "; ") + std::string(what) + " one of " +
-                     std::to_string(memory_.size()) + " cells near";
+    addDetail(wanted, std::string(what) + " one of " +
+                          std::to_string(memory_.size()) + " cells near");
   };
   if (wanted.linear_mps != 0.0 && wanted.angular_radps != 0.0 && !memory_.sweepHits(0.0, wanted.angular_radps)) {
     wanted.linear_mps = 0.0;
