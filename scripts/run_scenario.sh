@@ -7,7 +7,8 @@
 #       [--snapshot-window FROM_S TO_S | --no-snapshots] [--row-csv FILE --row-prefix FIELDS]
 #       [report checks: --require-no-collisions --require-collisions --require-first-hit WHAT --min-distance-m X ...]
 # Expects a built tree (scripts/build.sh); POLEGUARD_BUILD_DIR chooses it. POLEGUARD_CONTROLLER_EXTRA
-# (YAML lines) is added to the controller's config, to try a key: "stop_distance_m: 0.4".
+# (YAML lines) is added to the controller's config, to try a key: "stop_distance_m: 0.4"; POLEGUARD_DETECTOR_EXTRA
+# likewise to the detector's.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/scripts/private_bus.sh" "$@"
@@ -52,6 +53,7 @@ cat > "$out/detector.yaml" <<YAML
 plane_file: $out/plane.yaml
 infinite_poles: $poles
 depth_lcm_url: "$depth_url"
+${POLEGUARD_DETECTOR_EXTRA:-}
 YAML
 printf 'depth_lcm_url: "%s"\nsensor: {render_threads: %s}\n' "$depth_url" "${POLEGUARD_RENDER_THREADS:-2}" > "$out/simulator.yaml"
 clock=message

@@ -54,6 +54,7 @@ TEST(DetectorConfig, OutOfRangeAndWrongTypesAreErrorsThatNameTheKey) {
   EXPECT_NE(configErrorOf("grid: 3\n").find("'grid' must be a mapping"), std::string::npos);
   EXPECT_NE(configErrorOf("min_depth_m: 5\nmax_depth_m: 4\n").find("'max_depth_m' must exceed"), std::string::npos);
   EXPECT_NE(configErrorOf("[1, 2").find("not valid YAML"), std::string::npos);
+  EXPECT_NE(configErrorOf("pole_min_block_px: 2\n").find("'pole_min_block_px' must be 1"), std::string::npos);
 }
 
 TEST(CalibrateConfig, UnknownAndBadKeysAreErrors) {

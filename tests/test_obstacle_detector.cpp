@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include <random>
+
 #include "poleguard/common/real_frames.hpp"
 #include "poleguard/detector/calibration.hpp"
 #include "poleguard/detector/obstacle_detector.hpp"
@@ -30,6 +32,14 @@ DepthImage handMadeFrame() {
 
 GroundPlane levelCameraOneMetreUp() { return GroundPlane{{0.0, -1.0, 0.0}, 1.0}; }
 
+// The paper's pole rule: every unmasked invalid pixel is a pole source (the hand-made frames are
+// too small for 3 x 3 blocks).
+DetectorParams everyInvalidPixelRaisesPoles() {
+  DetectorParams p;
+  p.pole_min_block_px = 1;
+  return p;
+}
+
 // Cell of ground point (x, y) in the default 40 x 40 grid: ix = floor(x / 0.125), iy = floor((y + 2.5) / 0.125).
 int cell(int ix, int iy) { return ix * 40 + iy; }
 
@@ -52,7 +62,7 @@ class HandMadeImage : public ::testing::TestWithParam<ObstacleDetector::VectorPa
 
 TEST_P(HandMadeImage, ClassesCellsPolesAndValidityAreTheHandWorkedOnes) {
   const DepthImage frame = handMadeFrame();
-  ObstacleDetector detector(DetectorParams{}, levelCameraOneMetreUp(), CalibrationMask::none(4, 3));
+  ObstacleDetector detector(everyInvalidPixelRaisesPoles(), levelCameraOneMetreUp(), CalibrationMask::none(4, 3));
   detector.setVectorPath(GetParam());
   FrameDetection d;
   std::vector<PixelClass> classes;
@@ -102,11 +112,112 @@ TEST_P(HandMadeImage, ClassesCellsPolesAndValidityAreTheHandWorkedOnes) {
 
 INSTANTIATE_TEST_SUITE_P(VectorPaths, HandMadeImage, ::testing::ValuesIn(ObstacleDetector::availableVectorPaths()));
 
+// Level floor 1 m below a camera with focal length f (pixels) and the principal point at row 0: row
+// v's floor is at z = f / v; rows whose floor lies beyond 10 m read 3 m instead (h = 1 - 3 v / f:
+// pass-under for v < f / 6). `invalid` lists the pixels without a reading.
+DepthImage floorFrame(int width, int height, double f, const std::vector<std::pair<int, int>>& invalid) {
+  DepthImage frame;
+  frame.width = width;
+  frame.height = height;
+  frame.intrinsics = {f, f, (width - 1) / 2.0, 0.0};
+  frame.encoding = DepthEncoding::millimetres();
+  frame.pixels.assign(static_cast<std::size_t>(width) * height, 3000);
+  for (int v = 1; v < height; ++v)
+    if (f / v <= 10.0)
+      std::fill_n(frame.pixels.begin() + static_cast<std::ptrdiff_t>(v) * width, width,
+                  static_cast<std::uint16_t>(std::lround(1000.0 * f / v)));
+  for (auto [u, v] : invalid) frame.pixels[static_cast<std::size_t>(v) * width + u] = 0;
+  return frame;
+}
+
+// Row 0 sees no floor (h = 1: pass-under). Rows 1-5 are floor but for: a 3 x 3 region of no reading
+// at columns 1-3, rows 1-3 (a specular object); single drop-outs at (6,2) and (6,5); a 2-wide region
+// at columns 8-9, rows 2-5. Only the 3 x 3 region's bottom row (3) is a source: the floor pixels
+// around it in rows 2-4 become poles, (0,1) and (4,1) beside its upper rows do not, and nothing
+// around the drop-outs or the 2-wide region does.
+TEST_P(HandMadeImage, PolesOnlyWhereAThreeByThreeRegionOfNoReadingMeetsTheFloor) {
+  std::vector<std::pair<int, int>> invalid = {{6, 2}, {6, 5}};
+  for (int v = 1; v <= 3; ++v)
+    for (int u = 1; u <= 3; ++u) invalid.push_back({u, v});
+  for (int v = 2; v <= 5; ++v)
+    for (int u = 8; u <= 9; ++u) invalid.push_back({u, v});
+  const DepthImage frame = floorFrame(10, 6, 2.0, invalid);
+  ObstacleDetector detector(DetectorParams{}, levelCameraOneMetreUp(), CalibrationMask::none(10, 6));
+  detector.setVectorPath(GetParam());
+  FrameDetection d;
+  std::vector<PixelClass> classes;
+  detector.detect(frame, d, &classes);
+  std::vector<std::pair<int, int>> poles;
+  for (int v = 0; v < 6; ++v)
+    for (int u = 0; u < 10; ++u)
+      if (classes[static_cast<std::size_t>(v) * 10 + u] == PixelClass::kPoleFloor) poles.push_back({u, v});
+  const std::vector<std::pair<int, int>> expected = {{0, 2}, {4, 2}, {0, 3}, {4, 3}, {0, 4},
+                                                     {1, 4}, {2, 4}, {3, 4}, {4, 4}};
+  EXPECT_EQ(poles, expected);
+  EXPECT_EQ(classes[1 * 10 + 0], PixelClass::kFloor);
+  EXPECT_EQ(classes[3 * 10 + 7], PixelClass::kFloor);  // beside both the drop-out and the 2-wide region
+
+  // The paper's rule raises poles around every one of them.
+  ObstacleDetector paper(everyInvalidPixelRaisesPoles(), levelCameraOneMetreUp(), CalibrationMask::none(10, 6));
+  paper.setVectorPath(GetParam());
+  paper.detect(frame, d, &classes);
+  EXPECT_EQ(classes[1 * 10 + 0], PixelClass::kPoleFloor);
+  EXPECT_EQ(classes[3 * 10 + 7], PixelClass::kPoleFloor);
+}
+
+// Sources cross the 64-pixel words of the bit planes: regions of no reading of every width from 1 to
+// 5 at every offset around the word edges of a 200-pixel row, some 2 rows tall and some 3, and the
+// kernel's poles are exactly the floor pixels next to a bottom row of a 3 x 3 block, worked out here
+// pixel by pixel from its own classes.
+TEST_P(HandMadeImage, PoleSourcesAcrossWordEdgesAreTheBottomRowsOfThreeByThreeBlocks) {
+  const int width = 200, height = 40;
+  std::vector<std::pair<int, int>> invalid;
+  int v0 = 2;
+  for (int edge : {64, 128, 192})
+    for (int region_width = 1; region_width <= 5; ++region_width)
+      for (int offset = -region_width; offset <= 1; ++offset, v0 = v0 % 30 + 5) {
+        const int rows = region_width % 2 ? 3 : 2;
+        for (int v = v0; v < v0 + rows; ++v)
+          for (int u = edge + offset; u < edge + offset + region_width; ++u)
+            if (u < width) invalid.push_back({u, v});
+      }
+  const DepthImage frame = floorFrame(width, height, 20.0, invalid);
+  ObstacleDetector detector(DetectorParams{}, levelCameraOneMetreUp(), CalibrationMask::none(width, height));
+  detector.setVectorPath(GetParam());
+  FrameDetection d;
+  std::vector<PixelClass> classes;
+  detector.detect(frame, d, &classes);
+  auto no_reading = [&](int u, int v) {
+    return u >= 0 && u < width && v >= 0 && v < height && classes[static_cast<std::size_t>(v) * width + u] == PixelClass::kNoReading;
+  };
+  auto source = [&](int u, int v) {
+    for (int right = u; right <= u + 2; ++right) {
+      bool block = true;
+      for (int vv = v - 2; vv <= v; ++vv)
+        for (int uu = right - 2; uu <= right; ++uu) block = block && no_reading(uu, vv);
+      if (block) return true;
+    }
+    return false;
+  };
+  int poles = 0;
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u) {
+      const PixelClass c = classes[static_cast<std::size_t>(v) * width + u];
+      if (c != PixelClass::kFloor && c != PixelClass::kPoleFloor) continue;
+      bool near_source = false;
+      for (int dv = -1; dv <= 1; ++dv)
+        for (int du = -1; du <= 1; ++du) near_source = near_source || source(u + du, v + dv);
+      EXPECT_EQ(c == PixelClass::kPoleFloor, near_source) << "pixel (" << u << ", " << v << ")";
+      poles += c == PixelClass::kPoleFloor;
+    }
+  EXPECT_GT(poles, 40);  // the 3 x 3 and wider 3-row regions raise some
+}
+
 TEST(ObstacleDetector, MaskedInvalidPixelsRaiseNoPolesButStillCountAsInvalid) {
   const DepthImage frame = handMadeFrame();
   CalibrationMask mask = CalibrationMask::none(4, 3);
   mask.masked[2 * 4 + 1] = 1;  // pixel (1,2)
-  ObstacleDetector detector(DetectorParams{}, levelCameraOneMetreUp(), mask);
+  ObstacleDetector detector(everyInvalidPixelRaisesPoles(), levelCameraOneMetreUp(), mask);
   FrameDetection d;
   std::vector<PixelClass> classes;
   detector.detect(frame, d, &classes);
@@ -152,18 +263,48 @@ TEST(ObstacleDetector, RejectsAFrameOfAnotherSize) {
   EXPECT_THROW(detector.detect(handMadeFrame(), d), std::invalid_argument);
 }
 
+// Ten calibration frames of a floor with 8 % scattered drop-out and a region that never reads: the
+// mask holds the region (grown by a pixel) and not the scattered drop-out, which would cover nearly
+// everything as a union of ten frames; one frame alone gives the union.
+TEST(CalibrationMask, MasksWhatPersistsNotTheScatteredDropOutOfAGlossyFloor) {
+  std::mt19937 random(7);
+  std::bernoulli_distribution drop(0.08);
+  std::vector<DepthImage> frames;
+  for (int i = 0; i < 10; ++i) {
+    std::vector<std::pair<int, int>> invalid;
+    for (int v = 0; v < 40; ++v)
+      for (int u = 0; u < 60; ++u)
+        if ((u >= 10 && u < 20 && v >= 10 && v < 20) || drop(random)) invalid.push_back({u, v});
+    frames.push_back(floorFrame(60, 40, 40.0, invalid));
+  }
+  // Rows 0-3 read pass-under, the rest floor (within 10 m): valid but for the drop-out and the region.
+  const CalibrationMask persistent = CalibrationMask::fromFrames(frames, 1, 0.3, 10.0, 0.5);
+  EXPECT_EQ(persistent.masked[15 * 60 + 15], 1);
+  EXPECT_EQ(persistent.masked[9 * 60 + 9], 1);  // the region's corner grown by one pixel
+  EXPECT_GE(persistent.maskedCount(), 12 * 12);
+  EXPECT_LT(persistent.maskedCount(), 12 * 12 + 150);  // a scattered pixel in 5 of 10 frames is rare
+  const CalibrationMask union_of_all = CalibrationMask::fromFrames(frames, 1, 0.3, 10.0, 0.0);
+  EXPECT_GT(union_of_all.maskedCount(), 60 * 40 * 9 / 10);
+  EXPECT_EQ(CalibrationMask::fromFrames({frames[0]}, 0, 0.3, 10.0, 0.5).maskedCount(),
+            CalibrationMask::fromFrames({frames[0]}, 0, 0.3, 10.0, 0.0).maskedCount());
+  EXPECT_THROW(CalibrationMask::fromFrames(frames, 1, 0.3, 10.0, 1.5), std::invalid_argument);
+}
+
 // The fast detector against the literal eq. 4-7 on full frames, with floor pixels placed by the same
 // rule. Float against double changes the cell of a pixel lying within about 1e-6 of a cell edge, so a
 // handful of pixels may move; cell flags must agree almost everywhere, and the validity figures
 // exactly.
 void expectAgreesWithLiteral(const DepthImage& frame, const GroundPlane& plane, const CalibrationMask& mask) {
-  for (auto path : {ObstacleDetector::VectorPath::kBaseline, ObstacleDetector::bestVectorPath()}) {
-    ObstacleDetector detector(DetectorParams{}, plane, mask);
+  for (auto [path, params] : {std::pair{ObstacleDetector::VectorPath::kBaseline, DetectorParams{}},
+                              std::pair{ObstacleDetector::bestVectorPath(), DetectorParams{}},
+                              std::pair{ObstacleDetector::bestVectorPath(), everyInvalidPixelRaisesPoles()}}) {
+    SCOPED_TRACE("pole_min_block_px " + std::to_string(params.pole_min_block_px));
+    ObstacleDetector detector(params, plane, mask);
     detector.setVectorPath(path);
     FrameDetection fast;
     detector.detect(frame, fast);
     const FrameDetection literal =
-        detectObstaclesLiteral(frame, DetectorParams{}, plane, mask, FloorCellRule::kRayFloorIntersection);
+        detectObstaclesLiteral(frame, params, plane, mask, FloorCellRule::kRayFloorIntersection);
     EXPECT_EQ(fast.num_invalid, literal.num_invalid);
     EXPECT_EQ(fast.num_invalid_unmasked, literal.num_invalid_unmasked);
     long differing_pixels = 0;

@@ -32,7 +32,8 @@ CalibrationResult calibrate(const std::vector<DepthImage>& frames, const Calibra
   auto& c = result.calibration;
   c.plane = result.fit.plane;
   c.quality = result.fit.quality;
-  c.mask = CalibrationMask::fromFrames(frames, params.mask_dilation_px, params.min_depth_m, params.max_depth_m);
+  c.mask = CalibrationMask::fromFrames(frames, params.mask_dilation_px, params.min_depth_m, params.max_depth_m,
+                                      params.mask_min_invalid_share);
   c.num_frames = static_cast<int>(frames.size());
   for (const auto& f : frames) c.utime = std::max(c.utime, f.utime);
   return result;

@@ -35,6 +35,8 @@ DetectorConfig loadDetectorConfig(ConfigReader r) {
   readDepthRange(r, &d.min_depth_m, &d.max_depth_m);
   d.min_obstacle_points = r.getIntInRange("min_obstacle_points", d.min_obstacle_points, 1, 100000);
   d.infinite_poles = r.get<bool>("infinite_poles", d.infinite_poles);
+  d.pole_min_block_px = r.getIntInRange("pole_min_block_px", d.pole_min_block_px, 1, 3);
+  if (d.pole_min_block_px == 2) r.fail("pole_min_block_px", "must be 1 (every invalid pixel) or 3 (a 3 x 3 block)");
   {
     ConfigReader g = r.child("grid");
     auto& grid = d.grid;
@@ -76,6 +78,7 @@ CalibrateConfig loadCalibrateConfig(ConfigReader r) {
   p.point_stride = r.getIntInRange("point_stride", p.point_stride, 1, 64);
   p.max_points = r.getIntInRange("max_points", p.max_points, 1000, 5000000);
   p.mask_dilation_px = r.getIntInRange("mask_dilation_px", p.mask_dilation_px, 0, 20);
+  p.mask_min_invalid_share = r.getInRange("mask_min_invalid_share", p.mask_min_invalid_share, 0.0, 1.0);
   readDepthRange(r, &p.min_depth_m, &p.max_depth_m);
   {
     ConfigReader f = r.child("fit");

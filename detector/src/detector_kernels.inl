@@ -198,8 +198,37 @@ inline void classifyRow(const FramePass& p, int v, RowPlanes planes) {
   addKeyRuns(obstacle_keys, num_obstacles, p.counts);
 }
 
-// Pass 2, row v (once rows v - 1 and v + 1 are classified): floor pixels with an unmasked invalid
-// pixel among their 8 neighbours become pole pixels; then the floor and pole pixels are counted in
+// Pass 1b, row v (once rows v - 1 and v are classified): the row's pole sources. With 3 x 3 blocks,
+// a source is an unmasked invalid pixel that is the bottom of 3 such pixels in its column (the
+// planes chain: this row and the row above), in a row of 3 such columns: a region of no reading of
+// at least 3 x 3 pixels, where a specular object meets the floor below it or beside it. Scattered
+// drop-out (a glossy floor) makes such a block with a chance of its share to the 9th power.
+inline void markPoleSources(const FramePass& p, const RowPlanes& above, const RowPlanes& row) {
+  const int words = p.words;
+  if (!p.pole_sources_in_blocks) {
+    std::memcpy(row.pole_source, row.unmasked_invalid, static_cast<std::size_t>(words) * sizeof(std::uint64_t));
+    return;
+  }
+  std::uint64_t* tall = row.pole_source;  // first the columns of 3, then the sources, in place
+  for (int k = 0; k < words; ++k) {
+    row.invalid_two_rows[k] = row.unmasked_invalid[k] & above.unmasked_invalid[k];
+    tall[k] = row.unmasked_invalid[k] & above.invalid_two_rows[k];
+  }
+  // Bit u of word k is pixel 64 k + u. start: pixels u with u, u + 1 and u + 2 tall (bits from the
+  // next word shift in at the top); a source is any pixel of such a run (bits from the previous
+  // word's starts shift in at the bottom). Ascending, each word's start is kept for the next.
+  std::uint64_t previous_start = 0;
+  for (int k = 0; k < words; ++k) {
+    const std::uint64_t t = tall[k];
+    const std::uint64_t next = k + 1 < words ? tall[k + 1] : 0;
+    const std::uint64_t start = t & ((t >> 1) | (next << 63)) & ((t >> 2) | (next << 62));
+    tall[k] = start | (start << 1) | (previous_start >> 63) | (start << 2) | (previous_start >> 62);
+    previous_start = start;
+  }
+}
+
+// Pass 2, row v (once rows v - 1 and v + 1 have their pole sources): floor pixels with a pole source
+// among their 8 neighbours become pole pixels; then the floor and pole pixels are counted in
 // the row's floor-cell runs, and the rest in totals.
 inline void finishRow(const FramePass& p, int v, const RowPlanes& above, const RowPlanes& row,
                       const RowPlanes& below, RowTotals& totals) {
@@ -209,13 +238,12 @@ inline void finishRow(const FramePass& p, int v, const RowPlanes& above, const R
   std::uint64_t* pole = p.pole_bits;
   std::uint64_t any_floor = 0, any_pole = 0;
   std::uint64_t previous_near = 0;
-  std::uint64_t near = above.unmasked_invalid[0] | row.unmasked_invalid[0] | below.unmasked_invalid[0];
+  std::uint64_t near = above.pole_source[0] | row.pole_source[0] | below.pole_source[0];
   const std::uint64_t* mask = p.mask_bits + static_cast<std::size_t>(v) * words;
   for (int k = 0; k < words; ++k) {
     const std::uint64_t next_near =
-        k + 1 < words ? above.unmasked_invalid[k + 1] | row.unmasked_invalid[k + 1] | below.unmasked_invalid[k + 1]
-                      : 0;
-    // The 8-neighbourhood: the three rows' invalid columns, spread one pixel left and right.
+        k + 1 < words ? above.pole_source[k + 1] | row.pole_source[k + 1] | below.pole_source[k + 1] : 0;
+    // The 8-neighbourhood: the three rows' source columns, spread one pixel left and right.
     const std::uint64_t spread = near | (near << 1) | (previous_near >> 63) | (near >> 1) | (next_near << 63);
     const std::uint64_t floor_like = row.above_minus_tau[k] & ~row.above_tau[k];
     const std::uint64_t poles = floor_like & spread & p.pole_enable;
@@ -293,6 +321,7 @@ inline void runFramePass(const FramePass& p) {
       if (!p.raw) classifyRow<SampleKind::kMillimetres>(p, v, planes(v));
       else if (one_sign) classifyRow<SampleKind::kRawOneSign>(p, v, planes(v));
       else classifyRow<SampleKind::kRaw>(p, v, planes(v));
+      markPoleSources(p, v > 0 ? planes(v - 1) : p.edge, planes(v));
     }
     if (v == 0) continue;
     const int done = v - 1;  // row done is final now that the row below it is classified

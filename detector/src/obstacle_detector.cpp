@@ -12,6 +12,10 @@
 
 namespace poleguard {
 
+namespace {
+constexpr int kBitPlanesPerRow = 7;  // the pointers of detector_kernels::RowPlanes
+}  // namespace
+
 int GridGeometry::numX() const { return static_cast<int>(std::lround((x_max_m - x_min_m) / cell_size_m)); }
 int GridGeometry::numY() const { return static_cast<int>(std::lround((y_max_m - y_min_m) / cell_size_m)); }
 
@@ -33,30 +37,39 @@ CalibrationMask CalibrationMask::none(int width, int height) {
 }
 
 CalibrationMask CalibrationMask::fromFrames(const std::vector<DepthImage>& frames, int dilation_px,
-                                            double min_depth_m, double max_depth_m) {
+                                            double min_depth_m, double max_depth_m, double min_invalid_share) {
   if (frames.empty()) throw std::invalid_argument("a calibration mask needs at least one frame");
+  if (!(min_invalid_share >= 0.0 && min_invalid_share <= 1.0))
+    throw std::invalid_argument("the mask's share of frames with no reading must be in [0, 1]");
   const int w = frames.front().width, h = frames.front().height;
-  std::vector<std::uint8_t> invalid(static_cast<std::size_t>(w) * h, 0);
+  std::vector<int> invalid_frames(static_cast<std::size_t>(w) * h, 0);
   for (const auto& frame : frames) {
     if (frame.width != w || frame.height != h)
       throw std::invalid_argument("calibration frames differ in size");
     for (int v = 0; v < h; ++v)
       for (int u = 0; u < w; ++u) {
         const double z = frame.metresAt(u, v);
-        if (!(z >= min_depth_m && z <= max_depth_m)) invalid[static_cast<std::size_t>(v) * w + u] = 1;
+        if (!(z >= min_depth_m && z <= max_depth_m)) ++invalid_frames[static_cast<std::size_t>(v) * w + u];
       }
   }
-  CalibrationMask mask = none(w, h);
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u) {
-      if (!invalid[static_cast<std::size_t>(v) * w + u]) continue;
-      for (int dv = -dilation_px; dv <= dilation_px; ++dv)
-        for (int du = -dilation_px; du <= dilation_px; ++du) {
+  const int needed = std::max(1, static_cast<int>(std::ceil(min_invalid_share * static_cast<double>(frames.size()))));
+  CalibrationMask persistent = none(w, h);
+  for (std::size_t i = 0; i < invalid_frames.size(); ++i) persistent.masked[i] = invalid_frames[i] >= needed;
+  return persistent.dilated(dilation_px);
+}
+
+CalibrationMask CalibrationMask::dilated(int px) const {
+  CalibrationMask grown = *this;
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u) {
+      if (!masked[static_cast<std::size_t>(v) * width + u]) continue;
+      for (int dv = -px; dv <= px; ++dv)
+        for (int du = -px; du <= px; ++du) {
           const int uu = u + du, vv = v + dv;
-          if (uu >= 0 && uu < w && vv >= 0 && vv < h) mask.masked[static_cast<std::size_t>(vv) * w + uu] = 1;
+          if (uu >= 0 && uu < width && vv >= 0 && vv < height) grown.masked[static_cast<std::size_t>(vv) * width + uu] = 1;
         }
     }
-  return mask;
+  return grown;
 }
 
 CalibrationMask CalibrationMask::borderFromFrames(const std::vector<DepthImage>& frames, double invalid_share,
@@ -95,16 +108,7 @@ CalibrationMask CalibrationMask::borderFromFrames(const std::vector<DepthImage>&
   for (int u = 0; u < w && column_invalid(u); ++u) mark_column(u);
   for (int u = w - 1; u >= 0 && column_invalid(u); --u) mark_column(u);
   // One more pixel inwards: the border's edge flickers.
-  const CalibrationMask border = mask;
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u)
-      if (border.masked[static_cast<std::size_t>(v) * w + u])
-        for (int dv = -1; dv <= 1; ++dv)
-          for (int du = -1; du <= 1; ++du) {
-            const int uu = u + du, vv = v + dv;
-            if (uu >= 0 && uu < w && vv >= 0 && vv < h) mask.masked[static_cast<std::size_t>(vv) * w + uu] = 1;
-          }
-  return mask;
+  return mask.dilated(1);
 }
 
 int CalibrationMask::maskedCount() const {
@@ -130,6 +134,9 @@ ObstacleDetector::ObstacleDetector(DetectorParams params, GroundPlane plane, Cal
   if (params_.grid.numCells() <= 0) throw std::invalid_argument("the grid has no cells");
   // Keys (cell * 8 + class) are 32-bit.
   if (params_.grid.numCells() >= (1 << 27)) throw std::invalid_argument("the grid has 2^27 cells or more");
+  if (params_.pole_min_block_px != 1 && params_.pole_min_block_px != 3)
+    throw std::invalid_argument("pole_min_block_px is " + std::to_string(params_.pole_min_block_px) +
+                                "; it must be 1 (every invalid pixel) or 3 (a 3 x 3 block)");
 }
 
 void ObstacleDetector::setPlane(const GroundPlane& plane) {
@@ -248,8 +255,8 @@ void ObstacleDetector::prepare(const DepthImage& frame) {
   live_bits_.assign(words_, ~std::uint64_t{0});
   if (frame.width % 64 != 0) live_bits_.back() = (std::uint64_t{1} << (frame.width % 64)) - 1;
 
-  // Work space: 5 planes for each of 3 rows and the edge row (which stays 0: no invalid pixel).
-  planes_.assign(4 * 5 * static_cast<std::size_t>(words_), 0);
+  // Work space: the planes of each of 3 rows and the edge row (which stays 0: no invalid pixel).
+  planes_.assign(4 * kBitPlanesPerRow * static_cast<std::size_t>(words_), 0);
   obstacle_keys_.assign(frame.width + kMaxLanes, 0);
   row_bits_.assign(2 * static_cast<std::size_t>(words_ + 1), 0);
   row_ranks_.assign(2 * static_cast<std::size_t>(words_ + 1), 0);
@@ -273,7 +280,10 @@ struct RowPlanes {
   std::uint64_t* above_tau;         // h > tau
   std::uint64_t* above_tau_h;       // h > tau_h
   std::uint64_t* unmasked_invalid;  // no reading, outside the calibration mask
+  std::uint64_t* invalid_two_rows;  // unmasked invalid here and in the row above
+  std::uint64_t* pole_source;       // unmasked invalid pixels that raise poles (DetectorParams::pole_min_block_px)
 };
+static_assert(sizeof(RowPlanes) == kBitPlanesPerRow * sizeof(std::uint64_t*));
 
 // Pixels counted in the cell outside the grid, summed over a frame.
 struct RowTotals {
@@ -301,6 +311,7 @@ struct FramePass {
   float x_min, y_min, num_x, num_y, num_y_cells;  // grid in cells
   std::int32_t outside_cell;
   std::uint64_t pole_enable;  // all ones, or 0 when infinite poles are off
+  bool pole_sources_in_blocks;  // pole_min_block_px 3: sources are bottom rows of 3 x 3 invalid blocks
   RowPlanes planes[3];  // rows v % 3
   RowPlanes edge;       // above the first and below the last row: all floor, no invalid pixel
   std::int32_t* obstacle_keys;  // width + padding
@@ -475,9 +486,11 @@ void ObstacleDetector::detect(const DepthImage& frame, FrameDetection& out, std:
   pass.num_y_cells = static_cast<float>(g.numY());
   pass.outside_cell = out.num_cells;
   pass.pole_enable = params_.infinite_poles ? ~std::uint64_t{0} : 0;
+  pass.pole_sources_in_blocks = params_.pole_min_block_px == 3;
   auto planes_of = [&](int row) {
-    std::uint64_t* base = planes_.data() + static_cast<std::size_t>(row) * 5 * words_;
-    return detector_kernels::RowPlanes{base, base + words_, base + 2 * words_, base + 3 * words_, base + 4 * words_};
+    std::uint64_t* base = planes_.data() + static_cast<std::size_t>(row) * kBitPlanesPerRow * words_;
+    auto plane = [&](int i) { return base + static_cast<std::size_t>(i) * words_; };
+    return detector_kernels::RowPlanes{plane(0), plane(1), plane(2), plane(3), plane(4), plane(5), plane(6)};
   };
   for (int row = 0; row < 3; ++row) pass.planes[row] = planes_of(row);
   pass.edge = planes_of(3);
@@ -541,12 +554,27 @@ FrameDetection detectObstaclesLiteral(const DepthImage& frame, const DetectorPar
       else classes[i] = PixelClass::kBelowFloor;
     }
 
-  // Infinite poles: every invalid (unmasked) pixel turns its floor neighbours into pole pixels.
+  // Infinite poles: every pole source turns its floor neighbours into pole pixels. A source is an
+  // unmasked invalid pixel, and with pole_min_block_px 3 one in the bottom row of a 3 x 3 block of them.
+  auto unmasked_invalid = [&](int u, int v) {
+    return u >= 0 && u < w && v >= 0 && v < h && classes[static_cast<std::size_t>(v) * w + u] == PixelClass::kNoReading;
+  };
+  auto block_above_left_of = [&](int right, int bottom) {
+    for (int v = bottom - 2; v <= bottom; ++v)
+      for (int u = right - 2; u <= right; ++u)
+        if (!unmasked_invalid(u, v)) return false;
+    return true;
+  };
+  auto pole_source = [&](int u, int v) {
+    if (!unmasked_invalid(u, v)) return false;
+    if (params.pole_min_block_px == 1) return true;
+    return block_above_left_of(u, v) || block_above_left_of(u + 1, v) || block_above_left_of(u + 2, v);
+  };
   std::vector<PixelClass> final_classes = classes;
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
       if (!params.infinite_poles) break;
-      if (classes[static_cast<std::size_t>(v) * w + u] != PixelClass::kNoReading) continue;
+      if (!pole_source(u, v)) continue;
       for (int dv = -1; dv <= 1; ++dv)
         for (int du = -1; du <= 1; ++du) {
           const int uu = u + du, vv = v + dv;

@@ -14,6 +14,7 @@ struct CalibrationParams {
   int point_stride = 2;              // take every n-th pixel in both directions
   int max_points = 150000;           // across all frames; the stride grows to stay under it
   int mask_dilation_px = 1;          // grow the no-reading mask by this much (its edge flickers)
+  double mask_min_invalid_share = 0.5;  // mask what has no reading in this share of the frames
   double min_depth_m = 0.3;
   double max_depth_m = 10.0;
 };

@@ -34,7 +34,7 @@ enum class PixelClass : std::uint8_t {
   kObstacle = 3,         // tau < h <= tau_h
   kPassUnder = 4,        // h > tau_h: the robot passes under it
   kBelowFloor = 5,       // h < -tau
-  kPoleFloor = 6,        // floor pixel with unmasked invalid depth among its 8 neighbours: an infinite pole
+  kPoleFloor = 6,        // floor pixel with a pole source among its 8 neighbours: an infinite pole
 };
 inline constexpr int kNumPixelClassSlots = 8;
 
@@ -45,6 +45,10 @@ struct DetectorParams {
   double max_depth_m = 10.0;            // readings farther than this are treated as no reading
   int min_obstacle_points = 1;          // points a cell needs to count as an obstacle (paper: 1)
   bool infinite_poles = true;           // false: invalid depth raises no pole (for ablation tests)
+  // Which unmasked invalid pixels are pole sources. 1: every one (the paper). 3: only the bottom row
+  // of a 3 x 3 block of them, so that a specular object (a region of no reading) raises poles where
+  // it meets the floor while the scattered single-pixel drop-out of a glossy floor raises none.
+  int pole_min_block_px = 3;
   GridGeometry grid;
 };
 
@@ -57,14 +61,18 @@ struct CalibrationMask {
   std::vector<std::uint8_t> masked;  // 1 = masked, row-major
 
   static CalibrationMask none(int width, int height);
-  // Union of the no-reading pixels of `frames`, dilated by `dilation_px` (square neighbourhood).
+  // The pixels with no reading in at least `min_invalid_share` of `frames` (what persists, not the
+  // scattered drop-out of a glossy floor; 0 or one frame: the union), dilated by `dilation_px`
+  // (square neighbourhood).
   static CalibrationMask fromFrames(const std::vector<DepthImage>& frames, int dilation_px,
-                                    double min_depth_m, double max_depth_m);
+                                    double min_depth_m, double max_depth_m, double min_invalid_share = 0.0);
   // Only the image border that never sees anything (the registration border of depth mapped to a
   // colour camera): whole rows and columns in which at least `invalid_share` of the pixels have no
   // reading in every frame.
   static CalibrationMask borderFromFrames(const std::vector<DepthImage>& frames, double invalid_share,
                                           double min_depth_m, double max_depth_m);
+  // This mask grown by `px` pixels (square neighbourhood).
+  CalibrationMask dilated(int px) const;
   int maskedCount() const;
   bool matches(int w, int h) const { return width == w && height == h; }
 };
