@@ -30,10 +30,12 @@ void occupy(GridView& g, double x, double y, std::uint8_t flag = 1) {
 ValidityView validity(const GridView& g, double ratio) { return {ratio, g.utime, g.seq}; }
 
 // Without rate limits, so that one update shows the law itself.
+// The law alone, with no rate limit and no guard (the guard's own tests switch it on).
 ControllerParams unlimited() {
   ControllerParams p;
   p.linear_accel_mps2 = 1e6;
   p.angular_accel_radps2 = 1e6;
+  p.guard_sweep = false;
   return p;
 }
 

@@ -71,6 +71,24 @@ TEST(LocalMap, NearFloorIsAssumedFreeOnlyInAFrameThatIsNotBlind) {
   EXPECT_EQ(clear.at(0.72, 0.6), MapCell::kUnknown);  // out of view and beside the footprint's way
 }
 
+TEST(LocalMap, WhereTheRobotIsPutDownTheStripInFrontOfItIsAssumedFreeOnce) {
+  LocalMapParams p = bare();
+  p.start_disc_free = true;
+  p.near_clear_range_m = 0.8;
+  // 0.3 m ahead of the sensor and 0.28 m left: outside the 57 degree view (43 degrees off its axis),
+  // inside the footprint's half width grown by two cells (0.35 m), 0.41 m from the sensor, and
+  // beyond the start disc (0.59 m from the centre, the disc's radius hypot(0.25, 0.25) + 0.1).
+  LocalMap put_down(p, Footprint{}), blind_start(p, Footprint{});
+  put_down.update(gridOf(0), {0.0, 0.0, 0.0}, false);
+  blind_start.update(gridOf(0), {0.0, 0.0, 0.0}, true);
+  EXPECT_EQ(put_down.at(0.52, 0.28), MapCell::kFree);
+  EXPECT_EQ(put_down.at(0.52, 0.40), MapCell::kUnknown);  // beside the strip
+  EXPECT_EQ(blind_start.at(0.52, 0.28), MapCell::kUnknown);  // a blind first frame assumes no strip
+  // Later frames assume no strip: at (0, 2) the same place relative to the robot stays unknown.
+  put_down.update(gridOf(0), {0.0, 2.0, 0.0}, false);
+  EXPECT_EQ(put_down.at(0.52, 2.28), MapCell::kUnknown);
+}
+
 TEST(LocalMap, TheWindowRollsWithTheRobotAndForgetsWhatFallsOutOfIt) {
   LocalMap map(bare(), Footprint{});  // 8 m at 5 cm, moved when the robot is 1 m from its centre
   map.update(gridOf(0, {{8, 20}}), {0.0, 0.0, 0.0}, false);

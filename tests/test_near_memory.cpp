@@ -76,6 +76,7 @@ TEST(NearMemory, ACellNotSeenAgainIsForgottenAfterKeepSAndFarOnesAreNotKept) {
 TEST(ControlLaw, TheGuardTurnsInPlaceRatherThanCreepIntoWhatHasLeftTheView) {
   ControllerParams p;
   p.linear_accel_mps2 = p.angular_accel_radps2 = 1e6;
+  p.use_local_map = false;  // the near memory's guard
   Controller c(p);
   auto frame = [&](GridView g, std::int64_t seq) {
     g.seq = seq;

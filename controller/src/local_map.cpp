@@ -95,6 +95,7 @@ void LocalMap::markFootprint(const Pose2& centre) {
 
 void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
   recentre(centre);
+  const bool first_frame = !started_;
   if (!started_) {
     started_ = true;
     if (params_.start_disc_free) {
@@ -157,7 +158,8 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
     for (double gx = res / 2; gx <= r; gx += res / 2)
       for (double gy = -r; gy <= r; gy += res / 2) {
         const bool in_view = std::abs(std::atan2(gy, gx)) <= params_.view_half_angle_rad;
-        if (!(in_view || (params_.near_clear_in_front && std::abs(gy) <= half_w)) || gx * gx + gy * gy > r * r) continue;
+        const bool in_front = (params_.near_clear_in_front || (first_frame && params_.start_disc_free)) && std::abs(gy) <= half_w;
+        if (!(in_view || in_front) || gx * gx + gy * gy > r * r) continue;
         const long k = indexOf(ox + c * gx - s * gy, oy + s * gx + c * gy);
         if (k >= 0 && cells_[static_cast<std::size_t>(k)] == MapCell::kUnknown) cells_[static_cast<std::size_t>(k)] = MapCell::kFree;
       }

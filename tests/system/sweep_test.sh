@@ -13,7 +13,8 @@ fail() {
 }
 root=$(cd "$(dirname "$0")/../.." && pwd)
 export POLEGUARD_BUILD_DIR=$build
-args=(--family corridor,crowd --seeds 1000-1001 --profile high_speed --controller shipped,paper --duration-s 8 --jobs 2)
+# The paper's law hits a box in random:1000 within 8 s: the report has a collision to list.
+args=(--family corridor,random --seeds 1000-1001 --profile high_speed --controller shipped,paper --duration-s 8 --jobs 2)
 
 "$root/scripts/run_sweep.sh" "${args[@]}" --out "$work/straight" > "$work/straight.log" 2>&1 ||
   { cat "$work/straight.log"; fail "the straight sweep failed"; }
@@ -48,6 +49,7 @@ diff "$work/straight/summary.csv" "$work/resumed/summary.csv" || fail "the resum
 # The report: every collision with its top-down picture, and its last 2 s where it has them.
 collisions=$(awk -F, 'NR > 1 && $6 > 0' "$work/straight/summary.csv" | wc -l)
 listed=$(grep -c "^### " "$work/straight/report.md" || true)
+[ "$collisions" -ge 1 ] || fail "no run collided, so the report's listing of collisions went unchecked"
 [ "$listed" -eq "$collisions" ] || fail "report.md lists $listed collisions, summary.csv has $collisions runs with one"
 grep -o 'runs/[^)]*\.png' "$work/straight/report.md" | while read -r picture; do
   [ -s "$work/straight/$picture" ] || fail "report.md shows $picture, which is not there"

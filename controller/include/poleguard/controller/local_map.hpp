@@ -54,7 +54,9 @@ struct LocalMapParams {
   // In a frame that is not blind, unknown cells of the robot's turning circle are taken as free; in a
   // blind one nothing is assumed, and a blind turn needs known free space.
   bool turning_disc_free = true;
-  // At the first frame the robot's turning circle is taken as free: it was put down there.
+  // At the first frame the robot's turning circle is taken as free, and (if that frame is not blind)
+  // the strip in front of its footprint up to near_clear_range_m: it was put down there, facing the
+  // way it is to go, and that strip outside the 57 degree view is seen only by driving into it.
   bool start_disc_free = true;
 };
 
