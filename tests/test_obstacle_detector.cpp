@@ -32,11 +32,17 @@ DepthImage handMadeFrame() {
 
 GroundPlane levelCameraOneMetreUp() { return GroundPlane{{0.0, -1.0, 0.0}, 1.0}; }
 
-// The paper's pole rule: every unmasked invalid pixel is a pole source (the hand-made frames are
-// too small for 3 x 3 blocks).
+// The paper's pole rule (the default): every unmasked invalid pixel is a pole source.
 DetectorParams everyInvalidPixelRaisesPoles() {
   DetectorParams p;
   p.pole_min_block_px = 1;
+  return p;
+}
+
+// Only the bottom rows of 3 x 3 blocks of unmasked invalid pixels are pole sources.
+DetectorParams regionsOfNoReadingRaisePoles() {
+  DetectorParams p;
+  p.pole_min_block_px = 3;
   return p;
 }
 
@@ -142,7 +148,7 @@ TEST_P(HandMadeImage, PolesOnlyWhereAThreeByThreeRegionOfNoReadingMeetsTheFloor)
   for (int v = 2; v <= 5; ++v)
     for (int u = 8; u <= 9; ++u) invalid.push_back({u, v});
   const DepthImage frame = floorFrame(10, 6, 2.0, invalid);
-  ObstacleDetector detector(DetectorParams{}, levelCameraOneMetreUp(), CalibrationMask::none(10, 6));
+  ObstacleDetector detector(regionsOfNoReadingRaisePoles(), levelCameraOneMetreUp(), CalibrationMask::none(10, 6));
   detector.setVectorPath(GetParam());
   FrameDetection d;
   std::vector<PixelClass> classes;
@@ -182,7 +188,7 @@ TEST_P(HandMadeImage, PoleSourcesAcrossWordEdgesAreTheBottomRowsOfThreeByThreeBl
             if (u < width) invalid.push_back({u, v});
       }
   const DepthImage frame = floorFrame(width, height, 20.0, invalid);
-  ObstacleDetector detector(DetectorParams{}, levelCameraOneMetreUp(), CalibrationMask::none(width, height));
+  ObstacleDetector detector(regionsOfNoReadingRaisePoles(), levelCameraOneMetreUp(), CalibrationMask::none(width, height));
   detector.setVectorPath(GetParam());
   FrameDetection d;
   std::vector<PixelClass> classes;
@@ -295,9 +301,10 @@ TEST(CalibrationMask, MasksWhatPersistsNotTheScatteredDropOutOfAGlossyFloor) {
 // handful of pixels may move; cell flags must agree almost everywhere, and the validity figures
 // exactly.
 void expectAgreesWithLiteral(const DepthImage& frame, const GroundPlane& plane, const CalibrationMask& mask) {
-  for (auto [path, params] : {std::pair{ObstacleDetector::VectorPath::kBaseline, DetectorParams{}},
-                              std::pair{ObstacleDetector::bestVectorPath(), DetectorParams{}},
-                              std::pair{ObstacleDetector::bestVectorPath(), everyInvalidPixelRaisesPoles()}}) {
+  for (auto [path, params] : {std::pair{ObstacleDetector::VectorPath::kBaseline, everyInvalidPixelRaisesPoles()},
+                              std::pair{ObstacleDetector::bestVectorPath(), everyInvalidPixelRaisesPoles()},
+                              std::pair{ObstacleDetector::VectorPath::kBaseline, regionsOfNoReadingRaisePoles()},
+                              std::pair{ObstacleDetector::bestVectorPath(), regionsOfNoReadingRaisePoles()}}) {
     SCOPED_TRACE("pole_min_block_px " + std::to_string(params.pole_min_block_px));
     ObstacleDetector detector(params, plane, mask);
     detector.setVectorPath(path);

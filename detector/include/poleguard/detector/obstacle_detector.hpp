@@ -47,8 +47,9 @@ struct DetectorParams {
   bool infinite_poles = true;           // false: invalid depth raises no pole (for ablation tests)
   // Which unmasked invalid pixels are pole sources. 1: every one (the paper). 3: only the bottom row
   // of a 3 x 3 block of them, so that a specular object (a region of no reading) raises poles where
-  // it meets the floor while the scattered single-pixel drop-out of a glossy floor raises none.
-  int pole_min_block_px = 3;
+  // it meets the floor while the scattered single-pixel drop-out of a glossy floor raises none (with
+  // the near memory it measured a little worse at high speed on unseen seeds: not yet the default).
+  int pole_min_block_px = 1;
   GridGeometry grid;
 };
 
