@@ -286,21 +286,13 @@ VelocityCommand Controller::guarded(VelocityCommand wanted, std::int64_t now_us)
   return params_.use_local_map ? guardedByMap(std::move(wanted), now_us) : guardedByMemory(std::move(wanted));
 }
 
-SweepVerdict Controller::sweepFrom(double v, double w, MotionCheckParams check, bool unknown_ok) const {
+SweepVerdict Controller::sweepOf(double v, double w, bool unknown_ok) const {
   const bool fresh = odometry_ && last_update_us_ &&
                      *last_update_us_ - odometry_->utime <= static_cast<std::int64_t>(params_.odometry_max_age_s * 1e6);
   const double v_now = fresh ? odometry_->linear_mps : last_linear_;
   const double w_now = fresh ? odometry_->angular_radps : last_angular_;
-  return checkSweep(map_, pose_, v_now, w_now, v, w, check, unknown_ok);
+  return checkSweep(map_, pose_, v_now, w_now, v, w, params_.motion_check, unknown_ok);
 }
-
-SweepVerdict Controller::sweepOf(double v, double w, bool unknown_ok) const {
-  MotionCheckParams check = params_.motion_check;
-  check.min_forward_travel_m = 0.0;  // the wish and the escapes: the stopping sweep alone
-  return sweepFrom(v, w, check, unknown_ok);
-}
-
-SweepVerdict Controller::sweepOfAlternative(double v, double w) const { return sweepFrom(v, w, params_.motion_check, false); }
 
 SweepVerdict Controller::sweepOnceMovingSo(double v, double w) const {
   return checkSweep(map_, pose_, v, w, v, w, params_.motion_check, false);
@@ -374,7 +366,7 @@ VelocityCommand Controller::guardedByMap(VelocityCommand wanted, std::int64_t no
     if (c.linear_mps == 0.0 && c.angular_radps == 0.0) continue;
     // Just out of a turn in place that way, turning in place back the other way is dithering: back off.
     if (escaped_lately && c.linear_mps == 0.0 && c.angular_radps * escape_direction_ < 0.0) continue;
-    if (!sweepOfAlternative(c.linear_mps, c.angular_radps).ok()) continue;
+    if (!sweepOf(c.linear_mps, c.angular_radps).ok()) continue;
     trapped_since_us_.reset();
     if (c.angular_radps != 0.0 && turn_direction_ != 0 && c.angular_radps * turn_direction_ < 0.0)
       turn_direction_ = -turn_direction_;  // the way the check found open is the way the turn goes on

@@ -89,7 +89,6 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     k.margin_m = m.getInRange("margin_m", k.margin_m, 0.0, 0.5);
     k.latency_s = m.getInRange("latency_s", k.latency_s, 0.0, 2.0);
     k.commit_s = m.getInRange("commit_s", k.commit_s, 0.0, 3.0);
-    k.min_forward_travel_m = m.getInRange("min_forward_travel_m", k.min_forward_travel_m, 0.0, 3.0);
     k.linear_decel_mps2 = m.getInRange("linear_decel_mps2", k.linear_decel_mps2, 0.05, 20.0);
     m.finish();
   }

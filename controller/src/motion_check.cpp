@@ -60,12 +60,12 @@ SweepVerdict checkSweep(const LocalMap& map, const Pose2& centre, double v_now, 
   };
   // Go on as now for the latency, follow the command for commit_s, then brake.
   Pose2 pose = centre, checked = centre;
-  double lin = v_now, ang = w_now, t = 0.0, commanded_travel = 0.0;
+  double lin = v_now, ang = w_now, t = 0.0;
   const double dt = p.step_s;
-  for (int k = 0; k < 4000; ++k) {
+  for (int k = 0; k < 2000; ++k) {
     double target_v = lin, target_w = ang;
     if (t >= p.latency_s) {
-      const bool braking = t >= p.latency_s + p.commit_s && (v <= 0.0 || commanded_travel >= p.min_forward_travel_m);
+      const bool braking = t >= p.latency_s + p.commit_s;
       target_v = braking ? 0.0 : v;
       target_w = braking ? 0.0 : w;
       const bool slowing = std::abs(target_v) < std::abs(lin) && target_v * lin >= 0.0;
@@ -74,7 +74,6 @@ SweepVerdict checkSweep(const LocalMap& map, const Pose2& centre, double v_now, 
       if (braking && lin == 0.0 && ang == 0.0) break;
     }
     pose = compose(pose, arcMotion(lin, ang, dt));
-    if (t >= p.latency_s) commanded_travel += std::abs(lin) * dt;
     t += dt;
     // A pose is looked at once it has moved a third of a cell (or turned as much at a corner).
     const double moved = std::hypot(pose.x - checked.x, pose.y - checked.y) +

@@ -167,12 +167,6 @@ class Controller {
   VelocityCommand guardedByMap(VelocityCommand wanted, std::int64_t now_us);
   // Whether (v, w) from here sweeps nothing the map holds.
   SweepVerdict sweepOf(double v, double w, bool unknown_ok = false) const;
-  // checkSweep from where the robot is, moving as odometry (when fresh) or the last command says.
-  SweepVerdict sweepFrom(double v, double w, MotionCheckParams check, bool unknown_ok) const;
-  // The check of a command tried instead of a refused wish: going forward, it must also leave
-  // MotionCheckParams::min_forward_travel_m of way (a slower crawl toward what refused the wish is
-  // no way out).
-  SweepVerdict sweepOfAlternative(double v, double w) const;
   // The check of (v, w) as if the robot were already moving so: what holds once a switch is made
   // (a turn that opens only while the robot still backs would close again as soon as it turns).
   SweepVerdict sweepOnceMovingSo(double v, double w) const;

@@ -1,7 +1,7 @@
 #pragma once
 // Whether a command is safe on the local map: the robot's outline, grown by a margin, swept along what
 // the robot would do: go on as it moves now for the latency, follow the command for commit_s, then
-// brake to rest at the base's limits (going forward, not before min_forward_travel_m). Admissible when that sweep enters no occupied cell, no unknown
+// brake to rest at the base's limits. Admissible when that sweep enters no occupied cell, no unknown
 // cell, and, backing up, only space the robot has driven through. Pure: no clock.
 #include <string>
 #include <vector>
@@ -14,10 +14,6 @@ struct MotionCheckParams {
   double margin_m = 0.05;
   double latency_s = 0.15;           // from the frame's capture to the wheels answering a command
   double commit_s = 0.3;             // a command is checked as if held this long before braking
-  // and, going forward, until it has gone this far: a command that must stop a few centimetres on
-  // leads into a nook it then has to back out of, where turning away now would not. (The controller
-  // asks this of the commands it tries instead of a refused wish.)
-  double min_forward_travel_m = 0.0;
   double linear_decel_mps2 = 1.0;    // the base brakes at least this hard (the P3-AT: 1.5)
   double linear_accel_mps2 = 0.6;    // and speeds up at most this (the controller's own limit)
   double angular_accel_radps2 = 6.0;
