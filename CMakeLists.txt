@@ -9,6 +9,17 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# A compiler cache where there is one (install_deps.sh installs ccache): the plain, sanitized and
+# fuzzing builds of an unchanged tree, even from a fresh checkout, come back from it.
+# -DPOLEGUARD_CCACHE=OFF compiles everything every time.
+option(POLEGUARD_CCACHE "Compile through ccache when it is installed" ON)
+find_program(POLEGUARD_CCACHE_PROGRAM ccache)
+# Paths under the checkout are hashed relative to it, so a checkout elsewhere hits the same entries.
+if(POLEGUARD_CCACHE AND POLEGUARD_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER
+      ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=true ${POLEGUARD_CCACHE_PROGRAM})
+endif()
+
 # Portable by default; -DPOLEGUARD_NATIVE=ON tunes for the build machine only.
 option(POLEGUARD_NATIVE "Compile with -march=native (binaries will not run on older CPUs)" OFF)
 option(POLEGUARD_BUILD_TESTS "Build the tests" ON)

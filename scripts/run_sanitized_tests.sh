@@ -6,7 +6,8 @@
 # run under both (fuzz.p2os_and_messages), so they are not built again here. Of the closed-loop
 # scenarios (5x slower here) a representative subset runs: each world once, the normal and the
 # high-speed profile each twice, the ablations, bad input and determinism; not the message-loss
-# repeats or the sweep sample, which only run more of the same code (the plain pass runs them all).
+# repeats, the sweep sample or the sweep's resume (a shell runner over scenario runs), which only run
+# more of the same code (the plain pass runs them all).
 #   scripts/run_sanitized_tests.sh [ctest arguments]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -30,7 +31,7 @@ export LSAN_OPTIONS="suppressions=$root/scripts/sanitizer_suppressions.txt:print
 # pass checks them as stated.
 export POLEGUARD_TIMING_SLACK=2
 status=0
-skip='^fuzz\.|^scenario\.lose_|^scenario\.sample\.|^scenario\.(open_room\.high_speed|hanging_cables\.normal|bridges\.high_speed|specular_table\.normal)$'
+skip='^fuzz\.|^scenario\.lose_|^scenario\.sample\.|^system\.sweep_resumes_to_the_same_summary$|^scenario\.(open_room\.high_speed|hanging_cables\.normal|bridges\.high_speed|specular_table\.normal)$'
 (cd "$build_dir" && ctest --output-on-failure -j"$(nproc)" -E "$skip" "$@") || status=$?
 if compgen -G "$reports/*" >/dev/null; then
   echo "FAILED: sanitizer reports:"

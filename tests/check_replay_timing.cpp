@@ -1,5 +1,5 @@
 // Compares a replay, as lcm-logger recorded it, with the log it replayed, by the log's clock: the
-// gaps between successive messages of CHANNEL must be the original gaps divided by SPEED. With
+// messages of CHANNEL must go out at the log's times divided by SPEED. With
 // SPEED 0 it only counts RECORDED_CHANNEL's messages.
 //   poleguard_check_replay_timing ORIGINAL RECORDED CHANNEL RECORDED_CHANNEL SPEED EXPECTED_COUNT|any
 #include <lcm/lcm-cpp.hpp>
@@ -38,19 +38,42 @@ int main(int argc, char** argv) {
     std::printf("%zu messages on %s\n", recorded.size(), argv[4]);
     return 0;
   }
-  std::vector<double> errors_ms;
-  for (std::size_t i = 1; i < recorded.size(); ++i) {
-    const double want = (original[i] - original[i - 1]) / speed, got = double(recorded[i] - recorded[i - 1]);
-    errors_ms.push_back(std::abs(got - want) / 1000.0);
+  // Each message's offset from the first, recorded against the log's divided by SPEED. The player
+  // schedules every message from its start, so the points lie on a line of slope 1 with scatter
+  // from scheduling alone. The fit is Theil-Sen's (the median of every pairwise slope) and the
+  // residuals are taken about the median intercept, so a few messages delayed by a busy machine
+  // move neither: a wrong speed, a clock ignored (everything at once) or drift that builds up
+  // (sleeping a gap after each send) do. How precisely it keeps time is measured, not bounded here.
+  std::vector<double> want_ms, got_ms;
+  for (std::size_t i = 0; i < recorded.size(); ++i) {
+    want_ms.push_back((original[i] - original[0]) / speed / 1e3);
+    got_ms.push_back((recorded[i] - recorded[0]) / 1e3);
   }
-  std::sort(errors_ms.begin(), errors_ms.end());
-  const double median = errors_ms[errors_ms.size() / 2], worst = errors_ms.back();
-  const double span_want = (original[expected - 1] - original[0]) / speed / 1e3;
-  const double span_got = (recorded.back() - recorded.front()) / 1e3;
-  std::printf("%zu gaps: median error %.2f ms, worst %.2f ms; span %.1f ms, the log's / %.1f: %.1f ms\n",
-              errors_ms.size(), median, worst, span_got, speed, span_want);
-  if (median > 3.0 || worst > 20.0 || std::abs(span_got - span_want) > 20.0) {
-    std::printf("FAILED: the replay does not keep the log's clock\n");
+  std::vector<double> slopes;
+  for (std::size_t i = 0; i < want_ms.size(); ++i)
+    for (std::size_t j = i + 1; j < want_ms.size(); ++j)
+      if (want_ms[j] - want_ms[i] > 1.0) slopes.push_back((got_ms[j] - got_ms[i]) / (want_ms[j] - want_ms[i]));
+  if (slopes.empty()) {
+    std::printf("FAILED: the log's %s messages span no time to compare with\n", argv[3]);
+    return 1;
+  }
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  const double slope = median(slopes);
+  std::vector<double> offsets;
+  for (std::size_t i = 0; i < want_ms.size(); ++i) offsets.push_back(got_ms[i] - want_ms[i]);
+  const double intercept = median(offsets);
+  std::vector<double> residuals_ms;
+  for (double o : offsets) residuals_ms.push_back(std::abs(o - intercept));
+  const double median_residual = median(residuals_ms);
+  const double worst = *std::max_element(residuals_ms.begin(), residuals_ms.end());
+  std::printf("%zu messages: rate %.3f of the log's / %.1f, median %.2f ms off it, worst %.2f ms; span %.1f ms, "
+              "the log's / %.1f: %.1f ms\n",
+              recorded.size(), slope, speed, median_residual, worst, got_ms.back(), speed, want_ms.back());
+  if (std::abs(slope - 1.0) > 0.05 || median_residual > 10.0) {
+    std::printf("FAILED: the replay does not keep the log's clock (rate within 5 %%, median within 10 ms)\n");
     return 1;
   }
   return 0;

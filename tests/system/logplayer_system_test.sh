@@ -15,6 +15,9 @@ for speed in 1 2; do
   stop_logger
   "$check" "$log" "$work/speed$speed.lcmlog" DEPTH DEPTH "$speed" 26 || fail "timing at speed $speed"
 done
+# The check sees the clock: the replay at speed 1 is not one at speed 2, nor the other way round.
+! "$check" "$log" "$work/speed1.lcmlog" DEPTH DEPTH 2 26 || fail "the check took speed 1 for speed 2"
+! "$check" "$log" "$work/speed2.lcmlog" DEPTH DEPTH 1 26 || fail "the check took speed 2 for speed 1"
 
 # The window from 0.3 s, DEPTH only, published as DEPTH_REPLAY: the log's DEPTH messages from then on.
 start_logger "$work/window.lcmlog"
