@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "median_collector.hpp"
-#include "poleguard/controller/control_law.hpp"
+#include "poleguard/controller/controller_views.hpp"
 #include "poleguard/controller/local_map.hpp"
 #include "poleguard/controller/motion_check.hpp"
 

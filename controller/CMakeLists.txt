@@ -1,5 +1,15 @@
 # The controller's core: the standard library only.
-add_library(poleguard_controller_core src/control_law.cpp src/local_map.cpp src/motion_check.cpp src/near_memory.cpp)
+add_library(poleguard_controller_core
+  src/controller.cpp
+  src/frame_inputs.cpp
+  src/stuck_recovery.cpp
+  src/paper_law.cpp
+  src/map_guard.cpp
+  src/memory_guard.cpp
+  src/rate_limiter.cpp
+  src/local_map.cpp
+  src/motion_check.cpp
+  src/near_memory.cpp)
 add_library(poleguard::controller_core ALIAS poleguard_controller_core)
 target_include_directories(poleguard_controller_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 

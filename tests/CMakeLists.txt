@@ -4,6 +4,7 @@ add_executable(poleguard_unit_tests
   test_base_link.cpp
   test_config.cpp
   test_control_law.cpp
+  test_controller_chain.cpp
   test_depth_io.cpp
   test_local_map.cpp
   test_messages.cpp

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "poleguard/controller/control_law.hpp"
+#include "poleguard/controller/controller.hpp"
 
 namespace poleguard {
 namespace {
@@ -252,7 +252,7 @@ TEST(ControlLaw, StaleOrMismatchedInputGivesAZeroCommand) {
   m.onGrid(next, now);
   m.onValidity(validity(g, 0.1), now);
   EXPECT_FALSE(m.newFrameReady());
-  EXPECT_EQ(m.staleness(now), "");
+  EXPECT_FALSE(m.staleness(now).has_value());
   m.onGrid(next, now + 150'000);
   m.onValidity(validity(g, 0.1), now + 150'000);
   cmd = m.update(now + 210'000);

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "poleguard/controller/control_law.hpp"
+#include "poleguard/controller/controller.hpp"
 #include "poleguard/controller/local_map.hpp"
 #include "poleguard/controller/motion_check.hpp"
 

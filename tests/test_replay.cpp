@@ -128,7 +128,9 @@ TEST(ControllerReplay, CommandsMatchTheRecordedExpectedCommands) {
       ++avoiding;
       EXPECT_GE(c.angular_radps, 0.0f);  // never toward the box
       turning_left += c.angular_radps > 0.0f;
-      if (c.angular_radps == 0.0f) EXPECT_NE(c.reason_text.find("unseen space"), std::string::npos) << c.reason_text;
+      if (c.angular_radps == 0.0f) {
+        EXPECT_NE(c.reason_text.find("unseen space"), std::string::npos) << c.reason_text;
+      }
     }
   EXPECT_GT(avoiding, 3);
   EXPECT_GE(turning_left, 2);

@@ -82,12 +82,12 @@ void ControllerNode::onBaseState(const void* data, int size, std::int64_t now_us
 
 std::optional<velocity_command_t> ControllerNode::poll(std::int64_t wall_us) {
   const std::int64_t now_us = now(wall_us);
-  if (controller_.newFrameReady() && controller_.staleness(now_us).empty()) {
+  if (controller_.newFrameReady() && !controller_.staleness(now_us)) {
     last_stale_publish_us_.reset();
     ++counters_.published;
     return commandToMessage(controller_.update(now_us));
   }
-  if (controller_.staleness(now_us).empty()) return std::nullopt;
+  if (!controller_.staleness(now_us)) return std::nullopt;
   const auto period = static_cast<std::int64_t>(config_.stale_check_period_s * 1e6);
   if (last_stale_publish_us_ && now_us - *last_stale_publish_us_ < period) return std::nullopt;
   last_stale_publish_us_ = now_us;
@@ -122,7 +122,7 @@ std::vector<velocity_command_t> controlFrames(const std::vector<std::pair<obstac
 }
 
 std::string ControllerNode::state(std::int64_t now_us) const {
-  return controller_.staleness(now_us).empty() ? "running" : "stale_input";
+  return controller_.staleness(now_us) ? "stale_input" : "running";
 }
 
 }  // namespace poleguard

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "poleguard/controller/control_law.hpp"
+#include "poleguard/controller/controller_views.hpp"
 
 namespace poleguard {
 

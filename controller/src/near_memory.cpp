@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "poleguard/controller/control_law.hpp"
+#include "poleguard/controller/controller_views.hpp"
 
 namespace poleguard {
 

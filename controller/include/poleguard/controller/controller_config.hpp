@@ -3,7 +3,7 @@
 
 #include "poleguard/common/config_reader.hpp"
 #include "poleguard/common/message_auth.hpp"
-#include "poleguard/controller/control_law.hpp"
+#include "poleguard/controller/controller_params.hpp"
 
 namespace poleguard {
 

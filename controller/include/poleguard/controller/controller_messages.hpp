@@ -2,7 +2,8 @@
 // Translation between the controller's core types and its LCM messages.
 #include <string>
 
-#include "poleguard/controller/control_law.hpp"
+#include "poleguard/controller/controller_views.hpp"
+#include "poleguard/controller/local_map.hpp"
 #include "poleguard/depth_validity_t.hpp"
 #include "poleguard/local_map_t.hpp"
 #include "poleguard/obstacle_grid_t.hpp"

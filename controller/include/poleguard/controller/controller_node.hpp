@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "poleguard/controller/controller.hpp"
 #include "poleguard/controller/controller_config.hpp"
 #include "poleguard/depth_validity_t.hpp"
 #include "poleguard/local_map_t.hpp"

@@ -1,0 +1,74 @@
+#pragma once
+// The controller's core: from the obstacle grid and validity ratio of each depth frame, and the base's
+// odometry, to a velocity command, through a chain of units each in its own file:
+//   FrameInputs (pairs a frame's grid and ratio; staleness as a value)
+//   → StuckRecovery (commanded motion, none measured: back off, turn away; opt-in)
+//   → PaperLaw (the wish: cruise, avoid, blind stop, blind turn)
+//   → the guard: MapGuard on the LocalMap (use_local_map) or guardByMemory on the NearMemory
+//   → RateLimiter.
+// No LCM, no clock: time comes in as an argument.
+#include <cstdint>
+#include <optional>
+#include <utility>
+
+#include "poleguard/controller/controller_params.hpp"
+#include "poleguard/controller/controller_views.hpp"
+#include "poleguard/controller/frame_inputs.hpp"
+#include "poleguard/controller/local_map.hpp"
+#include "poleguard/controller/map_guard.hpp"
+#include "poleguard/controller/near_memory.hpp"
+#include "poleguard/controller/paper_law.hpp"
+#include "poleguard/controller/rate_limiter.hpp"
+#include "poleguard/controller/stuck_recovery.hpp"
+
+namespace poleguard {
+
+class Controller {
+ public:
+  explicit Controller(ControllerParams params);
+  const LocalMap& localMap() const { return map_; }
+  const Pose2& pose() const { return pose_; }
+  // The frame (utime, seq) the map and pose are as of.
+  std::pair<std::int64_t, std::int64_t> mappedFrame() const { return mapped_frame_; }
+
+  void onGrid(GridView grid, std::int64_t now_us) { inputs_.onGrid(std::move(grid), now_us); }
+  void onValidity(ValidityView validity, std::int64_t now_us) { inputs_.onValidity(validity, now_us); }
+  // The base's odometry: the robot's measured motion, and whether it moves at all.
+  void onOdometry(const OdometryView& odometry) { odometry_ = odometry; }
+  // The command for now: the chain on the newest frame whose grid and validity ratio have both
+  // arrived, if that was within stale_after_s; otherwise a zero command with reason kStale.
+  VelocityCommand update(std::int64_t now_us);
+  // True when a frame's grid and validity have both arrived since the last update() (one command a frame).
+  bool newFrameReady() const { return inputs_.newFrameReady(); }
+  // Why update() would give a stale-input stop now; nothing when the inputs are usable.
+  std::optional<Staleness> staleness(std::int64_t now_us) const { return inputs_.staleness(now_us); }
+
+  LawMode mode() const { return law_.mode(); }
+  bool turning() const { return law_.turnDirection() != 0; }
+  int turnDirection() const { return law_.turnDirection(); }
+  const ControllerParams& params() const { return params_; }
+
+ private:
+  VelocityCommand commandFor(const GridView& grid, const ValidityView& validity, std::int64_t now_us);
+  // The wanted command, or the nearest one whose sweep touches nothing remembered.
+  VelocityCommand guarded(VelocityCommand wanted, const GuardView& view, std::int64_t now_us);
+  // How the robot moved since the last update: by odometry when it is fresh, else by the commands.
+  Motion motionSinceUpdate(std::int64_t frame_utime, std::int64_t now_us, double since_s);
+  // The newest odometry if it was read within odometry_max_age_s before at_us.
+  std::optional<OdometryView> odometryFresh(std::int64_t at_us) const;
+
+  ControllerParams params_;
+  FrameInputs inputs_;
+  StuckRecovery recovery_;
+  PaperLaw law_;
+  MapGuard map_guard_;
+  RateLimiter limiter_;
+  NearMemory memory_;
+  LocalMap map_;
+  Pose2 pose_;  // the robot's centre at the newest frame, odometry frame (by the commands without odometry)
+  std::pair<std::int64_t, std::int64_t> mapped_frame_{0, 0};
+  std::optional<OdometryView> odometry_;            // the newest
+  std::optional<OdometryView> odometry_at_update_;  // where the robot was, by odometry, at the last update
+};
+
+}  // namespace poleguard

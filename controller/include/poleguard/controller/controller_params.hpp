@@ -1,0 +1,71 @@
+#pragma once
+// Every parameter of the controller's chain (controller.yaml's keys, controller_config.cpp): the
+// paper's law, the guard (near memory or local map with the motion check), the stuck recovery and
+// the rate limits.
+#include "poleguard/controller/local_map.hpp"
+#include "poleguard/controller/motion_check.hpp"
+#include "poleguard/controller/near_memory.hpp"
+
+namespace poleguard {
+
+struct ControllerParams {
+  // The box looked at, ground frame (x forward, y left), metres.
+  // The paper's box is y in [-0.25, 0.25]: exactly the robot's width, so that an object just beside
+  // its path is never in it and the robot brushes it; 10 cm of margin on each side.
+  double box_x_min_m = 0.0, box_x_max_m = 1.0, box_y_min_m = -0.35, box_y_max_m = 0.35;
+  double max_linear_mps = 0.2;       // the paper's normal speed (high-speed test: 0.8)
+  double max_angular_radps = 2.8;    // (high-speed test: 5.6)
+  double linear_gain_per_s = 0.2;    // c1: v = c1 * (distance to the nearest occupied cell - stop_distance_m)
+  // Where v reaches 0: the nearest cells the camera still sees are about 0.4 m off, and a robot still
+  // doing c1 * 0.4 there (0.32 m/s at high speed) cannot turn away in time. 0: the paper's v = c1 d.
+  double stop_distance_m = 0.3;
+  double angular_gain_per_s = 6.0;   // c2: |w| = c2 * |angle of the occupied cells' centroid|
+  double min_avoid_angular_radps = 0.5;  // an obstacle dead ahead still turns the robot
+  // Which way to turn, when a turn starts: away from the centroid of the occupied cells up to this far
+  // ahead and to each side (the box included), so that the robot does not turn into a wall it drives
+  // along; 0: away from the box's centroid only (the paper).
+  double turn_side_look_m = 1.5;
+  double linear_accel_mps2 = 0.6;    // rate limits on the command
+  double angular_accel_radps2 = 6.0;
+  double blind_invalid_ratio = 0.4;  // tau_v
+  double blind_stop_s = 0.3;         // stand still this long before turning blind
+  double blind_turn_radps = 1.0;
+  // A blind turn, once begun, goes on until the ratio has fallen back and it has turned this far (by
+  // the commands it gave): what filled the blind spot was just ahead, and only once it is beside the
+  // robot does driving forward not take a front corner into it; the camera cannot see it there
+  // (closer than 0.45 m, outside the 57 degree view). 0: stop turning as the ratio falls (the paper).
+  double blind_turn_min_rad = 1.3;
+  double stale_after_s = 0.2;
+  // Before a command is given, its sweep is checked against the cells seen near the robot in the
+  // last seconds (NearMemory): one that would touch one turns in place, or goes straight, or holds
+  // still instead. false: the paper's law alone.
+  bool guard_sweep = true;
+  NearMemoryParams near_memory;
+  // The guard's map and check: true, the local map on odometry with the braking sweep of the
+  // footprint (MotionCheck); false, the near memory of the last seconds.
+  bool use_local_map = false;
+  LocalMapParams local_map;
+  MotionCheckParams motion_check;
+  // Held still by the check this long with nothing admissible: turning in place through unseen (never
+  // occupied) space is allowed, the robot's last resort.
+  double trapped_after_s = 1.5;
+  double escape_back_max_s = 1.5;   // backing goes on until a turn in place is admissible, at most this long
+  double escape_turn_min_s = 0.6;   // a turn in place chosen by the check goes on at least this long
+  double escape_turn_radps = 1.5;   // and turns this fast
+  double frame_period_s = 1.0 / 30.0;  // the step the rate limits allow before any earlier command
+  // Odometry (BASE_STATE) moves the local map by the robot's measured motion; older than this, or
+  // none, and the commands given stand in for it.
+  double odometry_max_age_s = 0.5;
+  // Stuck: commanded at least stuck_min_command_mps for stuck_after_s while the wheels measure under
+  // stuck_max_speed_mps (or stall). Then back off along the way it came for backoff_s (unless the
+  // memory holds something behind), and turn in place recover_turn_rad away from what it remembers.
+  bool recover_when_stuck = false;
+  double stuck_after_s = 0.6;
+  double stuck_min_command_mps = 0.05;
+  double stuck_max_speed_mps = 0.02;
+  double backoff_mps = 0.1;
+  double backoff_s = 0.8;
+  double recover_turn_rad = 1.0;
+};
+
+}  // namespace poleguard

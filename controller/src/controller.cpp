@@ -1,0 +1,146 @@
+#include "poleguard/controller/controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "poleguard/controller/memory_guard.hpp"
+
+namespace poleguard {
+
+const char* toString(CommandReason reason) {
+  switch (reason) {
+    case CommandReason::kCruise: return "cruise";
+    case CommandReason::kAvoid: return "avoid";
+    case CommandReason::kBlindStop: return "blind stop";
+    case CommandReason::kBlindTurn: return "blind turn";
+    case CommandReason::kStale: return "stale input stop";
+    case CommandReason::kStop: return "stop";
+    case CommandReason::kRecover: return "recovering";
+  }
+  return "unknown";
+}
+
+void addDetail(VelocityCommand& command, const std::string& clause) {
+  command.detail += (command.detail.empty() ? "" : "; ") + clause;
+}
+
+Motion motionBetween(const OdometryView& a, const OdometryView& b) {
+  const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m;
+  const double c = std::cos(a.theta_rad), s = std::sin(a.theta_rad);
+  return {c * dx + s * dy, -s * dx + c * dy, std::remainder(b.theta_rad - a.theta_rad, 2.0 * M_PI)};
+}
+
+Controller::Controller(ControllerParams params)
+    : params_(params),
+      inputs_(params.stale_after_s),
+      recovery_(params),
+      law_(params),
+      map_guard_(params),
+      limiter_({params.max_linear_mps, params.max_angular_radps, params.linear_accel_mps2, params.angular_accel_radps2,
+                params.frame_period_s}),
+      memory_(params.near_memory),
+      map_(params.local_map, {params.near_memory.centre_behind_origin_m, params.near_memory.half_length_m,
+                              params.near_memory.half_width_m}) {}
+
+std::optional<OdometryView> Controller::odometryFresh(std::int64_t at_us) const {
+  if (odometry_ && at_us - odometry_->utime <= static_cast<std::int64_t>(params_.odometry_max_age_s * 1e6))
+    return odometry_;
+  return std::nullopt;
+}
+
+Motion Controller::motionSinceUpdate(std::int64_t frame_utime, std::int64_t now_us, double since_s) {
+  // The odometry pose at the frame's capture time: the newest reading, carried on by its measured
+  // speeds for the little time between them (base_driver reads the base 10 times a second).
+  std::optional<OdometryView> at_frame = odometryFresh(now_us);
+  if (at_frame) {
+    OdometryView& o = *at_frame;
+    const double dt = std::clamp((frame_utime - o.utime) * 1e-6, 0.0, 0.2);
+    o.x_m += o.linear_mps * std::cos(o.theta_rad) * dt;
+    o.y_m += o.linear_mps * std::sin(o.theta_rad) * dt;
+    o.theta_rad += o.angular_radps * dt;
+  }
+  Motion moved;
+  // The near memory alone goes by the commands, as the scenario suite was built on: moved by the
+  // noisy odometry it collided in a suite world (lose_10_percent_of_depth.hanging_cables.high_speed).
+  // The local map goes by the odometry.
+  if (at_frame && odometry_at_update_ && params_.use_local_map) {
+    moved = motionBetween(*odometry_at_update_, *at_frame);
+  } else {
+    moved = arcMotion(limiter_.linear(), limiter_.angular(), since_s);
+  }
+  odometry_at_update_ = at_frame;
+  return moved;
+}
+
+VelocityCommand Controller::update(std::int64_t now_us) {
+  if (const auto stale = inputs_.staleness(now_us)) {
+    // Never drive on old data: zero at once, not ramped down (the base brakes at its own limit).
+    limiter_.stopNow(now_us);
+    law_.forgetBlindness();
+    VelocityCommand command;
+    command.reason = CommandReason::kStale;
+    command.detail = describe(*stale);
+    if (const auto& grid = inputs_.latestGrid()) {
+      command.utime = grid->utime;
+      command.seq = grid->seq;
+    }
+    return command;
+  }
+  const auto& [grid, validity] = inputs_.take();
+  return commandFor(grid, validity, now_us);
+}
+
+VelocityCommand Controller::commandFor(const GridView& grid, const ValidityView& validity, std::int64_t now_us) {
+  // Where the robot has gone since the last command, by its odometry (or that command); then what
+  // is near now.
+  const double since_s = limiter_.secondsSince(now_us);
+  const Motion moved = motionSinceUpdate(grid.utime, now_us, since_s);
+  memory_.update(grid, moved, now_us);
+  pose_ = compose(pose_, moved);
+  const bool blind = validity.invalid_ratio > params_.blind_invalid_ratio;
+  if (params_.use_local_map) {
+    map_.update(grid, pose_, blind);
+    mapped_frame_ = {grid.utime, grid.seq};
+  }
+  // How the robot moves now, for the guard's sweeps: measured if the odometry was fresh at the last
+  // command, else that command.
+  const bool measured = limiter_.lastUpdate() && odometryFresh(*limiter_.lastUpdate());
+  const GuardView view{map_, pose_, measured ? odometry_->linear_mps : limiter_.linear(),
+                       measured ? odometry_->angular_radps : limiter_.angular(), blind};
+
+  RecoveryInputs stuck;
+  stuck.now_us = now_us;
+  stuck.since_s = since_s;
+  stuck.commanded_linear_mps = limiter_.linear();
+  stuck.commanded_angular_radps = limiter_.angular();
+  stuck.odometry = odometryFresh(now_us);
+  stuck.backing_blocked = [&] {
+    return params_.use_local_map ? !sweepOf(view, params_.motion_check, -params_.backoff_mps, 0.0).ok()
+                                 : memory_.sweepHits(-params_.backoff_mps, 0.0);
+  };
+  stuck.turn_side = [&] { return turnSideAway(grid, params_, std::nullopt); };
+  if (auto recovering = recovery_.step(stuck)) {
+    recovering->utime = grid.utime;
+    recovering->seq = grid.seq;
+    const VelocityCommand safe = guarded(*recovering, view, now_us);
+    if (!safe.still()) return limiter_.limit(safe, now_us);
+    recovery_.abandon();  // no way out that touches nothing: the law decides again
+  }
+
+  VelocityCommand wanted = law_.wish(grid, validity, now_us, std::abs(limiter_.angular()) * since_s);
+  if (wanted.reason == CommandReason::kBlindStop) {
+    limiter_.stopNow(now_us);  // stop at once
+    return wanted;
+  }
+  return limiter_.limit(guarded(std::move(wanted), view, now_us), now_us);
+}
+
+VelocityCommand Controller::guarded(VelocityCommand wanted, const GuardView& view, std::int64_t now_us) {
+  if (!params_.guard_sweep) return wanted;
+  if (!params_.use_local_map) return guardByMemory(memory_, std::move(wanted));
+  Guarded checked = map_guard_.check(std::move(wanted), view, law_.turnDirection(), now_us);
+  law_.setTurnDirection(checked.turn_direction);
+  return std::move(checked.command);
+}
+
+}  // namespace poleguard
