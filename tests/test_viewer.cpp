@@ -1,6 +1,8 @@
 // The viewer's picture: the expected colours at known cells, the control box, the depth panel.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "poleguard/detector/detection_pictures.hpp"
 #include "poleguard/viewer/viewer_picture.hpp"
 
@@ -61,6 +63,39 @@ TEST(ViewerPicture, CellsBoxDepthAndTextAreWhereAndWhatTheyShouldBe) {
       light += p[0] > 150 && p[1] > 150 && p[2] > 150;
     }
   EXPECT_GT(light, 300);
+}
+
+// A 4 x 4 m window of 5 cm cells from (-2, -2), the robot at (0.5, 0) facing +y (90 degrees left):
+// an obstacle 1 m to its left in the odometry frame (0.5, 1) is 1 m ahead of it, so straight up in
+// the panel; a pole at (1.5, 0) is 1 m to its right; the cells it has driven over are under it.
+TEST(ViewerPicture, TheLocalMapIsDrawnAroundTheRobotHeadingUp) {
+  ViewerInputs in;
+  ViewerLocalMap map;
+  map.origin_x_m = map.origin_y_m = -2.0;
+  map.num_x = map.num_y = 80;
+  map.robot_x_m = 0.5;
+  map.robot_y_m = 0.0;
+  map.robot_theta_rad = M_PI / 2;
+  map.cells.assign(80 * 80, 1);  // free
+  auto cell = [&](double x, double y) -> std::uint8_t& {
+    return map.cells[static_cast<std::size_t>(std::floor((x + 2.0) / 0.05)) * 80 +
+                     static_cast<std::size_t>(std::floor((y + 2.0) / 0.05))];
+  };
+  cell(0.52, 1.02) = 3;   // obstacle
+  cell(1.52, 0.02) = 4;   // pole
+  cell(0.42, -0.18) = 2;  // driven: in the robot's frame 0.15-0.2 m behind its centre, 5-10 cm left
+  in.local_map = map;
+  const cv::Mat m = viewerPicture(in);
+  ASSERT_EQ(m.cols, 640 + 8 + 40 * kViewerPixelsPerCell + 8 + kViewerMapPanel);
+  namespace c = picture_colours;
+  EXPECT_EQ(pixel(m, viewerMapPoint(in, 1.025, -0.025)), c::kObstacle);
+  EXPECT_EQ(pixel(m, viewerMapPoint(in, 0.025, -1.025)), c::kPole);
+  EXPECT_EQ(pixel(m, viewerMapPoint(in, -0.175, 0.075)), viewer_colours::kDriven);
+  EXPECT_EQ(pixel(m, viewerMapPoint(in, 1.025, 1.025)), c::kFloorCell);
+  // Beyond the window (3 m ahead is y = 3 m): unknown.
+  EXPECT_EQ(pixel(m, viewerMapPoint(in, 3.0, 0.0)), c::kUnknownCell);
+  // The robot's heading line, up from the centre.
+  EXPECT_EQ(pixel(m, viewerMapPoint(in, 0.2, 0.0)), viewer_colours::kRobot);
 }
 
 TEST(ViewerPicture, WithoutInputsItStillDrawsAndSaysSo) {

@@ -1,5 +1,6 @@
 // poleguard_viewer: watches the bus and shows depth (classified with the plane), the grid with the
-// control box, the command and the validity ratio, in a window; without a display (or --headless) it
+// control box, the local map (LOCAL_MAP, when the controller keeps one), the command and the
+// validity ratio, in a window; without a display (or --headless) it
 // writes PNG snapshots instead.
 #include <CLI/CLI.hpp>
 #include <opencv2/highgui.hpp>
@@ -18,6 +19,7 @@
 #include "poleguard/detector/detector_messages.hpp"
 #include "poleguard/detector/plane_file.hpp"
 #include "poleguard/ground_plane_t.hpp"
+#include "poleguard/local_map_t.hpp"
 #include "poleguard/obstacle_grid_t.hpp"
 #include "poleguard/velocity_command_t.hpp"
 #include "poleguard/viewer/viewer_picture.hpp"
@@ -96,6 +98,27 @@ class Viewer {
     inputs_.command_reason = msg.reason_text;
     changed_ = true;
   }
+  void onLocalMap(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    local_map_t msg{};
+    ++received_;
+    if (!decodeMessage(msg, rbuf->data, static_cast<int>(rbuf->data_size)) || msg.num_x <= 0 || msg.num_y <= 0 ||
+        msg.num_cells != int(msg.num_x) * msg.num_y || !(msg.resolution_m > 0) || !std::isfinite(msg.origin_x_m) ||
+        !std::isfinite(msg.origin_y_m) || !std::isfinite(msg.robot_x_m) || !std::isfinite(msg.robot_y_m) ||
+        !std::isfinite(msg.robot_theta_rad))
+      return reject("LOCAL_MAP");
+    ViewerLocalMap map;
+    map.resolution_m = msg.resolution_m;
+    map.origin_x_m = msg.origin_x_m;
+    map.origin_y_m = msg.origin_y_m;
+    map.num_x = msg.num_x;
+    map.num_y = msg.num_y;
+    map.robot_x_m = msg.robot_x_m;
+    map.robot_y_m = msg.robot_y_m;
+    map.robot_theta_rad = msg.robot_theta_rad;
+    map.cells.assign(msg.cells.begin(), msg.cells.end());
+    inputs_.local_map = std::move(map);
+    changed_ = true;
+  }
   ViewerInputs& inputs() { return inputs_; }
   bool takeChanged() { return std::exchange(changed_, false); }
   std::int64_t rejected() const { return rejected_; }
@@ -150,6 +173,7 @@ int main(int argc, char** argv) {
     lcm->subscribe(channels::kObstacleGrid, &Viewer::onGrid, &viewer);
     lcm->subscribe(channels::kDepthValidity, &Viewer::onValidity, &viewer);
     lcm->subscribe(channels::kVelocityCommand, &Viewer::onCommand, &viewer);
+    lcm->subscribe(channels::kLocalMap, &Viewer::onLocalMap, &viewer);
     installStopSignalHandlers();
     StatusReporter status(*lcm, "viewer");
     ProcessCounters counters;

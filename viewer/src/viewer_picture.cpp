@@ -2,6 +2,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "poleguard/detector/detection_pictures.hpp"
@@ -37,7 +39,51 @@ cv::Mat depthPanel(const ViewerInputs& in) {
 
 GridGeometry gridOf(const ViewerInputs& in) { return in.grid ? *in.grid : GridGeometry{}; }
 
+// local_map_t::CELL_*: unknown, free, driven, obstacle, pole.
+cv::Vec3b mapCellColour(std::uint8_t cell) {
+  switch (cell) {
+    case 1: return picture_colours::kFloorCell;
+    case 2: return viewer_colours::kDriven;
+    case 3: return picture_colours::kObstacle;
+    case 4: return picture_colours::kPole;
+    default: return picture_colours::kUnknownCell;
+  }
+}
+
+// Every pixel of the panel, taken back to the robot's frame (ahead up, left to the left), then to
+// the odometry frame, looks up its map cell; outside the window is unknown.
+cv::Mat mapPanel(const ViewerLocalMap& map) {
+  cv::Mat panel(kViewerMapPanel, kViewerMapPanel, CV_8UC3);
+  const double c = std::cos(map.robot_theta_rad), s = std::sin(map.robot_theta_rad);
+  const double centre = kViewerMapPanel / 2.0;
+  const bool sized = map.num_x > 0 && map.num_y > 0 && map.resolution_m > 0.0 &&
+                     map.cells.size() == static_cast<std::size_t>(map.num_x) * map.num_y;
+  for (int row = 0; row < kViewerMapPanel; ++row)
+    for (int col = 0; col < kViewerMapPanel; ++col) {
+      const double ahead = (centre - (row + 0.5)) / kViewerMapPixelsPerMetre;
+      const double left = (centre - (col + 0.5)) / kViewerMapPixelsPerMetre;
+      const double x = map.robot_x_m + c * ahead - s * left, y = map.robot_y_m + s * ahead + c * left;
+      const double i = std::floor((x - map.origin_x_m) / map.resolution_m);
+      const double j = std::floor((y - map.origin_y_m) / map.resolution_m);
+      std::uint8_t cell = 0;
+      if (sized && i >= 0 && j >= 0 && i < map.num_x && j < map.num_y)
+        cell = map.cells[static_cast<std::size_t>(i) * map.num_y + static_cast<std::size_t>(j)];
+      panel.at<cv::Vec3b>(row, col) = mapCellColour(cell);
+    }
+  // The robot: its centre and a line to 0.3 m ahead.
+  const cv::Point at(kViewerMapPanel / 2, kViewerMapPanel / 2);
+  cv::circle(panel, at, 4, cv::Scalar(viewer_colours::kRobot), cv::FILLED);
+  cv::line(panel, at, {at.x, at.y - static_cast<int>(0.3 * kViewerMapPixelsPerMetre)}, cv::Scalar(viewer_colours::kRobot), 2);
+  return panel;
+}
+
 }  // namespace
+
+cv::Point viewerMapPoint(const ViewerInputs& in, double ahead_m, double left_m) {
+  const int left_of_map = kDepthWidth + kGap + gridOf(in).numY() * kViewerPixelsPerCell + kGap;
+  return {left_of_map + static_cast<int>(std::floor(kViewerMapPanel / 2.0 - left_m * kViewerMapPixelsPerMetre)),
+          static_cast<int>(std::floor(kViewerMapPanel / 2.0 - ahead_m * kViewerMapPixelsPerMetre))};
+}
 
 cv::Point viewerCellCentre(const ViewerInputs& in, int ix, int iy) {
   const GridGeometry g = gridOf(in);
@@ -59,10 +105,13 @@ cv::Mat viewerPicture(const ViewerInputs& in) {
                 cv::Scalar(viewer_colours::kControlBox), 2);
 
   const cv::Mat depth = depthPanel(in);
-  const int height = std::max(depth.rows, grid.rows) + kViewerTextHeight;
-  cv::Mat out(height, depth.cols + kGap + grid.cols, CV_8UC3, cv::Scalar(0, 0, 0));
+  const cv::Mat map = in.local_map ? mapPanel(*in.local_map) : cv::Mat();
+  const int height = std::max({depth.rows, grid.rows, map.rows}) + kViewerTextHeight;
+  const int width = depth.cols + kGap + grid.cols + (map.empty() ? 0 : kGap + map.cols);
+  cv::Mat out(height, width, CV_8UC3, cv::Scalar(0, 0, 0));
   depth.copyTo(out(cv::Rect(0, 0, depth.cols, depth.rows)));
   grid.copyTo(out(cv::Rect(depth.cols + kGap, 0, grid.cols, grid.rows)));
+  if (!map.empty()) map.copyTo(out(cv::Rect(depth.cols + kGap + grid.cols + kGap, 0, map.cols, map.rows)));
 
   char line[256];
   char velocity[64] = "no command yet", ratio[48] = "no validity yet";

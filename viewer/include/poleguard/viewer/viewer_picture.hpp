@@ -1,6 +1,7 @@
 #pragma once
 // What the viewer shows, as one picture: the depth image (invalid black, floor tinted, poles
-// marked), the bird's-eye grid (obstacle and pole cells in their colours) with the control box, and
+// marked), the bird's-eye grid (obstacle and pole cells in their colours) with the control box,
+// once the controller publishes one the local map around the robot (heading up, as the grid), and
 // a line with the commanded velocities, the command's reason and the validity ratio.
 #include <opencv2/core.hpp>
 
@@ -16,7 +17,17 @@ namespace poleguard {
 namespace viewer_colours {
 inline const cv::Vec3b kControlBox{0, 220, 255};  // BGR yellow
 inline const cv::Vec3b kText{255, 255, 255};
+inline const cv::Vec3b kDriven{200, 150, 60};  // BGR: the map's cells the footprint has been over
+inline const cv::Vec3b kRobot{255, 255, 255};
 }  // namespace viewer_colours
+
+// LOCAL_MAP's fields (local_map_t): a window in the odometry frame, the robot's pose in it.
+struct ViewerLocalMap {
+  double resolution_m = 0.05, origin_x_m = 0.0, origin_y_m = 0.0;
+  int num_x = 0, num_y = 0;
+  double robot_x_m = 0.0, robot_y_m = 0.0, robot_theta_rad = 0.0;
+  std::vector<std::uint8_t> cells;  // local_map_t::CELL_*, index i * num_y + j
+};
 
 struct ViewerInputs {
   std::optional<DepthImage> depth;
@@ -27,14 +38,21 @@ struct ViewerInputs {
   std::optional<double> linear_mps, angular_radps;
   std::string command_reason;
   std::optional<double> invalid_ratio;
+  std::optional<ViewerLocalMap> local_map;
 };
 
 inline constexpr int kViewerPixelsPerCell = 12;
 inline constexpr int kViewerTextHeight = 28;
+// The map's panel: 480 pixels square, 60 to the metre (8 m across), the robot at its centre facing up.
+inline constexpr int kViewerMapPanel = 480;
+inline constexpr double kViewerMapPixelsPerMetre = 60.0;
 
 cv::Mat viewerPicture(const ViewerInputs& inputs);
 
 // Where the centre of grid cell (ix, iy) lands in the picture (for tests and overlays).
 cv::Point viewerCellCentre(const ViewerInputs& inputs, int ix, int iy);
+// Where a point `ahead_m` in front of the robot's centre and `left_m` to its left lands in the
+// picture's map panel (only drawn with a local map).
+cv::Point viewerMapPoint(const ViewerInputs& inputs, double ahead_m, double left_m);
 
 }  // namespace poleguard
