@@ -57,11 +57,14 @@ java -cp "/usr/share/java/lcm.jar:$build/lcmtypes/poleguard_lcmtypes_java.jar:$w
   fail "a channel was not live, or lcm-spy could not decode all of it"
 colours=$(pngtopnm "$out_png" | ppmhist -noheader | wc -l)
 [ "$colours" -gt 20 ] || fail "the screenshot has $colours colours: no window"
-# The viewer's snapshots: depth beside the grid and a text line, 1128 x 508.
+# The viewer's snapshots: depth, the grid and the local map side by side over a text line, 1616 x 508.
 snapshots=("$work"/viewer/viewer_*.png)
 [ "${#snapshots[@]}" -ge 4 ] || fail "the viewer wrote ${#snapshots[@]} snapshots in 7 s"
 pngtopnm "${snapshots[-1]}" > "$work/snapshot.pnm"
 size=$(pnmfile "$work/snapshot.pnm" | grep -o '[0-9]* by [0-9]*')
-[ "$size" = "1128 by 508" ] || fail "a viewer snapshot is $size, not 1128 by 508"
+[ "$size" = "1616 by 508" ] || fail "a viewer snapshot is $size, not 1616 by 508 (depth 640, grid 480, LOCAL_MAP 480)"
+# The map's panel (from x 1136) has the robot, white, at its centre.
+centre=$(pamcut -left 1376 -top 240 -width 1 -height 1 "$work/snapshot.pnm" | pnmtoplainpnm | tail -n 1 | xargs)
+[ "$centre" = "255 255 255" ] || fail "the map panel's centre is '$centre', not the robot (white)"
 cp "${snapshots[-1]}" "$(dirname "$out_png")/viewer.png"
 echo "lcm-spy screenshot: $out_png ($colours colours), 10 types, 9 live channels; viewer: ${#snapshots[@]} snapshots"
