@@ -261,6 +261,7 @@ TEST(MapGuard, NothingAdmissibleHoldsStillThenTurnsThroughUnseenSpace) {
 // nearest admissible command is straight on at the same speed (the grown front brakes to 0.41 m).
 TEST(MapGuard, ABlockedArcGivesTheNearestAdmissibleCommand) {
   ControllerParams p;
+  p.motion_check.margin_m = 0.05;  // the numbers below are worked for 5 cm
   LocalMap map(p.local_map, Footprint{});
   map.update(gridOf(kFloor, {{2, 16}, {2, 17}, {2, 18}, {2, 19}, {2, 20}, {2, 21}, {2, 22}, {2, 23}}), {}, false);
   MapGuard guard(p);
@@ -284,6 +285,7 @@ TEST(MapGuard, ABlockedArcGivesTheNearestAdmissibleCommand) {
 // for at least escape_turn_min_s, 0.6 s, even once the wish opens.
 TEST(MapGuard, ABlockedTurnTurnsSlowerAndTheEscapeHolds) {
   ControllerParams p;
+  p.motion_check.margin_m = 0.05;  // the numbers below are worked for 5 cm
   LocalMap map(p.local_map, Footprint{});
   map.update(gridOf(kFloor, {{1, 16}, {1, 17}, {1, 18}, {1, 19}}), {}, false);
   MapGuard guard(p);
