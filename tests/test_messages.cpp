@@ -209,6 +209,18 @@ TEST(MessageDecoding, ClaimedArrayLengthsBeyondTheBytesAreRejectedBeforeAllocati
   EXPECT_EQ(decoded.cells, grid.cells);
   grid_bytes[grid_bytes.size() - 16 - 4 - 4] = 0x40;  // num_cells' top byte: a billion cells
   EXPECT_FALSE(decodeMessage(decoded, grid_bytes.data(), static_cast<int>(grid_bytes.size())));
+
+  local_map_t map{};
+  map.num_x = map.num_y = 2;
+  map.num_cells = 4;
+  map.cells = {0, 1, 2, 3};
+  auto map_bytes = encode(map);
+  local_map_t map_decoded;
+  ASSERT_TRUE(decodeMessage(map_decoded, map_bytes.data(), static_cast<int>(map_bytes.size())));
+  EXPECT_EQ(map_decoded.cells, map.cells);
+  map_bytes[map_bytes.size() - 4 - 4] = 0x40;  // num_cells' top byte: a billion cells
+  EXPECT_FALSE(plausibleLengths<local_map_t>(map_bytes.data(), static_cast<int>(map_bytes.size())));
+  EXPECT_FALSE(decodeMessage(map_decoded, map_bytes.data(), static_cast<int>(map_bytes.size())));
 }
 
 TEST(DetectorNode, CountsAndNeverThrowsOnBadInput) {

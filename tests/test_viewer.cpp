@@ -76,14 +76,14 @@ TEST(ViewerPicture, TheLocalMapIsDrawnAroundTheRobotHeadingUp) {
   map.robot_x_m = 0.5;
   map.robot_y_m = 0.0;
   map.robot_theta_rad = M_PI / 2;
-  map.cells.assign(80 * 80, 1);  // free
+  map.cells.assign(80 * 80, std::uint8_t(ViewerMapCell::kFree));
   auto cell = [&](double x, double y) -> std::uint8_t& {
     return map.cells[static_cast<std::size_t>(std::floor((x + 2.0) / 0.05)) * 80 +
                      static_cast<std::size_t>(std::floor((y + 2.0) / 0.05))];
   };
-  cell(0.52, 1.02) = 3;   // obstacle
-  cell(1.52, 0.02) = 4;   // pole
-  cell(0.42, -0.18) = 2;  // driven: in the robot's frame 0.15-0.2 m behind its centre, 5-10 cm left
+  cell(0.52, 1.02) = std::uint8_t(ViewerMapCell::kObstacle);
+  cell(1.52, 0.02) = std::uint8_t(ViewerMapCell::kPole);
+  cell(0.42, -0.18) = std::uint8_t(ViewerMapCell::kDriven);  // driven: in the robot's frame 0.15-0.2 m behind its centre, 5-10 cm left
   in.local_map = map;
   const cv::Mat m = viewerPicture(in);
   ASSERT_EQ(m.cols, 640 + 8 + 40 * kViewerPixelsPerCell + 8 + kViewerMapPanel);

@@ -99,6 +99,11 @@ class Viewer {
     changed_ = true;
   }
   void onLocalMap(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+    static_assert(int(ViewerMapCell::kUnknown) == local_map_t::CELL_UNKNOWN &&
+                  int(ViewerMapCell::kFree) == local_map_t::CELL_FREE &&
+                  int(ViewerMapCell::kDriven) == local_map_t::CELL_DRIVEN &&
+                  int(ViewerMapCell::kObstacle) == local_map_t::CELL_OBSTACLE &&
+                  int(ViewerMapCell::kPole) == local_map_t::CELL_POLE);
     local_map_t msg{};
     ++received_;
     if (!decodeMessage(msg, rbuf->data, static_cast<int>(rbuf->data_size)) || msg.num_x <= 0 || msg.num_y <= 0 ||

@@ -39,15 +39,15 @@ cv::Mat depthPanel(const ViewerInputs& in) {
 
 GridGeometry gridOf(const ViewerInputs& in) { return in.grid ? *in.grid : GridGeometry{}; }
 
-// local_map_t::CELL_*: unknown, free, driven, obstacle, pole.
 cv::Vec3b mapCellColour(std::uint8_t cell) {
-  switch (cell) {
-    case 1: return picture_colours::kFloorCell;
-    case 2: return viewer_colours::kDriven;
-    case 3: return picture_colours::kObstacle;
-    case 4: return picture_colours::kPole;
-    default: return picture_colours::kUnknownCell;
+  switch (static_cast<ViewerMapCell>(cell)) {
+    case ViewerMapCell::kFree: return picture_colours::kFloorCell;
+    case ViewerMapCell::kDriven: return viewer_colours::kDriven;
+    case ViewerMapCell::kObstacle: return picture_colours::kObstacle;
+    case ViewerMapCell::kPole: return picture_colours::kPole;
+    case ViewerMapCell::kUnknown: break;
   }
+  return picture_colours::kUnknownCell;  // and any value no CELL_* has
 }
 
 // Every pixel of the panel, taken back to the robot's frame (ahead up, left to the left), then to

@@ -5,6 +5,7 @@
 #include "poleguard/common/message_bytes.hpp"
 #include "poleguard/depth_image_t.hpp"
 #include "poleguard/ground_plane_t.hpp"
+#include "poleguard/local_map_t.hpp"
 #include "poleguard/obstacle_grid_t.hpp"
 #include "poleguard/process_status_t.hpp"
 #include "poleguard/velocity_command_t.hpp"
@@ -32,6 +33,17 @@ inline bool plausibleLengths<obstacle_grid_t>(const void* data, int size) {
   }();
   constexpr int kAfterCells = 4 * 4;
   return arrayLengthFits(data, size, empty_size - kAfterCells - 4, kAfterCells);
+}
+
+// local_map_t ends with num_cells then cells[num_cells].
+template <>
+inline bool plausibleLengths<local_map_t>(const void* data, int size) {
+  static const int empty_size = [] {
+    local_map_t empty{};
+    empty.num_cells = 0;
+    return empty.getEncodedSize();
+  }();
+  return arrayLengthFits(data, size, empty_size - 4, 0);
 }
 
 // An auth_tag_t at `offset` fills the rest exactly: the string sender, three int64, the 32-byte MAC.

@@ -43,7 +43,6 @@ class Controller {
   // Why update() would give a stale-input stop now; nothing when the inputs are usable.
   std::optional<Staleness> staleness(std::int64_t now_us) const { return inputs_.staleness(now_us); }
 
-  LawMode mode() const { return law_.mode(); }
   bool turning() const { return law_.turnDirection() != 0; }
   int turnDirection() const { return law_.turnDirection(); }
   const ControllerParams& params() const { return params_; }

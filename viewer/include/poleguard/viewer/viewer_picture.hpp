@@ -21,12 +21,15 @@ inline const cv::Vec3b kDriven{200, 150, 60};  // BGR: the map's cells the footp
 inline const cv::Vec3b kRobot{255, 255, 255};
 }  // namespace viewer_colours
 
+// A LOCAL_MAP cell, by local_map_t's CELL_* values (viewer_main checks that they agree).
+enum class ViewerMapCell : std::uint8_t { kUnknown = 0, kFree = 1, kDriven = 2, kObstacle = 3, kPole = 4 };
+
 // LOCAL_MAP's fields (local_map_t): a window in the odometry frame, the robot's pose in it.
 struct ViewerLocalMap {
   double resolution_m = 0.05, origin_x_m = 0.0, origin_y_m = 0.0;
   int num_x = 0, num_y = 0;
   double robot_x_m = 0.0, robot_y_m = 0.0, robot_theta_rad = 0.0;
-  std::vector<std::uint8_t> cells;  // local_map_t::CELL_*, index i * num_y + j
+  std::vector<std::uint8_t> cells;  // ViewerMapCell values, index i * num_y + j
 };
 
 struct ViewerInputs {
