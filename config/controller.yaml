@@ -28,6 +28,7 @@ local_map:                     # what was seen around the robot, in the odometry
   clear_after_frames: 4        # an obstacle cell needs its floor seen this many frames to clear
   near_clear_range_m: 0.8      # not blind: unknown floor in view nearer than this is free (the 40 % rule)
   near_clear_in_front: false   # and the strip in front of the footprint outside the view (collided: off)
+  law_sees_map: true           # the law's box and turn side also hold what the map remembers (nearer than the camera's floor, beside its view)
   start_disc_free: true        # the turning circle where the robot was put down is free
   turning_disc_free: true      # not blind: unknown cells of the turning circle are free
 motion_check:                  # a command's sweep: as now for the latency, the command for commit_s, then braking

@@ -8,7 +8,7 @@
 #       [report checks: --require-no-collisions --require-collisions --require-first-hit WHAT --min-distance-m X ...]
 # Expects a built tree (scripts/build.sh); POLEGUARD_BUILD_DIR chooses it. POLEGUARD_CONTROLLER_EXTRA
 # (YAML lines) is added to the controller's config, to try a key: "stop_distance_m: 0.4"; POLEGUARD_DETECTOR_EXTRA
-# likewise to the detector's.
+# likewise to the detector's. POLEGUARD_LOG_LOCAL_MAP=1 records LOCAL_MAP too (about 25 KB a frame).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/scripts/private_bus.sh" "$@"
@@ -88,7 +88,9 @@ stop_all() {
   rm -rf "$key_dir"
 }
 trap stop_all EXIT
-lcm-logger -q -c 'SIM_TRUTH|VELOCITY_COMMAND|DEPTH_VALIDITY|OBSTACLE_GRID|PROCESS_STATUS' -f "$out/run.lcmlog" &
+logged='SIM_TRUTH|VELOCITY_COMMAND|DEPTH_VALIDITY|OBSTACLE_GRID|PROCESS_STATUS'
+[ "${POLEGUARD_LOG_LOCAL_MAP:-0}" = 1 ] && logged="$logged|LOCAL_MAP"
+lcm-logger -q -c "$logged" -f "$out/run.lcmlog" &
 pids+=($!)
 "$build/detector/poleguard_detector" -c "$out/detector.yaml" > "$out/detector.log" 2>&1 &
 pids+=($!)

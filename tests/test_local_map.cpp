@@ -59,6 +59,61 @@ TEST(LocalMap, AnObstacleIsClearedOnlyByItsFloorSeenAgainNotByTime) {
   EXPECT_EQ(map.at(1.2825, 0.0625), MapCell::kObstacle);
 }
 
+// A map cell is its floor seen only when the whole of it lies on grid cells that saw floor. With the
+// robot at x = 0.01 the grid's row 7 covers odometry x [1.105, 1.23) and row 8 [1.23, 1.355): the
+// map cell x [1.20, 1.25) lies 3 cm on row 7 and 2 cm on row 8.
+TEST(LocalMap, FloorBesideAnObstacleDoesNotClearTheCellItSharesWithIt) {
+  LocalMapParams p = bare();
+  p.clear_after_frames = 4;
+  LocalMap map(p, Footprint{});
+  const Pose2 robot{0.01, 0.0, 0.0};
+  map.update(gridOf(0, {{8, 20}}), robot, false);
+  EXPECT_EQ(map.at(1.225, 0.025), MapCell::kObstacle);  // partly under the obstacle's grid cell: marked
+  GridView floor_beside = gridOf(0);
+  floor_beside.cells[7 * 40 + 20] = kFloor;  // row 7 sees floor, row 8 sees nothing (out of view)
+  for (int i = 0; i < 10; ++i) map.update(floor_beside, robot, false);
+  EXPECT_EQ(map.at(1.225, 0.025), MapCell::kObstacle);  // its part on row 8 was not seen again
+  EXPECT_EQ(map.at(1.175, 0.025), MapCell::kFree);      // wholly on row 7: its floor seen
+  EXPECT_EQ(map.at(1.275, 0.025), MapCell::kObstacle);
+  // Nor is an unknown cell half on seen floor and half on unseen space taken as free.
+  EXPECT_EQ(map.at(1.125, 0.025), MapCell::kUnknown);   // x [1.10, 1.15): 0.5 cm of it on row 6, unseen
+  for (int i = 0; i < 4; ++i) map.update(gridOf(kFloor), robot, false);  // all floor: cleared
+  EXPECT_EQ(map.at(1.225, 0.025), MapCell::kFree);
+}
+
+// What the law is given: the frame's grid with the remembered cells under it. Grid cell (8, 20) seen
+// from the start marks the map cells x [1.20, 1.35), y [0, 0.15) (each map cell it touches).
+// With the robot 0.5 m on, its sensor at x 0.72, they are at x [0.48, 0.63) from the sensor: grid
+// rows 3 and 4 (nearer than the camera's floor: no longer in view), columns 20 and 21 (y from -2.5 by
+// 0.125): every grid cell they touch.
+TEST(LocalMap, TheLawIsGivenWhatTheMapRemembersUnderTheGrid) {
+  LocalMap map(bare(), Footprint{});
+  map.update(gridOf(0, {{8, 20}}), {0.0, 0.0, 0.0}, false);
+  const Pose2 on{0.5, 0.0, 0.0};
+  map.update(gridOf(0), on, false);
+  auto marked = [](const GridView& g) {
+    std::vector<std::pair<int, int>> cells;
+    for (int ix = 0; ix < g.num_x; ++ix)
+      for (int iy = 0; iy < g.num_y; ++iy)
+        if (g.cells[static_cast<std::size_t>(ix) * g.num_y + iy] != 0) cells.emplace_back(ix, iy);
+    return cells;
+  };
+  using Cells = std::vector<std::pair<int, int>>;
+  EXPECT_EQ(marked(map.withRemembered(gridOf(0), on)), (Cells{{3, 20}, {3, 21}, {4, 20}, {4, 21}}));
+  // At (1.0, -0.5) facing +y, the sensor at (1.0, -0.28): ahead is +y, left is -x, so the cells are
+  // x [0.28, 0.43) ahead (rows 2 and 3) and y (-0.35, -0.20] (columns 17 and 18).
+  EXPECT_EQ(marked(map.withRemembered(gridOf(0), {1.0, -0.5, M_PI / 2})), (Cells{{2, 17}, {2, 18}, {3, 17}, {3, 18}}));
+  // A cell the frame itself sees as a pole keeps its flags; the rest of the frame is kept as it is.
+  GridView pole = gridOf(kFloor);
+  pole.cells[4 * 40 + 20] = 2;
+  const GridView with = map.withRemembered(pole, on);
+  EXPECT_EQ(with.cells[4 * 40 + 20], 2);
+  EXPECT_EQ(with.cells[4 * 40 + 21], kFloor | kObstacle);
+  EXPECT_EQ(with.cells[4 * 40 + 22], kFloor);
+  // An empty map adds nothing.
+  EXPECT_TRUE(marked(LocalMap(bare(), Footprint{}).withRemembered(gridOf(0), on)).empty());
+}
+
 TEST(LocalMap, NearFloorIsAssumedFreeOnlyInAFrameThatIsNotBlind) {
   LocalMapParams p = bare();
   p.near_clear_range_m = 0.8;

@@ -127,7 +127,10 @@ VelocityCommand Controller::commandFor(const GridView& grid, const ValidityView&
     recovery_.abandon();  // no way out that touches nothing: the law decides again
   }
 
-  VelocityCommand wanted = law_.wish(grid, validity, now_us, std::abs(limiter_.angular()) * since_s);
+  // With the map the law looks at what it remembers too: an obstacle now nearer than the camera's
+  // floor is still ahead (the check alone crept at it and backed off, again and again).
+  const GridView seen = params_.use_local_map && params_.law_sees_map ? map_.withRemembered(grid, pose_) : grid;
+  VelocityCommand wanted = law_.wish(seen, validity, now_us, std::abs(limiter_.angular()) * since_s);
   if (wanted.reason == CommandReason::kBlindStop) {
     limiter_.stopNow(now_us);  // stop at once
     return wanted;

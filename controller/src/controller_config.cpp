@@ -80,6 +80,7 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     l.start_disc_free = m.get<bool>("start_disc_free", l.start_disc_free);
     l.turning_disc_free = m.get<bool>("turning_disc_free", l.turning_disc_free);
     l.near_clear_in_front = m.get<bool>("near_clear_in_front", l.near_clear_in_front);
+    p.law_sees_map = m.get<bool>("law_sees_map", p.law_sees_map);
     if (l.recentre_after_m > l.resolution_m * l.size_cells / 4) m.fail("recentre_after_m", "must be at most a quarter of the window's side");
     m.finish();
   }

@@ -93,6 +93,27 @@ void LocalMap::markFootprint(const Pose2& centre) {
     }
 }
 
+GridView LocalMap::withRemembered(GridView grid, const Pose2& centre) const {
+  if (!started_) return grid;
+  const double c = std::cos(centre.theta), s = std::sin(centre.theta);
+  const double ox = centre.x + c * footprint_.centre_behind_origin_m, oy = centre.y + s * footprint_.centre_behind_origin_m;
+  const int per_side = std::max(1, static_cast<int>(std::ceil(grid.cell_size_m / params_.resolution_m * 1.5)));
+  for (int ix = 0; ix < grid.num_x; ++ix)
+    for (int iy = 0; iy < grid.num_y; ++iy) {
+      std::uint8_t& flags = grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy];
+      if (flags & (kObstacleFlag | kPoleFlag)) continue;
+      for (int a = 0; a < per_side; ++a)
+        for (int b = 0; b < per_side; ++b) {
+          const double gx = grid.x_min_m + (ix + (a + 0.5) / per_side) * grid.cell_size_m;
+          const double gy = grid.y_min_m + (iy + (b + 0.5) / per_side) * grid.cell_size_m;
+          const MapCell cell = at(ox + c * gx - s * gy, oy + s * gx + c * gy);
+          if (cell == MapCell::kObstacle) flags |= kObstacleFlag;
+          else if (cell == MapCell::kPole) flags |= kPoleFlag;
+        }
+    }
+  return grid;
+}
+
 void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
   recentre(centre);
   const bool first_frame = !started_;
@@ -117,12 +138,30 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
         if (k >= 0) visit(static_cast<std::size_t>(k));
       }
   };
+  // Whether the whole of map cell k lies on grid cells that saw floor and nothing on it: only then is
+  // its floor seen. A cell on the edge of an obstacle's grid cell, or of space the grid did not see,
+  // is neither freed nor cleared by the floor beside it (that eroded the near face of a box).
+  auto wholeCellIsFloor = [&](std::size_t k) {
+    const double res = params_.resolution_m, inset = 0.01 * res;
+    const auto n = static_cast<std::size_t>(params_.size_cells);
+    const double x0 = (origin_i_ + static_cast<long>(k / n)) * res, y0 = (origin_j_ + static_cast<long>(k % n)) * res;
+    for (const double x : {x0 + inset, x0 + res - inset})
+      for (const double y : {y0 + inset, y0 + res - inset}) {
+        const double gx = c * (x - ox) + s * (y - oy), gy = -s * (x - ox) + c * (y - oy);
+        const double fx = std::floor((gx - grid.x_min_m) / grid.cell_size_m), fy = std::floor((gy - grid.y_min_m) / grid.cell_size_m);
+        if (!(fx >= 0.0 && fy >= 0.0 && fx < grid.num_x && fy < grid.num_y)) return false;
+        const std::uint8_t flags = grid.cells[static_cast<std::size_t>(fx) * grid.num_y + static_cast<std::size_t>(fy)];
+        if (!(flags & kFloorFlag) || (flags & (kObstacleFlag | kPoleFlag))) return false;
+      }
+    return true;
+  };
   // Floor first, obstacles second: a map cell that straddles both in one frame stays occupied.
   for (int ix = 0; ix < grid.num_x; ++ix)
     for (int iy = 0; iy < grid.num_y; ++iy) {
       const std::uint8_t flags = grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy];
       if (!(flags & kFloorFlag) || (flags & (kObstacleFlag | kPoleFlag))) continue;
       forEachPoint(ix, iy, [&](std::size_t k) {
+        if (!wholeCellIsFloor(k)) return;
         MapCell& cell = cells_[k];
         if (cell == MapCell::kUnknown) {
           cell = MapCell::kFree;
