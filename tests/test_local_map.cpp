@@ -103,13 +103,16 @@ TEST(LocalMap, TheLawIsGivenWhatTheMapRemembersUnderTheGrid) {
   // At (1.0, -0.5) facing +y, the sensor at (1.0, -0.28): ahead is +y, left is -x, so the cells are
   // x [0.28, 0.43) ahead (rows 2 and 3) and y (-0.35, -0.20] (columns 17 and 18).
   EXPECT_EQ(marked(map.withRemembered(gridOf(0), {1.0, -0.5, M_PI / 2})), (Cells{{2, 17}, {2, 18}, {3, 17}, {3, 18}}));
-  // A cell the frame itself sees as a pole keeps its flags; the rest of the frame is kept as it is.
-  GridView pole = gridOf(kFloor);
-  pole.cells[4 * 40 + 20] = 2;
-  const GridView with = map.withRemembered(pole, on);
+  // What the frame saw stands: a pole stays a pole, floor stays floor (the map's cell there clears
+  // in its own time); only the cells it saw nothing in are filled.
+  GridView seen_now = gridOf(0);
+  seen_now.cells[4 * 40 + 20] = 2;
+  seen_now.cells[4 * 40 + 21] = kFloor;
+  const GridView with = map.withRemembered(seen_now, on);
   EXPECT_EQ(with.cells[4 * 40 + 20], 2);
-  EXPECT_EQ(with.cells[4 * 40 + 21], kFloor | kObstacle);
-  EXPECT_EQ(with.cells[4 * 40 + 22], kFloor);
+  EXPECT_EQ(with.cells[4 * 40 + 21], kFloor);
+  EXPECT_EQ(with.cells[3 * 40 + 21], kObstacle);
+  EXPECT_EQ(with.cells[4 * 40 + 22], 0);
   // An empty map adds nothing.
   EXPECT_TRUE(marked(LocalMap(bare(), Footprint{}).withRemembered(gridOf(0), on)).empty());
 }

@@ -129,13 +129,30 @@ VelocityCommand Controller::commandFor(const GridView& grid, const ValidityView&
 
   // With the map the law looks at what it remembers too: an obstacle now nearer than the camera's
   // floor is still ahead (the check alone crept at it and backed off, again and again).
-  const GridView seen = params_.use_local_map && params_.law_sees_map ? map_.withRemembered(grid, pose_) : grid;
+  const GridView seen = params_.use_local_map && params_.law_sees_map ? rememberedForLaw(grid) : grid;
   VelocityCommand wanted = law_.wish(seen, validity, now_us, std::abs(limiter_.angular()) * since_s);
   if (wanted.reason == CommandReason::kBlindStop) {
     limiter_.stopNow(now_us);  // stop at once
     return wanted;
   }
   return limiter_.limit(guarded(std::move(wanted), view, now_us), now_us);
+}
+
+GridView Controller::rememberedForLaw(const GridView& grid) const {
+  GridView seen = map_.withRemembered(grid, pose_);
+  // Not on the box's flanks beside the robot's own lane: there the map's cells are a wall's grid cell
+  // quantised twice (grid to map, map to grid), and a corridor's walls 0.2 m beside the robot, which
+  // the frame never puts in the box, filled them; the robot turned on the spot for 30 s.
+  const double lane = params_.near_memory.half_width_m;
+  for (int ix = 0; ix < grid.num_x; ++ix)
+    for (int iy = 0; iy < grid.num_y; ++iy) {
+      const double x = grid.x_min_m + (ix + 0.5) * grid.cell_size_m, y = grid.y_min_m + (iy + 0.5) * grid.cell_size_m;
+      const bool flank = x >= params_.box_x_min_m && x <= params_.box_x_max_m && std::abs(y) > lane &&
+                         y >= params_.box_y_min_m && y <= params_.box_y_max_m;
+      const auto k = static_cast<std::size_t>(ix) * grid.num_y + iy;
+      if (flank) seen.cells[k] = grid.cells[k];
+    }
+  return seen;
 }
 
 VelocityCommand Controller::guarded(VelocityCommand wanted, const GuardView& view, std::int64_t now_us) {

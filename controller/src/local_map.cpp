@@ -101,7 +101,7 @@ GridView LocalMap::withRemembered(GridView grid, const Pose2& centre) const {
   for (int ix = 0; ix < grid.num_x; ++ix)
     for (int iy = 0; iy < grid.num_y; ++iy) {
       std::uint8_t& flags = grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy];
-      if (flags & (kObstacleFlag | kPoleFlag)) continue;
+      if (flags != 0) continue;  // the frame saw this cell: what it saw stands
       for (int a = 0; a < per_side; ++a)
         for (int b = 0; b < per_side; ++b) {
           const double gx = grid.x_min_m + (ix + (a + 0.5) / per_side) * grid.cell_size_m;

@@ -49,6 +49,9 @@ class Controller {
 
  private:
   VelocityCommand commandFor(const GridView& grid, const ValidityView& validity, std::int64_t now_us);
+  // What the law looks at: the frame's grid and, where the frame saw nothing, what the map remembers
+  // (not on the box's flanks beside the robot's lane).
+  GridView rememberedForLaw(const GridView& grid) const;
   // The wanted command, or the nearest one whose sweep touches nothing remembered.
   VelocityCommand guarded(VelocityCommand wanted, const GuardView& view, std::int64_t now_us);
   // How the robot moved since the last update: by odometry when it is fresh, else by the commands.

@@ -67,10 +67,10 @@ class LocalMap {
   // One frame's grid, seen with the robot's centre at `centre` (odometry frame); `blind` when its
   // validity ratio was over the limit. Then the footprint at `centre` is marked driven.
   void update(const GridView& grid, const Pose2& centre, bool blind);
-  // `grid` (a frame seen with the robot's centre at `centre`) with what the map holds under its
-  // cells: a grid cell over an occupied map cell is marked occupied too (obstacle or pole, as the
-  // map has it). So the paper's law also avoids what the camera no longer sees: what is nearer than
-  // its floor, or beside its view.
+  // `grid` (a frame seen with the robot's centre at `centre`) with what the map holds under the
+  // cells the frame did not see (no point of any kind): such a cell over an occupied map cell is
+  // marked occupied (obstacle or pole, as the map has it). So the paper's law also avoids what the
+  // camera no longer sees: what is nearer than its floor, or beside its view.
   GridView withRemembered(GridView grid, const Pose2& centre) const;
   // The cell holding an odometry-frame point; unknown outside the window.
   MapCell at(double x, double y) const;
