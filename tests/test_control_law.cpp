@@ -376,5 +376,42 @@ TEST(ControlLaw, OdometryGivesTheMotionInTheRobotsOldFrame) {
   EXPECT_NEAR(n.y, -0.1, 1e-12);
 }
 
+// With the map on, the law also looks at what the map remembers where the frame saw nothing. An
+// obstacle seen 0.9 m ahead of the sensor, grid cell (7, 20): odometry x [1.095, 1.22), which marks
+// the map cells x [1.10, 1.25), y [0, 0.15). The robot then goes 0.5 m on by its odometry (sensor at
+// x 0.72) and the next frame sees nothing nearer than 0.625 m (the camera's floor): those map cells
+// are at x [0.38, 0.53) from the sensor, under grid cells (3, 20), (3, 21), (4, 20) and (4, 21):
+// 4 cells in the box, nearest 0.375 m, centroid atan(0.125 / 0.5) = 14 deg. Without it, it cruises.
+TEST(ControlLaw, WithTheMapTheLawStillAvoidsWhatIsNowNearerThanTheCameraSees) {
+  for (const bool law_sees_map : {true, false}) {
+    SCOPED_TRACE(law_sees_map);
+    ControllerParams p = unlimited();
+    p.guard_sweep = true;
+    p.use_local_map = true;
+    p.law_sees_map = law_sees_map;
+    Controller c(p);
+    Step step{c};
+    GridView first = emptyGrid(1);
+    occupy(first, 0.9, 0.01);
+    OdometryView at;
+    at.utime = first.utime;
+    c.onOdometry(at);
+    EXPECT_EQ(step(first).reason, CommandReason::kAvoid);
+    GridView second = emptyGrid(2);
+    for (int ix = 0; ix < 5; ++ix)
+      for (int iy = 0; iy < second.num_y; ++iy) second.cells[ix * second.num_y + iy] = 0;  // not seen
+    at.x_m = 0.5;
+    at.utime = second.utime;
+    c.onOdometry(at);
+    const VelocityCommand then = step(second);
+    if (law_sees_map) {
+      EXPECT_EQ(then.reason, CommandReason::kAvoid);
+      EXPECT_NE(then.detail.find("4 cells in the box, nearest 0.38 m, centroid 14 deg"), std::string::npos) << then.detail;
+    } else {
+      EXPECT_EQ(then.reason, CommandReason::kCruise);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace poleguard

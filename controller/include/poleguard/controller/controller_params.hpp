@@ -45,8 +45,8 @@ struct ControllerParams {
   // footprint (MotionCheck); false, the near memory of the last seconds.
   bool use_local_map = false;
   LocalMapParams local_map;
-  // The law's box and turn side over the current grid and what the map remembers under it (true),
-  // or over the current grid alone.
+  // The law's box and turn side over the current grid and, where the frame saw nothing, what the map
+  // remembers (true; with the guard and the map on), or over the current grid alone.
   bool law_sees_map = true;
   MotionCheckParams motion_check;
   // Held still by the check this long with nothing admissible: turning in place through unseen (never
