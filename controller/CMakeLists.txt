@@ -12,6 +12,7 @@ add_library(poleguard_controller_core
   src/near_memory.cpp)
 add_library(poleguard::controller_core ALIAS poleguard_controller_core)
 target_include_directories(poleguard_controller_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(poleguard_controller_core PUBLIC poleguard::core_types)
 
 # Config, message translation and the node between them.
 add_library(poleguard_controller_node

@@ -4,6 +4,9 @@
 
 namespace poleguard {
 
+static_assert(kCellObstacle == obstacle_grid_t::CELL_OBSTACLE && kCellPole == obstacle_grid_t::CELL_POLE &&
+              kCellFloor == obstacle_grid_t::CELL_FLOOR);
+
 std::string gridFromMessage(const obstacle_grid_t& msg, GridView& grid) {
   if (!(std::isfinite(msg.cell_size_m) && std::isfinite(msg.x_min_m) && std::isfinite(msg.y_min_m)))
     return "grid geometry is not finite";

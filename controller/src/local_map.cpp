@@ -8,10 +8,6 @@
 
 namespace poleguard {
 
-namespace {
-constexpr std::uint8_t kObstacleFlag = 1, kPoleFlag = 2, kFloorFlag = 4;  // OBSTACLE_GRID's CELL_*
-}
-
 Pose2 compose(const Pose2& from, const Motion& m) {
   const double c = std::cos(from.theta), s = std::sin(from.theta);
   return {from.x + c * m.x - s * m.y, from.y + s * m.x + c * m.y, std::remainder(from.theta + m.theta, 2.0 * M_PI)};
@@ -107,8 +103,8 @@ GridView LocalMap::withRemembered(GridView grid, const Pose2& centre) const {
           const double gx = grid.x_min_m + (ix + (a + 0.5) / per_side) * grid.cell_size_m;
           const double gy = grid.y_min_m + (iy + (b + 0.5) / per_side) * grid.cell_size_m;
           const MapCell cell = at(ox + c * gx - s * gy, oy + s * gx + c * gy);
-          if (cell == MapCell::kObstacle) flags |= kObstacleFlag;
-          else if (cell == MapCell::kPole) flags |= kPoleFlag;
+          if (cell == MapCell::kObstacle) flags |= kCellObstacle;
+          else if (cell == MapCell::kPole) flags |= kCellPole;
         }
     }
   return grid;
@@ -151,7 +147,7 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
         const double fx = std::floor((gx - grid.x_min_m) / grid.cell_size_m), fy = std::floor((gy - grid.y_min_m) / grid.cell_size_m);
         if (!(fx >= 0.0 && fy >= 0.0 && fx < grid.num_x && fy < grid.num_y)) return false;
         const std::uint8_t flags = grid.cells[static_cast<std::size_t>(fx) * grid.num_y + static_cast<std::size_t>(fy)];
-        if (!(flags & kFloorFlag) || (flags & (kObstacleFlag | kPoleFlag))) return false;
+        if (!(flags & kCellFloor) || (flags & kCellOccupied)) return false;
       }
     return true;
   };
@@ -159,7 +155,7 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
   for (int ix = 0; ix < grid.num_x; ++ix)
     for (int iy = 0; iy < grid.num_y; ++iy) {
       const std::uint8_t flags = grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy];
-      if (!(flags & kFloorFlag) || (flags & (kObstacleFlag | kPoleFlag))) continue;
+      if (!(flags & kCellFloor) || (flags & kCellOccupied)) continue;
       forEachPoint(ix, iy, [&](std::size_t k) {
         if (!wholeCellIsFloor(k)) return;
         MapCell& cell = cells_[k];
@@ -176,8 +172,8 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
   for (int ix = 0; ix < grid.num_x; ++ix)
     for (int iy = 0; iy < grid.num_y; ++iy) {
       const std::uint8_t flags = grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy];
-      if (!(flags & (kObstacleFlag | kPoleFlag))) continue;
-      const MapCell kind = (flags & kObstacleFlag) ? MapCell::kObstacle : MapCell::kPole;
+      if (!(flags & kCellOccupied)) continue;
+      const MapCell kind = (flags & kCellObstacle) ? MapCell::kObstacle : MapCell::kPole;
       forEachPoint(ix, iy, [&](std::size_t k) {
         if (cells_[k] != MapCell::kObstacle) cells_[k] = kind;  // an obstacle seen is not downgraded to a pole
         confidence_[k] = full;

@@ -8,8 +8,6 @@
 namespace poleguard {
 
 namespace {
-constexpr std::uint8_t kOccupied = 1 | 2;  // CELL_OBSTACLE | CELL_POLE
-
 // The pose after driving (v, w) for t from the centre's origin, heading x: an arc, or a line.
 void arcPose(double v, double w, double t, double& x, double& y, double& theta) {
   theta = w * t;
@@ -60,14 +58,14 @@ void NearMemory::update(const GridView& grid, const Motion& moved, std::int64_t 
                                 int ix, iy;
                                 if (!cellIndex(cell.x, cell.y, ix, iy)) return false;
                                 const std::uint8_t flags = grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy];
-                                return (flags & kOccupied) != 0;
+                                return (flags & kCellOccupied) != 0;
                               }),
                cells_.end());
   for (int ix = 0; ix < grid.num_x; ++ix) {
     const double x = grid.x_min_m + (ix + 0.5) * grid.cell_size_m;
     if (x + c - half_cell_m_ > params_.region_m) break;
     for (int iy = 0; iy < grid.num_y; ++iy) {
-      if (!(grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy] & kOccupied)) continue;
+      if (!(grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy] & kCellOccupied)) continue;
       const double y = grid.y_min_m + (iy + 0.5) * grid.cell_size_m;
       if (std::hypot(x + c, y) <= params_.region_m) cells_.push_back({x, y, now_us});
     }

@@ -5,11 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "poleguard/common/grid_cell_flags.hpp"
 #include "poleguard/controller/near_memory.hpp"
 
 namespace poleguard {
 
-// The grid as the controller needs it (OBSTACLE_GRID's fields).
+// The grid as the controller needs it (OBSTACLE_GRID's fields; cells hold CellFlag bits).
 struct GridView {
   double cell_size_m = 0.125;
   double x_min_m = 0.0;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "poleguard/common/depth_image.hpp"
+#include "poleguard/common/grid_cell_flags.hpp"
 #include "poleguard/common/vector_path.hpp"
 #include "poleguard/detector/ground_plane.hpp"
 
@@ -100,12 +101,7 @@ struct FrameDetection {
   }
 };
 
-enum CellFlag : std::uint8_t {
-  kCellObstacle = 1,
-  kCellPole = 2,
-  kCellFloor = 4,
-};
-// One byte of CellFlag bits per cell.
+// One byte of CellFlag bits per cell (common/grid_cell_flags.hpp).
 std::vector<std::uint8_t> cellFlags(const FrameDetection& detection, int min_obstacle_points);
 
 // The per-frame detector (paper section IV). Per-row constants are precomputed so that each pixel

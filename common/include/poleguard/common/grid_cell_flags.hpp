@@ -1,0 +1,15 @@
+#pragma once
+// A cell's flags in the obstacle grid, OBSTACLE_GRID's CELL_* (detector_messages.cpp and
+// controller_messages.cpp check that they agree): the detector sets them, the controller reads them.
+#include <cstdint>
+
+namespace poleguard {
+
+enum CellFlag : std::uint8_t {
+  kCellObstacle = 1,
+  kCellPole = 2,
+  kCellFloor = 4,
+};
+inline constexpr std::uint8_t kCellOccupied = kCellObstacle | kCellPole;
+
+}  // namespace poleguard
