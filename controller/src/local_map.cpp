@@ -2,11 +2,50 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "poleguard/controller/controller_views.hpp"
 
 namespace poleguard {
+
+namespace {
+// Where a frame's grid lies in the odometry frame: its ground frame (x forward, y left) has its
+// origin under the sensor, centre_behind_origin_m ahead of the robot's centre at `centre`.
+struct GridPlacement {
+  GridPlacement(const GridView& grid, const Pose2& centre, double centre_behind_origin_m, double map_resolution_m)
+      : grid(grid),
+        c(std::cos(centre.theta)),
+        s(std::sin(centre.theta)),
+        ox(centre.x + c * centre_behind_origin_m),
+        oy(centre.y + s * centre_behind_origin_m),
+        // Each grid cell is sampled at the map's resolution, so that every map cell under it is reached.
+        per_side(std::max(1, static_cast<int>(std::ceil(grid.cell_size_m / map_resolution_m * 1.5)))) {}
+  // The odometry-frame point of ground point (gx, gy).
+  double odometryX(double gx, double gy) const { return ox + c * gx - s * gy; }
+  double odometryY(double gx, double gy) const { return oy + s * gx + c * gy; }
+  // visit(x, y) at the odometry-frame sample points of grid cell (ix, iy).
+  template <class Visit>
+  void forEachSample(int ix, int iy, Visit&& visit) const {
+    for (int a = 0; a < per_side; ++a)
+      for (int b = 0; b < per_side; ++b) {
+        const double gx = grid.x_min_m + (ix + (a + 0.5) / per_side) * grid.cell_size_m;
+        const double gy = grid.y_min_m + (iy + (b + 0.5) / per_side) * grid.cell_size_m;
+        visit(odometryX(gx, gy), odometryY(gx, gy));
+      }
+  }
+  // The flags of the grid cell holding odometry point (x, y); nothing outside the grid.
+  std::optional<std::uint8_t> flagsAt(double x, double y) const {
+    const double gx = c * (x - ox) + s * (y - oy), gy = -s * (x - ox) + c * (y - oy);
+    const double fx = std::floor((gx - grid.x_min_m) / grid.cell_size_m), fy = std::floor((gy - grid.y_min_m) / grid.cell_size_m);
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < grid.num_x && fy < grid.num_y)) return std::nullopt;
+    return grid.cells[static_cast<std::size_t>(fx) * grid.num_y + static_cast<std::size_t>(fy)];
+  }
+  const GridView& grid;
+  double c, s, ox, oy;
+  int per_side;
+};
+}  // namespace
 
 Pose2 compose(const Pose2& from, const Motion& m) {
   const double c = std::cos(from.theta), s = std::sin(from.theta);
@@ -91,21 +130,16 @@ void LocalMap::markFootprint(const Pose2& centre) {
 
 GridView LocalMap::withRemembered(GridView grid, const Pose2& centre) const {
   if (!started_) return grid;
-  const double c = std::cos(centre.theta), s = std::sin(centre.theta);
-  const double ox = centre.x + c * footprint_.centre_behind_origin_m, oy = centre.y + s * footprint_.centre_behind_origin_m;
-  const int per_side = std::max(1, static_cast<int>(std::ceil(grid.cell_size_m / params_.resolution_m * 1.5)));
+  const GridPlacement placed(grid, centre, footprint_.centre_behind_origin_m, params_.resolution_m);
   for (int ix = 0; ix < grid.num_x; ++ix)
     for (int iy = 0; iy < grid.num_y; ++iy) {
       std::uint8_t& flags = grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy];
       if (flags != 0) continue;  // the frame saw this cell: what it saw stands
-      for (int a = 0; a < per_side; ++a)
-        for (int b = 0; b < per_side; ++b) {
-          const double gx = grid.x_min_m + (ix + (a + 0.5) / per_side) * grid.cell_size_m;
-          const double gy = grid.y_min_m + (iy + (b + 0.5) / per_side) * grid.cell_size_m;
-          const MapCell cell = at(ox + c * gx - s * gy, oy + s * gx + c * gy);
-          if (cell == MapCell::kObstacle) flags |= kCellObstacle;
-          else if (cell == MapCell::kPole) flags |= kCellPole;
-        }
+      placed.forEachSample(ix, iy, [&](double x, double y) {
+        const MapCell cell = at(x, y);
+        if (cell == MapCell::kObstacle) flags |= kCellObstacle;
+        else if (cell == MapCell::kPole) flags |= kCellPole;
+      });
     }
   return grid;
 }
@@ -121,18 +155,12 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
     }
   }
   ++frame_;
-  const double c = std::cos(centre.theta), s = std::sin(centre.theta);
-  const double ox = centre.x + c * footprint_.centre_behind_origin_m, oy = centre.y + s * footprint_.centre_behind_origin_m;
-  // Each grid cell is sampled at the map's resolution, so that every map cell under it is reached.
-  const int per_side = std::max(1, static_cast<int>(std::ceil(grid.cell_size_m / params_.resolution_m * 1.5)));
+  const GridPlacement placed(grid, centre, footprint_.centre_behind_origin_m, params_.resolution_m);
   auto forEachPoint = [&](int ix, int iy, auto&& visit) {
-    for (int a = 0; a < per_side; ++a)
-      for (int b = 0; b < per_side; ++b) {
-        const double gx = grid.x_min_m + (ix + (a + 0.5) / per_side) * grid.cell_size_m;
-        const double gy = grid.y_min_m + (iy + (b + 0.5) / per_side) * grid.cell_size_m;
-        const long k = indexOf(ox + c * gx - s * gy, oy + s * gx + c * gy);
-        if (k >= 0) visit(static_cast<std::size_t>(k));
-      }
+    placed.forEachSample(ix, iy, [&](double x, double y) {
+      const long k = indexOf(x, y);
+      if (k >= 0) visit(static_cast<std::size_t>(k));
+    });
   };
   // Whether the whole of map cell k lies on grid cells that saw floor and nothing on it: only then is
   // its floor seen. A cell on the edge of an obstacle's grid cell, or of space the grid did not see,
@@ -143,11 +171,8 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
     const double x0 = (origin_i_ + static_cast<long>(k / n)) * res, y0 = (origin_j_ + static_cast<long>(k % n)) * res;
     for (const double x : {x0 + inset, x0 + res - inset})
       for (const double y : {y0 + inset, y0 + res - inset}) {
-        const double gx = c * (x - ox) + s * (y - oy), gy = -s * (x - ox) + c * (y - oy);
-        const double fx = std::floor((gx - grid.x_min_m) / grid.cell_size_m), fy = std::floor((gy - grid.y_min_m) / grid.cell_size_m);
-        if (!(fx >= 0.0 && fy >= 0.0 && fx < grid.num_x && fy < grid.num_y)) return false;
-        const std::uint8_t flags = grid.cells[static_cast<std::size_t>(fx) * grid.num_y + static_cast<std::size_t>(fy)];
-        if (!(flags & kCellFloor) || (flags & kCellOccupied)) return false;
+        const auto flags = placed.flagsAt(x, y);
+        if (!flags || !(*flags & kCellFloor) || (*flags & kCellOccupied)) return false;
       }
     return true;
   };
@@ -157,11 +182,10 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
       const std::uint8_t flags = grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy];
       if (!(flags & kCellFloor) || (flags & kCellOccupied)) continue;
       forEachPoint(ix, iy, [&](std::size_t k) {
-        if (!wholeCellIsFloor(k)) return;
         MapCell& cell = cells_[k];
         if (cell == MapCell::kUnknown) {
-          cell = MapCell::kFree;
-        } else if (occupied(cell) && touched_[k] != frame_) {
+          if (wholeCellIsFloor(k)) cell = MapCell::kFree;
+        } else if (occupied(cell) && touched_[k] != frame_ && wholeCellIsFloor(k)) {
           touched_[k] = frame_;
           if (confidence_[k] > 0) --confidence_[k];
           if (confidence_[k] == 0) cell = MapCell::kFree;
@@ -195,7 +219,7 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
         const bool in_view = std::abs(std::atan2(gy, gx)) <= params_.view_half_angle_rad;
         const bool in_front = (params_.near_clear_in_front || (first_frame && params_.start_disc_free)) && std::abs(gy) <= half_w;
         if (!(in_view || in_front) || gx * gx + gy * gy > r * r) continue;
-        const long k = indexOf(ox + c * gx - s * gy, oy + s * gx + c * gy);
+        const long k = indexOf(placed.odometryX(gx, gy), placed.odometryY(gx, gy));
         if (k >= 0 && cells_[static_cast<std::size_t>(k)] == MapCell::kUnknown) cells_[static_cast<std::size_t>(k)] = MapCell::kFree;
       }
   }

@@ -7,7 +7,6 @@
 
 namespace poleguard {
 
-
 BoxOccupancy occupancyInBox(const GridView& grid, const ControllerParams& p) {
   BoxOccupancy box;
   double sum_x = 0.0, sum_y = 0.0;

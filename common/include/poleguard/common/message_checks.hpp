@@ -1,6 +1,8 @@
 #pragma once
 // plausibleLengths() for the message types with large arrays (see message_bytes.hpp). Include
 // this, not message_bytes.hpp alone, where those types are decoded.
+#include <cstdint>
+
 #include "poleguard/auth_tag_t.hpp"
 #include "poleguard/common/message_bytes.hpp"
 #include "poleguard/depth_image_t.hpp"
@@ -12,25 +14,25 @@
 
 namespace poleguard {
 
+// The encoded size of a T whose array (its length field `length`) is empty: its fixed part.
+template <class T>
+int encodedSizeWithEmptyArray(std::int32_t T::*length) {
+  T empty{};
+  empty.*length = 0;
+  return empty.getEncodedSize();
+}
+
 // depth_image_t ends with data_size then data[data_size].
 template <>
 inline bool plausibleLengths<depth_image_t>(const void* data, int size) {
-  static const int empty_size = [] {
-    depth_image_t empty{};
-    empty.data_size = 0;
-    return empty.getEncodedSize();
-  }();
+  static const int empty_size = encodedSizeWithEmptyArray(&depth_image_t::data_size);
   return arrayLengthFits(data, size, empty_size - 4, 0);
 }
 
 // obstacle_grid_t has num_cells, cells[num_cells], then four int32 counts.
 template <>
 inline bool plausibleLengths<obstacle_grid_t>(const void* data, int size) {
-  static const int empty_size = [] {
-    obstacle_grid_t empty{};
-    empty.num_cells = 0;
-    return empty.getEncodedSize();
-  }();
+  static const int empty_size = encodedSizeWithEmptyArray(&obstacle_grid_t::num_cells);
   constexpr int kAfterCells = 4 * 4;
   return arrayLengthFits(data, size, empty_size - kAfterCells - 4, kAfterCells);
 }
@@ -38,11 +40,7 @@ inline bool plausibleLengths<obstacle_grid_t>(const void* data, int size) {
 // local_map_t ends with num_cells then cells[num_cells].
 template <>
 inline bool plausibleLengths<local_map_t>(const void* data, int size) {
-  static const int empty_size = [] {
-    local_map_t empty{};
-    empty.num_cells = 0;
-    return empty.getEncodedSize();
-  }();
+  static const int empty_size = encodedSizeWithEmptyArray(&local_map_t::num_cells);
   return arrayLengthFits(data, size, empty_size - 4, 0);
 }
 
