@@ -21,7 +21,7 @@ blind_turn_radps: 1.0
 blind_turn_min_rad: 1.3        # a blind turn, once begun, turns at least this far (75 deg): then what was ahead is beside
 guard_sweep: true              # no command may sweep the footprint into what the map (or memory) holds
 local_map:                     # what was seen around the robot, in the odometry frame (LOCAL_MAP)
-  enabled: false               # opt-in until the scenario suite passes with it (issue 15; README)
+  enabled: true                # false: the near memory of the last seconds instead (what shipped before the map)
   resolution_m: 0.05
   size_cells: 160              # an 8 m window, rolling with the robot
   recentre_after_m: 1.0

@@ -1,12 +1,14 @@
-# poleguard_detector. Every key is optional; these are the defaults (the paper's parameters).
+# poleguard_detector. Every key is optional; these are the defaults (the paper's parameters, but for
+# grid.cell_size_m and pole_min_block_px: the paper's values are beside them).
 floor_tolerance_m: 0.05        # tau: |height| <= tau is floor
 max_obstacle_height_m: 0.5     # tau_h: higher points are passed under
 min_depth_m: 0.3               # nearer readings count as no reading
 max_depth_m: 10.0              # farther readings count as no reading
 min_obstacle_points: 1         # obstacle points a cell needs (the paper: 1)
 infinite_poles: true           # false only for ablation: invalid depth then raises no pole
+pole_min_block_px: 3           # a pole needs a 3 x 3 block of invalid pixels (glossy floors' drop-out raises none; the paper: 1)
 grid:                          # ground frame: x forward, y left, origin under the camera
-  cell_size_m: 0.125           # rho
+  cell_size_m: 0.0625          # rho (the paper: 0.125; the local map needs the finer cell, README)
   x_min_m: 0.0
   x_max_m: 5.0
   y_min_m: -2.5

@@ -45,6 +45,18 @@ out=$(realpath -m "$out")
 rm -rf "$out"
 mkdir -p "$out/snapshots"
 
+# The paper's system exactly, beside the shipped one (the sweep's baseline): the detector's grid of
+# 12.5 cm and a pole from every invalid pixel; the box as wide as the robot, v = c1 d, no minimum turn,
+# the turn side from the box alone, no turn kept after a blind spot, no memory, no map and no guard.
+paper_keys=""
+detector_paper_keys=""
+case "$controller" in
+  shipped) ;;
+  paper)
+    paper_keys=$'box: {y_min_m: -0.25, y_max_m: 0.25}\nstop_distance_m: 0.0\nmin_avoid_angular_radps: 0.0\nturn_side_look_m: 0.0\nblind_turn_min_rad: 0.0\nguard_sweep: false\nlocal_map: {enabled: false}'
+    detector_paper_keys=$'grid: {cell_size_m: 0.125}\npole_min_block_px: 1' ;;
+  *) echo "run_scenario.sh: --controller is shipped or paper, not $controller" >&2; exit 2 ;;
+esac
 # What differs from the shipped configs: the plane file, the ablation switches, the message clock.
 # DEPTH goes on a bus of its own (another port of the private network): its 614 KB frames then
 # reach the detector alone, not the controller and the logger too (a third of a frame's time).
@@ -53,20 +65,12 @@ cat > "$out/detector.yaml" <<YAML
 plane_file: $out/plane.yaml
 infinite_poles: $poles
 depth_lcm_url: "$depth_url"
+$detector_paper_keys
 ${POLEGUARD_DETECTOR_EXTRA:-}
 YAML
 printf 'depth_lcm_url: "%s"\nsensor: {render_threads: %s}\n' "$depth_url" "${POLEGUARD_RENDER_THREADS:-2}" > "$out/simulator.yaml"
 clock=message
 [ "$mode" = lockstep ] || clock=wall
-# The paper's law exactly, beside the shipped controller (the sweep's baseline): the box as wide as
-# the robot, v = c1 d, no minimum turn, the turn side from the box alone, no turn kept after a blind
-# spot, no memory and no guard.
-paper_keys=""
-case "$controller" in
-  shipped) ;;
-  paper) paper_keys=$'box: {y_min_m: -0.25, y_max_m: 0.25}\nstop_distance_m: 0.0\nmin_avoid_angular_radps: 0.0\nturn_side_look_m: 0.0\nblind_turn_min_rad: 0.0\nguard_sweep: false' ;;
-  *) echo "run_scenario.sh: --controller is shipped or paper, not $controller" >&2; exit 2 ;;
-esac
 cat > "$out/controller.yaml" <<YAML
 profile: $profile
 blind_invalid_ratio: $blind_ratio

@@ -23,13 +23,16 @@ std::string configErrorOf(const std::string& yaml) {
   return "";
 }
 
-TEST(DetectorConfig, EmptyConfigGivesThePaperDefaults) {
+// The paper's parameters, but for the grid's cell (half its rho) and the pole rule (3 x 3 blocks).
+TEST(DetectorConfig, EmptyConfigGivesThePaperDefaultsButForTheCellAndThePoleRule) {
   const DetectorConfig c = loadDetectorConfig(ConfigReader::fromString("{}"));
   EXPECT_EQ(c.detection.floor_tolerance_m, 0.05);
   EXPECT_EQ(c.detection.max_obstacle_height_m, 0.5);
-  EXPECT_EQ(c.detection.grid.cell_size_m, 0.125);
-  EXPECT_EQ(c.detection.grid.numX(), 40);
-  EXPECT_EQ(c.detection.grid.numY(), 40);
+  EXPECT_EQ(c.detection.min_obstacle_points, 1);
+  EXPECT_EQ(c.detection.grid.cell_size_m, 0.0625);
+  EXPECT_EQ(c.detection.grid.numX(), 80);
+  EXPECT_EQ(c.detection.grid.numY(), 80);
+  EXPECT_EQ(c.detection.pole_min_block_px, 3);
   EXPECT_TRUE(c.plane_file.empty());
 }
 
@@ -122,7 +125,8 @@ TEST(ShippedConfigs, EveryShippedConfigLoads) {
     SCOPED_TRACE(name);
     if (name.rfind("detector", 0) == 0) {
       const DetectorConfig c = loadDetectorConfigFile(entry.path().string());
-      EXPECT_EQ(c.detection.grid.numCells(), 1600);
+      EXPECT_EQ(c.detection.grid.numCells(), 6400);
+      EXPECT_EQ(c.detection.pole_min_block_px, 3);
       ++loaded;
     } else if (name.rfind("calibrate", 0) == 0) {
       EXPECT_NO_THROW(loadCalibrateConfigFile(entry.path().string()));

@@ -64,7 +64,7 @@ TEST(DepthMessage, MalformedFramesAreRejectedWithTheReason) {
 
 TEST(GridMessage, CarriesTheFlagsAndTheSourceFrame) {
   FrameDetection d;
-  d.grid = GridGeometry{};
+  d.grid = GridGeometry::paper();
   d.num_cells = d.grid.numCells();
   d.counts.assign((d.num_cells + 1) * kNumPixelClassSlots, 0);
   d.counts[5 * kNumPixelClassSlots + int(PixelClass::kObstacle)] = 3;

@@ -32,25 +32,34 @@ DepthImage handMadeFrame() {
 
 GroundPlane levelCameraOneMetreUp() { return GroundPlane{{0.0, -1.0, 0.0}, 1.0}; }
 
-// The paper's pole rule (the default): every unmasked invalid pixel is a pole source.
+// The paper's pole rule: every unmasked invalid pixel is a pole source. On the paper's grid, where
+// the cells below are hand-worked.
 DetectorParams everyInvalidPixelRaisesPoles() {
   DetectorParams p;
   p.pole_min_block_px = 1;
+  p.grid = GridGeometry::paper();
   return p;
 }
 
-// Only the bottom rows of 3 x 3 blocks of unmasked invalid pixels are pole sources.
+// Only the bottom rows of 3 x 3 blocks of unmasked invalid pixels are pole sources (the default).
 DetectorParams regionsOfNoReadingRaisePoles() {
   DetectorParams p;
   p.pole_min_block_px = 3;
+  p.grid = GridGeometry::paper();
   return p;
 }
 
-// Cell of ground point (x, y) in the default 40 x 40 grid: ix = floor(x / 0.125), iy = floor((y + 2.5) / 0.125).
+// Cell of ground point (x, y) in the paper's 40 x 40 grid: ix = floor(x / 0.125), iy = floor((y + 2.5) / 0.125).
 int cell(int ix, int iy) { return ix * 40 + iy; }
 
-TEST(GridGeometry, DefaultIsFiveMetresAheadAndTwoAndAHalfEachSide) {
-  const GridGeometry g;
+TEST(GridGeometry, DefaultIsFiveMetresAheadAndTwoAndAHalfEachSideInCellsOfHalfThePapers) {
+  const GridGeometry fine;
+  EXPECT_EQ(fine.cell_size_m, 0.0625);
+  EXPECT_EQ(fine.numX(), 80);
+  EXPECT_EQ(fine.numY(), 80);
+  EXPECT_EQ(fine.cellIndex(0.0625, -2.5), 80);
+  EXPECT_EQ(fine.cellIndex(4.99, 2.49), 80 * 80 - 1);
+  const GridGeometry g = GridGeometry::paper();
   EXPECT_EQ(g.numX(), 40);
   EXPECT_EQ(g.numY(), 40);
   EXPECT_EQ(g.cellIndex(0.0, -2.5), 0);
@@ -388,7 +397,7 @@ TEST(ObstacleDetector, PoleCellsOfBothFloorRulesAgreeWithinACell) {
 // Every vector path this CPU runs (baseline, AVX2, AVX-512) against the baseline, on every real
 // frame of shared/data/real (raw 11-bit and millimetres, their own sizes), with the floor calibrated
 // in it (or a level one where none is found) and its calibration mask: counts, validity and every
-// pixel's class the same, bit for bit.
+// pixel's class the same, bit for bit; with both pole rules (the paper's, and 3 x 3 blocks, the default).
 TEST(ObstacleDetector, EveryVectorPathIsBitIdenticalToTheBaselineOnEveryRealFrame) {
   const auto paths = ObstacleDetector::availableVectorPaths();
   ASSERT_FALSE(paths.empty());
@@ -399,27 +408,30 @@ TEST(ObstacleDetector, EveryVectorPathIsBitIdenticalToTheBaselineOnEveryRealFram
     const CalibrationResult c = calibrate({frame}, CalibrationParams{});
     const GroundPlane plane = c.fit.acceptable() ? c.calibration.plane : GroundPlane{{0.0, -1.0, 0.0}, 1.0};
     const CalibrationMask mask = c.fit.acceptable() ? c.calibration.mask : CalibrationMask::none(frame.width, frame.height);
-    ObstacleDetector baseline(DetectorParams{}, plane, mask);
-    baseline.setVectorPath(ObstacleDetector::VectorPath::kBaseline);
-    FrameDetection expected;
-    std::vector<PixelClass> expected_classes;
-    baseline.detect(frame, expected, &expected_classes);
-    for (const auto path : paths) {
-      SCOPED_TRACE(toString(path));
-      ObstacleDetector detector(DetectorParams{}, plane, mask);
-      detector.setVectorPath(path);
-      FrameDetection got;
-      std::vector<PixelClass> classes;
-      detector.detect(frame, got, &classes);
-      EXPECT_EQ(got.counts, expected.counts);
-      EXPECT_EQ(got.num_invalid, expected.num_invalid);
-      EXPECT_EQ(got.num_invalid_unmasked, expected.num_invalid_unmasked);
-      EXPECT_TRUE(classes == expected_classes) << "a pixel's class differs";
-      ++compared;
+    for (const DetectorParams& params : {everyInvalidPixelRaisesPoles(), DetectorParams{}}) {
+      SCOPED_TRACE("pole_min_block_px " + std::to_string(params.pole_min_block_px));
+      ObstacleDetector baseline(params, plane, mask);
+      baseline.setVectorPath(ObstacleDetector::VectorPath::kBaseline);
+      FrameDetection expected;
+      std::vector<PixelClass> expected_classes;
+      baseline.detect(frame, expected, &expected_classes);
+      for (const auto path : paths) {
+        SCOPED_TRACE(toString(path));
+        ObstacleDetector detector(params, plane, mask);
+        detector.setVectorPath(path);
+        FrameDetection got;
+        std::vector<PixelClass> classes;
+        detector.detect(frame, got, &classes);
+        EXPECT_EQ(got.counts, expected.counts);
+        EXPECT_EQ(got.num_invalid, expected.num_invalid);
+        EXPECT_EQ(got.num_invalid_unmasked, expected.num_invalid_unmasked);
+        EXPECT_TRUE(classes == expected_classes) << "a pixel's class differs";
+        ++compared;
+      }
     }
   }
   EXPECT_GE(realFrames().size(), 10u);  // the shared data are there: the loop compared something
-  std::printf("%d comparisons: %zu real frames x %zu vector paths\n", compared, realFrames().size(), paths.size());
+  std::printf("%d comparisons: %zu real frames x 2 pole rules x %zu vector paths\n", compared, realFrames().size(), paths.size());
 }
 
 TEST(CalibrationMask, UnionOfNoReadingPixelsDilatedByOne) {

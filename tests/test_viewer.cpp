@@ -13,7 +13,7 @@ cv::Vec3b pixel(const cv::Mat& m, cv::Point p) { return m.at<cv::Vec3b>(p); }
 
 TEST(ViewerPicture, CellsBoxDepthAndTextAreWhereAndWhatTheyShouldBe) {
   ViewerInputs in;
-  in.grid = GridGeometry{};  // 40 x 40 cells of 12.5 cm, x 0..5 m, y -2.5..2.5 m
+  in.grid = GridGeometry::paper();  // 40 x 40 cells of 12.5 cm, x 0..5 m, y -2.5..2.5 m
   in.cell_flags.assign(1600, 0);
   in.cell_flags[4 * 40 + 20] = kCellObstacle | kCellFloor;
   in.cell_flags[6 * 40 + 10] = kCellPole | kCellFloor;
@@ -35,7 +35,8 @@ TEST(ViewerPicture, CellsBoxDepthAndTextAreWhereAndWhatTheyShouldBe) {
   in.invalid_ratio = 0.12;
 
   const cv::Mat m = viewerPicture(in);
-  ASSERT_EQ(m.cols, 640 + 8 + 40 * kViewerPixelsPerCell);
+  ASSERT_EQ(viewerPixelsPerCell(*in.grid), 12);
+  ASSERT_EQ(m.cols, 640 + 8 + 40 * 12);
   ASSERT_EQ(m.rows, 480 + kViewerTextHeight);
   namespace c = picture_colours;
   EXPECT_EQ(pixel(m, viewerCellCentre(in, 4, 20)), c::kObstacle);
@@ -46,7 +47,7 @@ TEST(ViewerPicture, CellsBoxDepthAndTextAreWhereAndWhatTheyShouldBe) {
   // Cell (4, 20) is x 0.5-0.625 m, y 0-0.125 m: 4 cells from the bottom, 19 from the right.
   EXPECT_EQ(viewerCellCentre(in, 4, 20), cv::Point(640 + 8 + 19 * 12 + 6, 35 * 12 + 6));
   // The control box's far edge (x = 1 m) crosses the grid 4 m below its top, from y 0.35 to -0.35.
-  const int far_row = static_cast<int>((5.0 - 1.0) / 0.125 * kViewerPixelsPerCell);
+  const int far_row = static_cast<int>((5.0 - 1.0) / 0.125 * 12);
   EXPECT_EQ(pixel(m, {640 + 8 + 20 * 12, far_row}), viewer_colours::kControlBox);
   EXPECT_NE(pixel(m, {640 + 8 + 5 * 12, far_row}), viewer_colours::kControlBox);  // y = 1.9 m: outside it
   // Depth: invalid black, floor tinted green, a pole pixel in the pole colour.
@@ -86,7 +87,9 @@ TEST(ViewerPicture, TheLocalMapIsDrawnAroundTheRobotHeadingUp) {
   cell(0.42, -0.18) = std::uint8_t(ViewerMapCell::kDriven);  // driven: in the robot's frame 0.15-0.2 m behind its centre, 5-10 cm left
   in.local_map = map;
   const cv::Mat m = viewerPicture(in);
-  ASSERT_EQ(m.cols, 640 + 8 + 40 * kViewerPixelsPerCell + 8 + kViewerMapPanel);
+  // The default grid: 80 x 80 cells of 6.25 cm, 6 pixels each (480 pixels, as the depth image).
+  ASSERT_EQ(viewerPixelsPerCell(GridGeometry{}), 6);
+  ASSERT_EQ(m.cols, 640 + 8 + 80 * 6 + 8 + kViewerMapPanel);
   namespace c = picture_colours;
   EXPECT_EQ(pixel(m, viewerMapPoint(in, 1.025, -0.025)), c::kObstacle);
   EXPECT_EQ(pixel(m, viewerMapPoint(in, 0.025, -1.025)), c::kPole);

@@ -42,8 +42,8 @@ struct ControllerParams {
   bool guard_sweep = true;
   NearMemoryParams near_memory;
   // The guard's map and check: true, the local map on odometry with the braking sweep of the
-  // footprint (MotionCheck); false, the near memory of the last seconds.
-  bool use_local_map = false;
+  // footprint (MotionCheck); false, the near memory of the last seconds (what shipped before the map).
+  bool use_local_map = true;
   LocalMapParams local_map;
   // The law's box and turn side over the current grid and, where the frame saw nothing, what the map
   // remembers (true; with the guard and the map on), or over the current grid alone.

@@ -12,12 +12,22 @@
 namespace poleguard {
 
 // The bird's-eye grid in the ground frame; cell (ix, iy) has index ix * numY() + iy.
+// The cell is half the paper's rho (0.125 m): the local map (5 cm) takes an obstacle's cell from the
+// grid, and a 12.5 cm cell of a wall 0.2 m beside the robot landed inside its turning circle, so that
+// it could not turn out of a corner (README, "The local map").
 struct GridGeometry {
-  double cell_size_m = 0.125;
+  double cell_size_m = 0.0625;
   double x_min_m = 0.0;
   double x_max_m = 5.0;
   double y_min_m = -2.5;
   double y_max_m = 2.5;
+
+  // The paper's grid: 40 x 40 cells of rho = 0.125 m over the same area.
+  static GridGeometry paper() {
+    GridGeometry g;
+    g.cell_size_m = 0.125;
+    return g;
+  }
 
   int numX() const;
   int numY() const;
@@ -48,9 +58,8 @@ struct DetectorParams {
   bool infinite_poles = true;           // false: invalid depth raises no pole (for ablation tests)
   // Which unmasked invalid pixels are pole sources. 1: every one (the paper). 3: only the bottom row
   // of a 3 x 3 block of them, so that a specular object (a region of no reading) raises poles where
-  // it meets the floor while the scattered single-pixel drop-out of a glossy floor raises none (with
-  // the near memory it measured a little worse at high speed on unseen seeds: not yet the default).
-  int pole_min_block_px = 1;
+  // it meets the floor while the scattered single-pixel drop-out of a glossy floor raises none.
+  int pole_min_block_px = 3;
   GridGeometry grid;
 };
 
