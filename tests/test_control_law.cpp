@@ -210,6 +210,35 @@ TEST(ControlLaw, WithoutAMinimumBlindTurnTheTurnEndsAsTheRatioFalls) {
   EXPECT_EQ(step(emptyGrid(13), 0.40).reason, CommandReason::kCruise);
 }
 
+// With the guard on the map: having driven 0.3 m, a blind stop backs off through the space it drove
+// (0.154 m by its commands, 0.1 m/s: 47 frames), then turns in place, the corners now clear of what
+// stood in front of it.
+TEST(ControlLaw, WithTheGuardABlindStopBacksOffThroughDrivenSpaceThenTurns) {
+  ControllerParams p = unlimited();
+  p.guard_sweep = true;  // on the local map (the default)
+  p.blind_back_off = true;
+  Controller c(p);
+  Step step{c};
+  int seq = 0;
+  for (; seq < 45; ++seq) ASSERT_EQ(step(emptyGrid(seq)).reason, CommandReason::kCruise) << seq;
+  auto cmd = step(emptyGrid(seq++), 0.55);
+  EXPECT_EQ(cmd.reason, CommandReason::kBlindStop);
+  while (cmd.reason == CommandReason::kBlindStop && seq < 100) cmd = step(emptyGrid(seq++), 0.55);
+  int backing = 0;
+  for (; cmd.linear_mps < 0.0 && seq < 200; cmd = step(emptyGrid(seq++), 0.55)) {
+    EXPECT_EQ(cmd.reason, CommandReason::kBlindTurn);
+    EXPECT_DOUBLE_EQ(cmd.linear_mps, -0.1) << cmd.detail;
+    EXPECT_DOUBLE_EQ(cmd.angular_radps, 0.0);
+    EXPECT_NE(cmd.detail.find("backing off"), std::string::npos) << cmd.detail;
+    ++backing;
+  }
+  EXPECT_GE(backing, 46);
+  EXPECT_LE(backing, 48);
+  EXPECT_EQ(cmd.reason, CommandReason::kBlindTurn);
+  EXPECT_EQ(cmd.linear_mps, 0.0);
+  EXPECT_NE(cmd.angular_radps, 0.0) << cmd.detail;
+}
+
 TEST(ControlLaw, SlowingDownIsNotRateLimited) {
   ControllerParams p;  // 0.6 m/s^2: 0.02 m/s a frame
   p.max_linear_mps = 0.8;

@@ -130,6 +130,7 @@ TEST(PaperLaw, AvoidSlowsWithTheDistanceAndTurnsAwayFromTheCentroid) {
 
 TEST(PaperLaw, BlindStopsThenTurnsUntilTheRatioFallsAndTheTurnIsLongEnough) {
   ControllerParams p;  // tau_v 0.4, stop 0.3 s, turn 1 rad/s, at least 1.3 rad
+  p.blind_back_off = false;
   PaperLaw law(p);
   const GridView g = gridOf(kFloor);
   EXPECT_EQ(law.wish(g, ratioOf(g, 0.5), 0, 0.0).reason, CommandReason::kBlindStop);
@@ -150,6 +151,63 @@ TEST(PaperLaw, BlindStopsThenTurnsUntilTheRatioFallsAndTheTurnIsLongEnough) {
   EXPECT_EQ(law.wish(g, ratioOf(g, 0.5), 2'000'000, 0.0).reason, CommandReason::kBlindStop);
   law.forgetBlindness();
   EXPECT_EQ(law.wish(g, ratioOf(g, 0.5), 2'400'000, 0.0).reason, CommandReason::kBlindStop);  // the clock restarted
+}
+
+// With the guard on the map, a blind stop is followed by a back-off before the turn: from the 0.5 x
+// 0.5 m footprint's front (0.25 m from its centre) to its corners' circle (0.354 m) and the check's
+// 0.05 m margin, 0.154 m, counted by the commands; then the turn as before.
+TEST(PaperLaw, WithTheGuardOnTheMapABlindStopBacksOffUntilTheTurningCircleClearsTheFront) {
+  ControllerParams p;  // the map and the guard on, backoff_mps 0.1
+  EXPECT_FALSE(backsOffWhenBlind(p));  // opt-in
+  p.blind_back_off = true;
+  ASSERT_TRUE(backsOffWhenBlind(p));
+  EXPECT_NEAR(blindBackOffM(p), std::hypot(0.25, 0.25) + 0.05 - 0.25, 1e-12);
+  PaperLaw law(p);
+  const GridView g = gridOf(kFloor);
+  EXPECT_EQ(law.wish(g, ratioOf(g, 0.5), 0, 0.0).reason, CommandReason::kBlindStop);
+  auto c = law.wish(g, ratioOf(g, 0.5), 300'000, 0.0);
+  EXPECT_EQ(law.mode(), LawMode::kBlindBackOff);
+  EXPECT_EQ(c.reason, CommandReason::kBlindTurn);
+  EXPECT_DOUBLE_EQ(c.linear_mps, -0.1);
+  EXPECT_DOUBLE_EQ(c.angular_radps, 0.0);
+  EXPECT_NE(c.detail.find("backing off 0.00 of 0.15 m"), std::string::npos) << c.detail;
+  // 0.1 m backed (turning counts nothing toward it): still backing; 0.16 m: the turn begins.
+  c = law.wish(g, ratioOf(g, 0.5), 1'300'000, 0.3, -0.1);
+  EXPECT_EQ(law.mode(), LawMode::kBlindBackOff);
+  c = law.wish(g, ratioOf(g, 0.5), 1'900'000, 0.0, -0.06);
+  EXPECT_EQ(law.mode(), LawMode::kBlindTurn);
+  EXPECT_DOUBLE_EQ(c.linear_mps, 0.0);
+  EXPECT_DOUBLE_EQ(c.angular_radps, 1.0);
+  // The turn once begun is not interrupted by another back-off.
+  c = law.wish(g, ratioOf(g, 0.5), 2'000'000, 0.1, -0.5);
+  EXPECT_EQ(law.mode(), LawMode::kBlindTurn);
+
+  // Backing refused by the guard (nothing backed): the turn begins after twice the back-off's time.
+  PaperLaw refused(p);
+  EXPECT_EQ(refused.wish(g, ratioOf(g, 0.5), 0, 0.0).reason, CommandReason::kBlindStop);
+  refused.wish(g, ratioOf(g, 0.5), 300'000, 0.0);
+  refused.wish(g, ratioOf(g, 0.5), 300'000 + 3'000'000, 0.0, 0.0);
+  EXPECT_EQ(refused.mode(), LawMode::kBlindBackOff);
+  refused.wish(g, ratioOf(g, 0.5), 300'000 + 3'100'000, 0.0, 0.0);
+  EXPECT_EQ(refused.mode(), LawMode::kBlindTurn);
+
+  // The view clears while backing (what was too near is now seen): the law drives on, no turn to finish.
+  PaperLaw cleared(p);
+  cleared.wish(g, ratioOf(g, 0.5), 0, 0.0);
+  cleared.wish(g, ratioOf(g, 0.5), 300'000, 0.0);
+  EXPECT_EQ(cleared.wish(g, ratioOf(g, 0.1), 400'000, 0.0, -0.01).reason, CommandReason::kCruise);
+
+  // Without the map (the near memory) or without the guard (the paper): the turn at once.
+  for (auto off : {+[](ControllerParams& q) { q.use_local_map = false; }, +[](ControllerParams& q) { q.guard_sweep = false; }}) {
+    ControllerParams q;
+    q.blind_back_off = true;
+    off(q);
+    EXPECT_FALSE(backsOffWhenBlind(q));
+    PaperLaw at_once(q);
+    at_once.wish(g, ratioOf(g, 0.5), 0, 0.0);
+    EXPECT_EQ(at_once.wish(g, ratioOf(g, 0.5), 300'000, 0.0).reason, CommandReason::kBlindTurn);
+    EXPECT_EQ(at_once.mode(), LawMode::kBlindTurn);
+  }
 }
 
 // --- StuckRecovery ---

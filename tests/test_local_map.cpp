@@ -129,6 +129,36 @@ TEST(LocalMap, NearFloorIsAssumedFreeOnlyInAFrameThatIsNotBlind) {
   EXPECT_EQ(clear.at(0.72, 0.6), MapCell::kUnknown);  // out of view and beside the footprint's way
 }
 
+// The turning circle (radius hypot(0.25, 0.25) + 0.1 = 0.454 m) is assumed free in a frame that is
+// not blind; with turning_disc_ahead_free false only beside and behind the front edge (0.25 m ahead
+// of the centre), not ahead of it outside the view: a table leg at the front-left corner, (0.33,
+// 0.30) from the centre, is 70 degrees off the sensor's axis (0.11 m ahead of it, 0.30 m left) and
+// in no image.
+TEST(LocalMap, TheTurningCircleIsAssumedFreeBesideTheRobotAndAheadOfItsFrontOnlyIfSoConfigured) {
+  LocalMapParams p = bare();
+  p.turning_disc_free = true;
+  LocalMap whole(p, Footprint{});
+  whole.update(gridOf(0), {0.0, 0.0, 0.0}, false);
+  EXPECT_EQ(whole.at(0.0, 0.40), MapCell::kFree);
+  EXPECT_EQ(whole.at(0.33, 0.30), MapCell::kFree);
+  p.turning_disc_ahead_free = false;
+  LocalMap map(p, Footprint{});
+  map.update(gridOf(0), {0.0, 0.0, 0.0}, false);
+  EXPECT_EQ(map.at(0.0, 0.40), MapCell::kFree);     // beside the body
+  EXPECT_EQ(map.at(-0.30, -0.25), MapCell::kFree);  // behind the right rear corner
+  EXPECT_EQ(map.at(0.20, 0.38), MapCell::kFree);    // beside, just behind the front edge
+  EXPECT_EQ(map.at(0.33, 0.30), MapCell::kUnknown);  // ahead of the front, out of view
+  EXPECT_EQ(map.at(0.33, -0.30), MapCell::kUnknown);
+  // Turned a quarter left, at (0, 1): the same places relative to the robot.
+  map.update(gridOf(0), {0.0, 1.0, M_PI / 2}, false);
+  EXPECT_EQ(map.at(-0.40, 1.0), MapCell::kFree);
+  EXPECT_EQ(map.at(-0.30, 1.33), MapCell::kUnknown);
+  // A blind frame assumes nothing.
+  LocalMap blind(p, Footprint{});
+  blind.update(gridOf(0), {0.0, 0.0, 0.0}, true);
+  EXPECT_EQ(blind.at(0.0, 0.40), MapCell::kUnknown);
+}
+
 TEST(LocalMap, WhereTheRobotIsPutDownTheStripInFrontOfItIsAssumedFreeOnce) {
   LocalMapParams p = bare();
   p.start_disc_free = true;

@@ -130,7 +130,8 @@ VelocityCommand Controller::commandFor(const GridView& grid, const ValidityView&
   // With the map the law looks at what it remembers too: an obstacle now nearer than the camera's
   // floor is still ahead (the check alone crept at it and backed off, again and again).
   const GridView seen = params_.guard_sweep && params_.use_local_map && params_.law_sees_map ? rememberedForLaw(grid) : grid;
-  VelocityCommand wanted = law_.wish(seen, validity, now_us, std::abs(limiter_.angular()) * since_s);
+  VelocityCommand wanted =
+      law_.wish(seen, validity, now_us, std::abs(limiter_.angular()) * since_s, limiter_.linear() * since_s);
   if (wanted.reason == CommandReason::kBlindStop) {
     limiter_.stopNow(now_us);  // stop at once
     return wanted;

@@ -54,6 +54,7 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
   p.blind_stop_s = r.getInRange("blind_stop_s", p.blind_stop_s, 0.0, 10.0);
   p.blind_turn_radps = r.getInRange("blind_turn_radps", p.blind_turn_radps, 0.0, 10.0);
   p.blind_turn_min_rad = r.getInRange("blind_turn_min_rad", p.blind_turn_min_rad, 0.0, 2 * M_PI);
+  p.blind_back_off = r.get<bool>("blind_back_off", p.blind_back_off);
   p.stale_after_s = r.getInRange("stale_after_s", p.stale_after_s, 0.01, 5.0);
   p.guard_sweep = r.get<bool>("guard_sweep", p.guard_sweep);
   {
@@ -79,6 +80,7 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     l.near_clear_range_m = m.getInRange("near_clear_range_m", l.near_clear_range_m, 0.0, 3.0);
     l.start_disc_free = m.get<bool>("start_disc_free", l.start_disc_free);
     l.turning_disc_free = m.get<bool>("turning_disc_free", l.turning_disc_free);
+    l.turning_disc_ahead_free = m.get<bool>("turning_disc_ahead_free", l.turning_disc_ahead_free);
     l.near_clear_in_front = m.get<bool>("near_clear_in_front", l.near_clear_in_front);
     p.law_sees_map = m.get<bool>("law_sees_map", p.law_sees_map);
     if (l.recentre_after_m > l.resolution_m * l.size_cells / 4) m.fail("recentre_after_m", "must be at most a quarter of the window's side");

@@ -105,11 +105,11 @@ void LocalMap::recentre(const Pose2& centre) {
   origin_j_ = want_j;
 }
 
-void LocalMap::markDisc(const Pose2& centre, double radius, MapCell kind, bool only_unknown) {
-  const double res = params_.resolution_m;
+void LocalMap::markDisc(const Pose2& centre, double radius, MapCell kind, bool only_unknown, double max_ahead_m) {
+  const double res = params_.resolution_m, c = std::cos(centre.theta), s = std::sin(centre.theta);
   for (double x = -radius; x <= radius; x += res / 2)
     for (double y = -radius; y <= radius; y += res / 2) {
-      if (x * x + y * y > radius * radius) continue;
+      if (x * x + y * y > radius * radius || c * x + s * y > max_ahead_m) continue;
       const long k = indexOf(centre.x + x, centre.y + y);
       if (k < 0) continue;
       auto& cell = cells_[static_cast<std::size_t>(k)];
@@ -207,8 +207,10 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
   if (!blind && params_.turning_disc_free) {
     // With the image mostly valid nothing stands in the blind spot ahead; what is beside the robot
     // was mostly in view on the way here, and what was seen there is kept (only unknown cells change).
+    // Ahead of the front edge only if so configured: outside the view there, nothing says it is free.
     const double r = std::hypot(footprint_.half_length_m, footprint_.half_width_m) + 2 * params_.resolution_m;
-    markDisc(centre, r, MapCell::kFree, true);
+    markDisc(centre, r, MapCell::kFree, true,
+             params_.turning_disc_ahead_free ? std::numeric_limits<double>::infinity() : footprint_.half_length_m);
   }
   if (!blind) {
     // Unknown floor just ahead, in view or in front of the footprint, nearer than the camera's floor.

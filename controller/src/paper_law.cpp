@@ -45,14 +45,25 @@ int turnSideAway(const GridView& grid, const ControllerParams& params, const std
   return box && box->occupied_cells > 0 ? away(*box) : +1;
 }
 
+double blindBackOffM(const ControllerParams& params) {
+  const auto& f = params.near_memory;
+  return std::hypot(f.half_length_m, f.half_width_m) + params.motion_check.margin_m - f.half_length_m;
+}
+
+bool backsOffWhenBlind(const ControllerParams& params) {
+  return params.blind_back_off && params.guard_sweep && params.use_local_map && params.backoff_mps > 0.0;
+}
+
 void PaperLaw::forgetBlindness() {
   blind_since_us_.reset();
   blind_turn_begun_ = false;
   blind_turned_rad_ = 0.0;
+  backing_since_us_.reset();
+  blind_backed_m_ = 0.0;
 }
 
 VelocityCommand PaperLaw::wish(const GridView& grid, const ValidityView& validity, std::int64_t now_us,
-                               double turned_rad) {
+                               double turned_rad, double travelled_m) {
   VelocityCommand wanted;
   wanted.utime = grid.utime;
   wanted.seq = grid.seq;
@@ -77,6 +88,23 @@ VelocityCommand PaperLaw::wish(const GridView& grid, const ValidityView& validit
       return wanted;
     }
     if (turn_direction_ == 0) turn_direction_ = turnSideAway(grid, params_, std::nullopt);
+    if (!blind_turn_begun_ && backsOffWhenBlind(params_)) {
+      // Back off first, so that the turn's corners clear what fills the view; by the commands, and
+      // at most twice as long as that takes (the guard may refuse the backing: it then turns).
+      if (backing_since_us_) blind_backed_m_ += std::max(0.0, -travelled_m);
+      else backing_since_us_ = now_us;
+      const double distance = blindBackOffM(params_);
+      const double most_s = 2.0 * distance / params_.backoff_mps;
+      if (blind_backed_m_ < distance && now_us - *backing_since_us_ < static_cast<std::int64_t>(most_s * 1e6)) {
+        mode_ = LawMode::kBlindBackOff;
+        wanted.reason = CommandReason::kBlindTurn;
+        wanted.linear_mps = -params_.backoff_mps;
+        char backing[64];
+        std::snprintf(backing, sizeof backing, "; backing off %.2f of %.2f m before turning", blind_backed_m_, distance);
+        wanted.detail += backing;
+        return wanted;
+      }
+    }
     blind_turn_begun_ = true;
     mode_ = LawMode::kBlindTurn;
     wanted.reason = CommandReason::kBlindTurn;

@@ -35,6 +35,13 @@ struct ControllerParams {
   // robot does driving forward not take a front corner into it; the camera cannot see it there
   // (closer than 0.45 m, outside the 57 degree view). 0: stop turning as the ratio falls (the paper).
   double blind_turn_min_rad = 1.3;
+  // With the guard on the map: after the blind stop, back off first (into space the robot drove
+  // through, at backoff_mps) by blindBackOffM, so that the turn in place does not sweep a front corner
+  // into what fills the view: it may stand anywhere beyond the front, and the corners reach farther
+  // (a person standing 0.1 m ahead was hit 40 deg into the turn). Opt-in: a person who stepped in
+  // follows the robot as it backs, and in the suite's crowd_3 at high speed it then hit them (README).
+  // false: turn at once (the paper).
+  bool blind_back_off = false;
   double stale_after_s = 0.2;
   // Before a command is given, its sweep is checked against the cells seen near the robot in the
   // last seconds (NearMemory): one that would touch one turns in place, or goes straight, or holds
@@ -70,5 +77,12 @@ struct ControllerParams {
   double backoff_s = 0.8;
   double recover_turn_rad = 1.0;
 };
+
+// How far a blind back-off goes: from the footprint's front to its corners' turning circle, grown by
+// the check's margin (0.15 m for the 0.5 x 0.5 m footprint).
+double blindBackOffM(const ControllerParams& params);
+// Whether the law backs off before a blind turn: only with the guard on the map, which lets it back
+// only into driven space.
+bool backsOffWhenBlind(const ControllerParams& params);
 
 }  // namespace poleguard

@@ -5,6 +5,7 @@
 // obstacle or pole seen in it, its floor seen again, the robot's own footprint over it. What was never
 // seen is unknown, not free. Pure: no clock, no LCM; poses and grids come in as arguments.
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "poleguard/controller/near_memory.hpp"
@@ -51,9 +52,15 @@ struct LocalMapParams {
   double view_half_angle_rad = 0.497;  // half of 57 degrees
   // Also the strip in front of the footprint outside the view (what stands there is not in the image).
   bool near_clear_in_front = false;
-  // In a frame that is not blind, unknown cells of the robot's turning circle are taken as free; in a
-  // blind one nothing is assumed, and a blind turn needs known free space.
+  // In a frame that is not blind, unknown cells of the robot's turning circle are taken as free
+  // (driving forward, what is beside it was ahead in view or driven through). In a blind frame
+  // nothing is assumed, and a blind turn needs known free space.
   bool turning_disc_free = true;
+  // And the crescent of that circle ahead of the front edge, outside the view (true), where a table
+  // leg or a box's corner at a front corner is in no image: three contacts on seeds 2000-2099 were
+  // such cells taken as free. false frees only beside and behind the front edge; opt-in, since with
+  // it the suite's mixed_2 at high speed met a person (README).
+  bool turning_disc_ahead_free = true;
   // At the first frame the robot's turning circle is taken as free, and (if that frame is not blind)
   // the strip in front of its footprint up to near_clear_range_m: it was put down there, facing the
   // way it is to go, and that strip outside the 57 degree view is seen only by driving into it.
@@ -89,7 +96,9 @@ class LocalMap {
   // Cell index of a point, or -1 outside the window.
   long indexOf(double x, double y) const;
   void recentre(const Pose2& centre);
-  void markDisc(const Pose2& centre, double radius, MapCell kind, bool only_unknown);
+  // The disc's cells, or (max_ahead_m) only those no farther ahead of centre, along its heading.
+  void markDisc(const Pose2& centre, double radius, MapCell kind, bool only_unknown,
+                double max_ahead_m = std::numeric_limits<double>::infinity());
   void markFootprint(const Pose2& centre);
 
   LocalMapParams params_;
