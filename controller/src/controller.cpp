@@ -39,8 +39,7 @@ Controller::Controller(ControllerParams params)
       limiter_({params.max_linear_mps, params.max_angular_radps, params.linear_accel_mps2, params.angular_accel_radps2,
                 params.frame_period_s}),
       memory_(params.near_memory),
-      map_(params.local_map, {params.near_memory.centre_behind_origin_m, params.near_memory.half_length_m,
-                              params.near_memory.half_width_m}) {}
+      map_(params.local_map, footprintOf(params.near_memory)) {}
 
 std::optional<OdometryView> Controller::odometryFresh(std::int64_t at_us) const {
   if (odometry_ && at_us - odometry_->utime <= static_cast<std::int64_t>(params_.odometry_max_age_s * 1e6))

@@ -150,7 +150,7 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
   if (!started_) {
     started_ = true;
     if (params_.start_disc_free) {
-      const double r = std::hypot(footprint_.half_length_m, footprint_.half_width_m) + 2 * params_.resolution_m;
+      const double r = footprint_.cornerRadiusM() + 2 * params_.resolution_m;
       markDisc(centre, r, MapCell::kFree, true);
     }
   }
@@ -208,7 +208,7 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
     // With the image mostly valid nothing stands in the blind spot ahead; what is beside the robot
     // was mostly in view on the way here, and what was seen there is kept (only unknown cells change).
     // Ahead of the front edge only if so configured: outside the view there, nothing says it is free.
-    const double r = std::hypot(footprint_.half_length_m, footprint_.half_width_m) + 2 * params_.resolution_m;
+    const double r = footprint_.cornerRadiusM() + 2 * params_.resolution_m;
     markDisc(centre, r, MapCell::kFree, true,
              params_.turning_disc_ahead_free ? std::numeric_limits<double>::infinity() : footprint_.half_length_m);
   }

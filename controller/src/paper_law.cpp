@@ -46,8 +46,8 @@ int turnSideAway(const GridView& grid, const ControllerParams& params, const std
 }
 
 double blindBackOffM(const ControllerParams& params) {
-  const auto& f = params.near_memory;
-  return std::hypot(f.half_length_m, f.half_width_m) + params.motion_check.margin_m - f.half_length_m;
+  const Footprint f = footprintOf(params.near_memory);
+  return f.cornerRadiusM() + params.motion_check.margin_m - f.half_length_m;
 }
 
 bool backsOffWhenBlind(const ControllerParams& params) {

@@ -4,6 +4,7 @@
 // still there when a command would sweep the robot into it. A cell changes only on evidence: an
 // obstacle or pole seen in it, its floor seen again, the robot's own footprint over it. What was never
 // seen is unknown, not free. Pure: no clock, no LCM; poses and grids come in as arguments.
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -26,7 +27,11 @@ struct Footprint {
   double centre_behind_origin_m = 0.22;
   double half_length_m = 0.25;
   double half_width_m = 0.25;
+  // How far its corners are from the centre: the circle a turn in place sweeps.
+  double cornerRadiusM() const { return std::hypot(half_length_m, half_width_m); }
 };
+// The footprint the near memory's parameters give (controller.yaml's near_memory section).
+inline Footprint footprintOf(const NearMemoryParams& p) { return {p.centre_behind_origin_m, p.half_length_m, p.half_width_m}; }
 
 enum class MapCell : std::uint8_t {
   kUnknown = 0,   // never seen

@@ -1,6 +1,6 @@
 #pragma once
 // The controller's wish (paper section IV-D), the first step of its chain: from one frame's grid and
-// validity ratio, what the robot wants to do, as one of four explicit modes. Cruise with the box
+// validity ratio, what the robot wants to do, as one of five explicit modes. Cruise with the box
 // ahead clear; avoid (slow down with the distance, turn away from the occupied cells) with something
 // in it; with over tau_v of the image invalid, stop, then (with the guard on the map) back off until
 // the turning circle clears the front, then turn in place until the ratio has fallen back and the
