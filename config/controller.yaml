@@ -19,7 +19,7 @@ blind_invalid_ratio: 0.4       # tau_v: above it, stop and turn in place
 blind_stop_s: 0.3
 blind_turn_radps: 1.0
 blind_turn_min_rad: 1.3        # a blind turn, once begun, turns at least this far (75 deg): then what was ahead is beside
-blind_back_off: false          # true, with the guard on the map: first back off (driven space) until the turning circle clears the front (0.15 m); opt-in (README)
+blind_back_off: true           # with the guard on the map: first back off (driven space) until the turning circle clears the front (0.15 m)
 guard_sweep: true              # no command may sweep the footprint into what the map (or memory) holds
 local_map:                     # what was seen around the robot, in the odometry frame (LOCAL_MAP)
   enabled: true                # false: the near memory of the last seconds instead (what shipped before the map)
@@ -32,7 +32,7 @@ local_map:                     # what was seen around the robot, in the odometry
   law_sees_map: true           # the law's box and turn side also hold what the map remembers (nearer than the camera's floor, beside its view)
   start_disc_free: true        # the turning circle where the robot was put down is free
   turning_disc_free: true      # not blind: unknown cells of the turning circle are free
-  turning_disc_ahead_free: true # and its crescent ahead of the front edge outside the view (false: opt-in, README)
+  turning_disc_ahead_free: false # not its crescent ahead of the front edge outside the view (in no image)
 motion_check:                  # a command's sweep: as now for the latency, the command for commit_s, then braking
   margin_m: 0.05
   latency_s: 0.15

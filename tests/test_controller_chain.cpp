@@ -157,10 +157,14 @@ TEST(PaperLaw, BlindStopsThenTurnsUntilTheRatioFallsAndTheTurnIsLongEnough) {
 // 0.5 m footprint's front (0.25 m from its centre) to its corners' circle (0.354 m) and the check's
 // 0.05 m margin, 0.154 m, counted by the commands; then the turn as before.
 TEST(PaperLaw, WithTheGuardOnTheMapABlindStopBacksOffUntilTheTurningCircleClearsTheFront) {
-  ControllerParams p;  // the map and the guard on, backoff_mps 0.1
-  EXPECT_FALSE(backsOffWhenBlind(p));  // opt-in
-  p.blind_back_off = true;
+  ControllerParams p;  // the map and the guard on, backoff_mps 0.1, blind_back_off by default
   ASSERT_TRUE(backsOffWhenBlind(p));
+  p.blind_back_off = false;
+  EXPECT_FALSE(backsOffWhenBlind(p));
+  p.blind_back_off = true;
+  p.guard_sweep = false;
+  EXPECT_FALSE(backsOffWhenBlind(p));  // no driven space to back into without the guard's map
+  p.guard_sweep = true;
   EXPECT_NEAR(blindBackOffM(p), std::hypot(0.25, 0.25) + 0.05 - 0.25, 1e-12);
   PaperLaw law(p);
   const GridView g = gridOf(kFloor);

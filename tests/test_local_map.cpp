@@ -130,13 +130,14 @@ TEST(LocalMap, NearFloorIsAssumedFreeOnlyInAFrameThatIsNotBlind) {
 }
 
 // The turning circle (radius hypot(0.25, 0.25) + 0.1 = 0.454 m) is assumed free in a frame that is
-// not blind; with turning_disc_ahead_free false only beside and behind the front edge (0.25 m ahead
+// not blind; with turning_disc_ahead_free false (the default) only beside and behind the front edge (0.25 m ahead
 // of the centre), not ahead of it outside the view: a table leg at the front-left corner, (0.33,
 // 0.30) from the centre, is 70 degrees off the sensor's axis (0.11 m ahead of it, 0.30 m left) and
 // in no image.
 TEST(LocalMap, TheTurningCircleIsAssumedFreeBesideTheRobotAndAheadOfItsFrontOnlyIfSoConfigured) {
   LocalMapParams p = bare();
   p.turning_disc_free = true;
+  p.turning_disc_ahead_free = true;
   LocalMap whole(p, Footprint{});
   whole.update(gridOf(0), {0.0, 0.0, 0.0}, false);
   EXPECT_EQ(whole.at(0.0, 0.40), MapCell::kFree);

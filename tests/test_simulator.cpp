@@ -319,6 +319,36 @@ TEST(Simulation, SomeoneSteppingInStopsInFrontOfTheRobotAndNeverWalksIntoIt) {
   EXPECT_EQ(sim.truth().collisions_total, 1);
 }
 
+TEST(Simulation, ARobotThatBrakesWhenSomeoneSteppingInComesIntoViewDoesNotHitThem) {
+  // The robot cruises at 0.8 m/s; they wait beside its path, as the world families place them, and
+  // step in. It brakes the frame after any of them is inside the camera's 57 degrees. Chasing the spot
+  // in front (where it is, not where it will be), they met the robot's front corner from beside, out
+  // of the view: no robot with this camera could have stopped.
+  const RobotParams robot;
+  const double half_view = 28.5 * M_PI / 180.0;
+  for (const double speed : {1.0, 1.5, 2.0}) {
+    for (const double beside : {0.7, 0.85, 1.0}) {
+      SCOPED_TRACE("at " + std::to_string(speed) + " m/s from " + std::to_string(beside) + " m beside");
+      World w = emptyRoom();
+      Person p;
+      p.start = {2.6, -beside};
+      p.step_in = StepIn{1.1, 0.1, speed, 2.0};
+      w.people.push_back(p);
+      Simulation sim(w, robot, noiseless(), 1);
+      sim.advance(0.8, 0.0, 0.8);  // up to speed
+      bool seen = false;
+      for (int i = 0; i < 120; ++i) {
+        sim.advance(seen ? 0.0 : 0.8, 0.0, 1.0 / 30);
+        const Eigen::Vector2d to_them =
+            sim.peoplePositions().front() - Eigen::Vector2d(sim.truth().robot.x + robot.sensor_forward_m, 0.0);
+        seen |= std::abs(std::atan2(to_them.y(), to_them.x())) - std::asin(p.radius_m / to_them.norm()) < half_view;
+      }
+      EXPECT_TRUE(seen);
+      EXPECT_EQ(sim.truth().collisions_total, 0) << "they met it where it could not see them";
+    }
+  }
+}
+
 TEST(Simulation, AMovingBoxIsRenderedAndCollidedWithAsABox) {
   World w = worldFromYaml(
       "name: t\nroom: {min: [-5, -3], max: [10, 3]}\nrobot_start: [1, 0, 0]\n"

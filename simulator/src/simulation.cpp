@@ -210,6 +210,25 @@ void Simulation::movePeople(double dt) {
       if (personFits(i, next)) s.position = next;  // people do not walk into the robot
       return (s.position - target).norm() < 1e-6;
     };
+    // Someone stepping in front of a moving robot aims where the spot will be, not where it is: they
+    // walk toward it as the robot sees it (at their speed over the floor), so that they come into its
+    // path ahead of its front. Chasing the spot instead, they would meet its front corner from beside,
+    // out of the camera's view. Someone too slow to gain on the spot stays where they are.
+    auto leadToward = [&](const Eigen::Vector2d& target, const Eigen::Vector2d& target_velocity, double speed) {
+      const Eigen::Vector2d d = target - s.position;
+      const double n = d.norm();
+      if (n < 1e-6) return true;
+      const Eigen::Vector2d u = d / n;
+      const double along = target_velocity.dot(u);
+      const double discriminant = along * along - target_velocity.squaredNorm() + speed * speed;
+      const double gain = discriminant < 0.0 ? 0.0 : std::sqrt(discriminant) - along;  // toward it, relative to it
+      if (gain <= 0.0) return false;
+      const bool arrives = n <= gain * dt;
+      const Eigen::Vector2d next = arrives ? Eigen::Vector2d(target + target_velocity * dt)
+                                           : Eigen::Vector2d(s.position + (target_velocity + u * gain) * dt);
+      if (personFits(i, next)) s.position = next;
+      return arrives;
+    };
     using Phase = PersonState::Phase;
     switch (s.phase) {
       case Phase::kWalking:
@@ -222,20 +241,24 @@ void Simulation::movePeople(double dt) {
         if ((s.position - front).norm() < p.step_in->trigger_m && (s.position - front).dot(heading) > p.radius_m) {
           s.phase = Phase::kStepping;
           s.phase_time_s = 0.0;
+          s.path_origin = front;
+          s.path_heading = heading;
         }
         break;
       case Phase::kStepping:
-        // To the spot in front of the robot, wherever it has got to meanwhile: gap_m beyond where it
-        // would come to rest if it braked now (a frame late), so that a robot that stops at once
-        // does not hit them and one that does not stop does.
+        // Into the robot's path as it was when they set off, at gap_m beyond where it would come to
+        // rest if it braked now (a frame late), so that a robot that stops at once does not hit them
+        // and one that does not stop does. A robot that turns away leaves them standing in the path
+        // it left: they step into its way, they do not chase it.
         {
-          const double v = std::max(0.0, r.linear_mps);
+          const double progress = (front - s.path_origin).dot(s.path_heading);
+          const double v = std::max(0.0, r.linear_mps * heading.dot(s.path_heading));
           const double stopping = v * kReactionS + v * v / (2.0 * robot_.linear_decel_mps2);
-          s.target = front + heading * (p.step_in->gap_m + stopping + p.radius_m);
-        }
-        if (walkToward(s.target, p.step_in->speed_mps) || s.phase_time_s > 5.0) {
-          s.phase = Phase::kDwelling;
-          s.phase_time_s = 0.0;
+          s.target = s.path_origin + s.path_heading * (progress + p.step_in->gap_m + stopping + p.radius_m);
+          if (leadToward(s.target, s.path_heading * v, p.step_in->speed_mps) || s.phase_time_s > 5.0) {
+            s.phase = Phase::kDwelling;
+            s.phase_time_s = 0.0;
+          }
         }
         break;
       case Phase::kDwelling:

@@ -41,7 +41,7 @@ struct ControllerParams {
   // (a person standing 0.1 m ahead was hit 40 deg into the turn). Opt-in: a person who stepped in
   // follows the robot as it backs, and in the suite's crowd_3 at high speed it then hit them (README).
   // false: turn at once (the paper).
-  bool blind_back_off = false;
+  bool blind_back_off = true;
   double stale_after_s = 0.2;
   // Before a command is given, its sweep is checked against the cells seen near the robot in the
   // last seconds (NearMemory): one that would touch one turns in place, or goes straight, or holds
