@@ -35,7 +35,7 @@ TEST(ViewerPicture, CellsBoxDepthAndTextAreWhereAndWhatTheyShouldBe) {
   in.invalid_ratio = 0.12;
 
   const cv::Mat m = viewerPicture(in);
-  ASSERT_EQ(viewerPixelsPerCell(*in.grid), 12);
+  ASSERT_EQ(gridPixelsPerCell(*in.grid), 12);
   ASSERT_EQ(m.cols, 640 + 8 + 40 * 12);
   ASSERT_EQ(m.rows, 480 + kViewerTextHeight);
   namespace c = picture_colours;
@@ -88,7 +88,7 @@ TEST(ViewerPicture, TheLocalMapIsDrawnAroundTheRobotHeadingUp) {
   in.local_map = map;
   const cv::Mat m = viewerPicture(in);
   // The default grid: 80 x 80 cells of 6.25 cm, 6 pixels each (480 pixels, as the depth image).
-  ASSERT_EQ(viewerPixelsPerCell(GridGeometry{}), 6);
+  ASSERT_EQ(gridPixelsPerCell(GridGeometry{}), 6);
   ASSERT_EQ(m.cols, 640 + 8 + 80 * 6 + 8 + kViewerMapPanel);
   namespace c = picture_colours;
   EXPECT_EQ(pixel(m, viewerMapPoint(in, 1.025, -0.025)), c::kObstacle);

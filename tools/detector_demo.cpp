@@ -20,7 +20,7 @@ using namespace poleguard;
 cv::Mat composite(const DepthImage& frame, const std::vector<PixelClass>& classes, const FrameDetection& detection,
                   const std::string& title) {
   cv::Mat depth = classifiedDepthPicture(frame, classes);
-  cv::Mat grid = gridPicture(detection.grid, cellFlags(detection, 1), 12);
+  cv::Mat grid = gridPicture(detection.grid, cellFlags(detection, 1), gridPixelsPerCell(detection.grid));
   const int height = std::max(depth.rows, grid.rows) + 30;
   cv::Mat out(height, depth.cols + grid.cols + 10, CV_8UC3, cv::Scalar(255, 255, 255));
   depth.copyTo(out(cv::Rect(0, 30, depth.cols, depth.rows)));

@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace poleguard {
 
@@ -27,6 +28,10 @@ cv::Mat classifiedDepthPicture(const DepthImage& frame, const std::vector<PixelC
       out.at<cv::Vec3b>(v, u) = colour;
     }
   return out;
+}
+
+int gridPixelsPerCell(const GridGeometry& grid) {
+  return std::max(2, static_cast<int>(std::lround(grid.cell_size_m * kGridPicturePixelsPerMetre)));
 }
 
 cv::Mat gridPicture(const GridGeometry& grid, const std::vector<std::uint8_t>& flags, int pixels_per_cell) {

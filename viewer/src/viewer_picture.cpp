@@ -79,25 +79,21 @@ cv::Mat mapPanel(const ViewerLocalMap& map) {
 
 }  // namespace
 
-int viewerPixelsPerCell(const GridGeometry& grid) {
-  return std::max(2, static_cast<int>(std::lround(grid.cell_size_m * kViewerGridPixelsPerMetre)));
-}
-
 cv::Point viewerMapPoint(const ViewerInputs& in, double ahead_m, double left_m) {
-  const int left_of_map = kDepthWidth + kGap + gridOf(in).numY() * viewerPixelsPerCell(gridOf(in)) + kGap;
+  const int left_of_map = kDepthWidth + kGap + gridOf(in).numY() * gridPixelsPerCell(gridOf(in)) + kGap;
   return {left_of_map + static_cast<int>(std::floor(kViewerMapPanel / 2.0 - left_m * kViewerMapPixelsPerMetre)),
           static_cast<int>(std::floor(kViewerMapPanel / 2.0 - ahead_m * kViewerMapPixelsPerMetre))};
 }
 
 cv::Point viewerCellCentre(const ViewerInputs& in, int ix, int iy) {
   const GridGeometry g = gridOf(in);
-  const int p = viewerPixelsPerCell(g);
+  const int p = gridPixelsPerCell(g);
   return {kDepthWidth + kGap + (g.numY() - 1 - iy) * p + p / 2, (g.numX() - 1 - ix) * p + p / 2};
 }
 
 cv::Mat viewerPicture(const ViewerInputs& in) {
   const GridGeometry g = gridOf(in);
-  const int p = viewerPixelsPerCell(g);
+  const int p = gridPixelsPerCell(g);
   std::vector<std::uint8_t> flags = in.cell_flags;
   if (flags.size() != static_cast<std::size_t>(g.numCells())) flags.assign(g.numCells(), 0);
   cv::Mat grid = gridPicture(g, flags, p);

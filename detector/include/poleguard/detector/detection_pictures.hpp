@@ -24,6 +24,11 @@ inline const cv::Vec3b kUnknownCell{35, 35, 35};
 // below-floor pixels in their colours, invalid black.
 cv::Mat classifiedDepthPicture(const DepthImage& frame, const std::vector<PixelClass>& classes);
 
+// The grid's pictures are 96 pixels to the metre (a 5 m grid is 480 pixels, as high as the depth
+// image), whatever the cell: 12 pixels a 12.5 cm cell, 6 a 6.25 cm one; at least 2.
+inline constexpr double kGridPicturePixelsPerMetre = 96.0;
+int gridPixelsPerCell(const GridGeometry& grid);
+
 // The grid seen from above, x (forward) up, y (left) to the left, `pixels_per_cell` on a side.
 // A pole cell shows as pole even if it also holds obstacle points.
 cv::Mat gridPicture(const GridGeometry& grid, const std::vector<std::uint8_t>& cell_flags, int pixels_per_cell);

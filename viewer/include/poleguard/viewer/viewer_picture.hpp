@@ -44,10 +44,7 @@ struct ViewerInputs {
   std::optional<ViewerLocalMap> local_map;
 };
 
-// The grid's panel: 96 pixels to the metre (a 5 m grid is 480 pixels, as high as the depth image),
-// whatever the cell (12 pixels a 12.5 cm cell, 6 a 6.25 cm one; at least 2).
-inline constexpr double kViewerGridPixelsPerMetre = 96.0;
-int viewerPixelsPerCell(const GridGeometry& grid);
+// The grid's panel is drawn at gridPixelsPerCell (detection_pictures.hpp): 96 pixels to the metre.
 inline constexpr int kViewerTextHeight = 28;
 // The map's panel: 480 pixels square, 60 to the metre (8 m across), the robot at its centre facing up.
 inline constexpr int kViewerMapPanel = 480;
