@@ -38,9 +38,7 @@ struct ControllerParams {
   // With the guard on the map: after the blind stop, back off first (into space the robot drove
   // through, at backoff_mps) by blindBackOffM, so that the turn in place does not sweep a front corner
   // into what fills the view: it may stand anywhere beyond the front, and the corners reach farther
-  // (a person standing 0.1 m ahead was hit 40 deg into the turn). Opt-in: a person who stepped in
-  // follows the robot as it backs, and in the suite's crowd_3 at high speed it then hit them (README).
-  // false: turn at once (the paper).
+  // (a person standing 0.1 m ahead was hit 40 deg into the turn). false: turn at once (the paper).
   bool blind_back_off = true;
   double stale_after_s = 0.2;
   // Before a command is given, its sweep is checked against the cells seen near the robot in the

@@ -63,8 +63,7 @@ struct LocalMapParams {
   bool turning_disc_free = true;
   // And the crescent of that circle ahead of the front edge, outside the view (true), where a table
   // leg or a box's corner at a front corner is in no image: three contacts on seeds 2000-2099 were
-  // such cells taken as free. false frees only beside and behind the front edge; opt-in, since with
-  // it the suite's mixed_2 at high speed met a person (README).
+  // such cells taken as free. false (the default) frees only beside and behind the front edge.
   bool turning_disc_ahead_free = false;
   // At the first frame the robot's turning circle is taken as free, and (if that frame is not blind)
   // the strip in front of its footprint up to near_clear_range_m: it was put down there, facing the
