@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <filesystem>
 
 #include "poleguard/common/config_reader.hpp"
@@ -346,6 +347,33 @@ TEST(Simulation, ARobotThatBrakesWhenSomeoneSteppingInComesIntoViewDoesNotHitThe
       EXPECT_TRUE(seen);
       EXPECT_EQ(sim.truth().collisions_total, 0) << "they met it where it could not see them";
     }
+  }
+}
+
+TEST(Simulation, SomeoneSteppingInDoesNotFollowTheRobotsFrontRoundAsItTurnsAway) {
+  // The robot sees them set off, stops and turns in place away from them: they step into the path it
+  // was on, 0.2 m beyond where its front had got to, and stand there; its corners (0.354 m from its
+  // centre) pass them by. Had their spot come back with the front as it swung round, the corners
+  // would have met them (crowd_2101 at the normal profile).
+  const RobotParams robot;
+  for (const double side : {-1.0, 1.0}) {
+    SCOPED_TRACE(side > 0 ? "from the left" : "from the right");
+    World w = emptyRoom();
+    Person p;
+    p.start = {2.6, side * 0.75};
+    p.step_in = StepIn{1.0, 0.2, 1.0, 3.0};
+    w.people.push_back(p);
+    Simulation sim(w, robot, noiseless(), 1);
+    int i = 0;
+    for (; i < 300 && (sim.peoplePositions().front() - p.start).norm() < 1e-9; ++i) sim.advance(0.2, 0.0, 1.0 / 30);
+    ASSERT_LT(i, 300) << "they never set off";
+    double least = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 90; ++k) {
+      sim.advance(0.0, side * -1.5, 1.0 / 30);
+      least = std::min(least, sim.truth().clearance_m);
+    }
+    EXPECT_EQ(sim.truth().collisions_total, 0);
+    EXPECT_GT(least, 0.05);
   }
 }
 

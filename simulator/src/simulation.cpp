@@ -243,15 +243,18 @@ void Simulation::movePeople(double dt) {
           s.phase_time_s = 0.0;
           s.path_origin = front;
           s.path_heading = heading;
+          s.path_progress_m = 0.0;
         }
         break;
       case Phase::kStepping:
         // Into the robot's path as it was when they set off, at gap_m beyond where it would come to
         // rest if it braked now (a frame late), so that a robot that stops at once does not hit them
         // and one that does not stop does. A robot that turns away leaves them standing in the path
-        // it left: they step into its way, they do not chase it.
+        // it left: they step into its way, they do not chase it (nor come back toward it as its front
+        // swings round in a turn in place).
         {
-          const double progress = (front - s.path_origin).dot(s.path_heading);
+          s.path_progress_m = std::max(s.path_progress_m, (front - s.path_origin).dot(s.path_heading));
+          const double progress = s.path_progress_m;
           const double v = std::max(0.0, r.linear_mps * heading.dot(s.path_heading));
           const double stopping = v * kReactionS + v * v / (2.0 * robot_.linear_decel_mps2);
           s.target = s.path_origin + s.path_heading * (progress + p.step_in->gap_m + stopping + p.radius_m);

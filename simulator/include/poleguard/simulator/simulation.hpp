@@ -133,8 +133,10 @@ class Simulation {
     int next_waypoint = 0;
     enum class Phase { kWalking, kWaiting, kStepping, kDwelling, kReturning } phase = Phase::kWalking;
     Eigen::Vector2d target{0.0, 0.0};
-    // Stepping in: the robot's path as it was when they set off (its front then, and its heading).
+    // Stepping in: the robot's path as it was when they set off (its front then, and its heading), and
+    // the farthest its front has come along it since.
     Eigen::Vector2d path_origin{0.0, 0.0}, path_heading{1.0, 0.0};
+    double path_progress_m = 0.0;
     double phase_time_s = 0.0;
   };
   void movePeople(double dt_s);
