@@ -254,10 +254,9 @@ void Simulation::movePeople(double dt) {
         // swings round in a turn in place).
         {
           s.path_progress_m = std::max(s.path_progress_m, (front - s.path_origin).dot(s.path_heading));
-          const double progress = s.path_progress_m;
           const double v = std::max(0.0, r.linear_mps * heading.dot(s.path_heading));
           const double stopping = v * kReactionS + v * v / (2.0 * robot_.linear_decel_mps2);
-          s.target = s.path_origin + s.path_heading * (progress + p.step_in->gap_m + stopping + p.radius_m);
+          s.target = s.path_origin + s.path_heading * (s.path_progress_m + p.step_in->gap_m + stopping + p.radius_m);
           if (leadToward(s.target, s.path_heading * v, p.step_in->speed_mps) || s.phase_time_s > 5.0) {
             s.phase = Phase::kDwelling;
             s.phase_time_s = 0.0;
