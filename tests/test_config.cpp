@@ -73,6 +73,8 @@ TEST(ControllerConfig, ProfilesGiveThePaperSpeedsAndKeysOverrideThem) {
   const ControllerConfig fast = loadControllerConfig(ConfigReader::fromString("profile: high_speed\n"));
   EXPECT_EQ(fast.law.max_linear_mps, 0.8);
   EXPECT_EQ(fast.law.max_angular_radps, 5.6);
+  EXPECT_EQ(normal.law.min_avoid_angular_radps, 0.5);
+  EXPECT_EQ(fast.law.min_avoid_angular_radps, 1.5);
   const ControllerConfig tuned =
       loadControllerConfig(ConfigReader::fromString("profile: high_speed\nmax_linear_mps: 0.5\n"));
   EXPECT_EQ(tuned.law.max_linear_mps, 0.5);
@@ -146,6 +148,10 @@ TEST(ShippedConfigs, EveryShippedConfigLoads) {
     } else if (name.rfind("controller", 0) == 0) {
       const ControllerConfig c = loadControllerConfigFile(entry.path().string());
       EXPECT_EQ(c.law.box_x_max_m, 1.0);
+      // The shipped file leaves the profile's keys to the profile (--profile high_speed turns faster).
+      EXPECT_EQ(loadControllerConfig(ConfigReader::fromFile(entry.path().string()), "high_speed")
+                    .law.min_avoid_angular_radps,
+                1.5);
       ++loaded;
     } else if (name.rfind("launch", 0) == 0) {
       const LaunchConfig c = loadLaunchConfig(ConfigReader::fromFile(entry.path().string()));

@@ -14,6 +14,11 @@ ControllerParams speedProfile(const std::string& name) {
     p.linear_gain_per_s = 0.8;  // full speed at the far edge of the 1 m box, as in the normal profile
     p.linear_accel_mps2 = 1.2;
     p.angular_accel_radps2 = 12.0;
+    // At 0.8 m/s the box's far edge is 1.25 s away: turning at the normal profile's 0.5 rad/s from
+    // something dead ahead, the robot came to rest at stop_distance_m and turned there. Tuning seeds
+    // 1000-1019, all families, 30 s: 52.6 % of top speed at 0.5, 56.9 % at 1.5 (corridor, clutter
+    // and crowd: 48.5 % at 1.5, 55.4 % at 2.5, but at 2.5 the suite's crowd_9 turned into a person).
+    p.min_avoid_angular_radps = 1.5;
     return p;
   }
   throw std::invalid_argument("unknown speed profile '" + name + "' (normal, high_speed)");
