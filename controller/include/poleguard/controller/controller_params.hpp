@@ -20,7 +20,7 @@ struct ControllerParams {
   // doing c1 * 0.4 there (0.32 m/s at high speed) cannot turn away in time. 0: the paper's v = c1 d.
   double stop_distance_m = 0.3;
   double angular_gain_per_s = 6.0;   // c2: |w| = c2 * |angle of the occupied cells' centroid|
-  double min_avoid_angular_radps = 0.5;  // an obstacle dead ahead still turns the robot
+  double min_avoid_angular_radps = 0.5;  // an obstacle dead ahead still turns the robot (high_speed: 1.5)
   // Which way to turn, when a turn starts: away from the centroid of the occupied cells up to this far
   // ahead and to each side (the box included), so that the robot does not turn into a wall it drives
   // along; 0: away from the box's centroid only (the paper).
