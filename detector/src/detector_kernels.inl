@@ -66,22 +66,6 @@ inline void addKeyRuns(const std::int32_t* keys, int n, std::uint32_t* counts) {
   counts[run_key] += static_cast<std::uint32_t>(n - run_start);
 }
 
-// Stores one group's lane bits (lanes u .. u + N - 1) into a plane. Groups of 8 or 16 lanes are whole
-// bytes; 4-lane groups are OR-ed into their word, which the row's first group clears.
-inline void storeGroupBits(std::uint64_t* plane, int u, unsigned bits) {
-  if constexpr (N == 16) {
-    const auto b = static_cast<std::uint16_t>(bits);
-    std::memcpy(reinterpret_cast<char*>(plane) + u / 8, &b, sizeof b);
-  } else if constexpr (N == 8) {
-    const auto b = static_cast<std::uint8_t>(bits);
-    std::memcpy(reinterpret_cast<char*>(plane) + u / 8, &b, sizeof b);
-  } else {
-    std::uint64_t& word = plane[u / 64];
-    if (u % 64 == 0) word = 0;
-    word |= std::uint64_t(bits) << (u % 64);
-  }
-}
-
 // Pass 1, row v: the row's bit planes, and its obstacle pixels counted in their cells.
 //
 // Raw 11-bit samples s are classified without computing depth: with 1/z = slope s + offset, a pixel
@@ -92,109 +76,141 @@ inline void storeGroupBits(std::uint64_t* plane, int u, unsigned bits) {
 enum class SampleKind { kMillimetres, kRaw, kRawOneSign };  // kRawOneSign: the three signs are equal
 
 template <SampleKind kKind>
-inline void classifyRow(const FramePass& p, int v, RowPlanes planes) {
+inline void classifyRow(const FramePass& p, int v, RowPlanes planes, RowTotals& totals) {
   constexpr bool kRaw = kKind != SampleKind::kMillimetres;
   const std::uint16_t* samples = p.samples + static_cast<std::size_t>(v) * p.width;
   // Everything the loop reads goes into locals first: the stores below may alias anything, and
   // would otherwise make the compiler reload each parameter for every group.
   const auto r = p.rows[v];
   const int width = p.width, words = p.words;
-  const float* column_table = p.column;
+  using Term = ObstacleDetector::ColumnTerm;
+  const float* height_du_u = p.column_terms[Term::kHeightDu];
+  const float* forward_du_u = p.column_terms[Term::kForwardDu];
+  const float* left_du_u = p.column_terms[Term::kLeftDu];
+  const float* raw_b_u[3] = {p.column_terms[Term::kRawB0], p.column_terms[Term::kRawB1], p.column_terms[Term::kRawB2]};
   const std::uint64_t* mask = p.mask_bits + static_cast<std::size_t>(v) * words;
-  std::int32_t* obstacle_keys = p.obstacle_keys;
   const f32 valid_min = splat(p.valid_min_sample), valid_max = splat(p.valid_max_sample);
   const f32 slope = splat(p.slope), inverse_offset = splat(p.inverse_offset), milli = splat(0.001f);
-  const f32 forward0 = splat(r.forward0), forward_du = splat(r.forward_du);
-  const f32 left0 = splat(r.left0), left_du = splat(r.left_du);
+  const f32 forward0 = splat(r.forward0), left0 = splat(r.left0), height0 = splat(r.height0);
   const f32 x_min = splat(p.x_min), y_min = splat(p.y_min), num_x = splat(p.num_x), num_y = splat(p.num_y);
   const f32 num_y_cells = splat(p.num_y_cells);
   const i32 outside = splat(p.outside_cell);
   // Raw: sign * s > a + b u for each threshold. Millimetres: s (n . ray) > limit.
-  f32 sign[3], a[3], b[3], limit[3];
+  f32 sign[3], a[3], limit[3];
   for (int i = 0; i < 3; ++i) {
     if constexpr (kRaw) {
-      const auto& t = p.raw_rows[v].threshold[i];
       sign[i] = splat(p.raw_sign[i]);
-      a[i] = splat(t.a);
-      b[i] = splat(t.b);
+      a[i] = splat(p.raw_rows[v].a[i]);
     } else {
       limit[i] = splat(p.millimetre_limit[i]);
     }
   }
-  const f32 height0 = splat(r.height0), height_du = splat(r.height_du);
+  std::int32_t* obstacle_keys = p.obstacle_keys;
   int num_obstacles = 0;
+  RowTotals sum = totals;  // in locals: the stores below might alias it
 
-  // `live`: the lanes that are pixels of the row (all but in the padded last group).
-  auto group = [&](const std::uint16_t* s_ptr, const float* column, int u, unsigned live) __attribute__((always_inline)) {
-    const f32 sample = __builtin_convertvector(widenU16(s_ptr), f32);
-    const f32 u_f = load<f32>(column);
-    const unsigned valid = geBits(sample, valid_min) & leBits(sample, valid_max) & live;
-    unsigned above_minus_tau, above_tau, above_tau_h;
-    if constexpr (kKind == SampleKind::kRawOneSign) {
-      const f32 signed_sample = sign[0] * sample;
-      above_minus_tau = geBits(signed_sample, a[0] + b[0] * u_f);
-      above_tau = gtBits(signed_sample, a[1] + b[1] * u_f);
-      above_tau_h = gtBits(signed_sample, a[2] + b[2] * u_f);
-    } else if constexpr (kRaw) {
-      above_minus_tau = geBits(sign[0] * sample, a[0] + b[0] * u_f);
-      above_tau = gtBits(sign[1] * sample, a[1] + b[1] * u_f);
-      above_tau_h = gtBits(sign[2] * sample, a[2] + b[2] * u_f);
+  // One pack of groups (kGroupsPerPack * N pixels from s_ptr) classified into bits, a class at a time
+  // (which keeps few vectors live). Lanes past the width are cleared by the word's live bits.
+  struct PackBits {
+    std::uint64_t valid, above_minus_tau, above_tau, above_tau_h;
+  };
+  // u: the pack's first pixel.
+  auto classifyPack = [&](const std::uint16_t* s_ptr, int u) __attribute__((always_inline)) {
+    constexpr int G = kGroupsPerPack;
+    f32 sample[G];
+    Mask m[G];
+    for (int g = 0; g < G; ++g) sample[g] = __builtin_convertvector(widenU16(s_ptr + g * N), f32);
+    PackBits bits;
+    for (int g = 0; g < G; ++g) m[g] = maskAnd(geMask(sample[g], valid_min), leMask(sample[g], valid_max));
+    bits.valid = packBits(m);
+    if constexpr (kKind == SampleKind::kMillimetres) {
+      for (int g = 0; g < G; ++g) sample[g] = sample[g] * (height0 + load<f32>(height_du_u + u + g * N));  // 1000 (h - d)
+      for (int g = 0; g < G; ++g) m[g] = geMask(sample[g], limit[0]);
+      bits.above_minus_tau = packBits(m);
+      for (int g = 0; g < G; ++g) m[g] = gtMask(sample[g], limit[1]);
+      bits.above_tau = packBits(m);
+      for (int g = 0; g < G; ++g) m[g] = gtMask(sample[g], limit[2]);
+      bits.above_tau_h = packBits(m);
     } else {
-      const f32 scaled_height = sample * (height0 + height_du * u_f);  // 1000 (h - d)
-      above_minus_tau = geBits(scaled_height, limit[0]);
-      above_tau = gtBits(scaled_height, limit[1]);
-      above_tau_h = gtBits(scaled_height, limit[2]);
+      if constexpr (kKind == SampleKind::kRawOneSign)
+        for (int g = 0; g < G; ++g) sample[g] = sign[0] * sample[g];
+      // Raw: sign * s against a + b u.
+      auto signed_sample = [&](int i, int g) __attribute__((always_inline)) {
+        if constexpr (kKind == SampleKind::kRawOneSign) return sample[g];
+        else return sign[i] * sample[g];
+      };
+      auto threshold = [&](int i, int g) __attribute__((always_inline)) { return a[i] + load<f32>(raw_b_u[i] + u + g * N); };
+      for (int g = 0; g < G; ++g) m[g] = geMask(signed_sample(0, g), threshold(0, g));
+      bits.above_minus_tau = packBits(m);
+      for (int g = 0; g < G; ++g) m[g] = gtMask(signed_sample(1, g), threshold(1, g));
+      bits.above_tau = packBits(m);
+      for (int g = 0; g < G; ++g) m[g] = gtMask(signed_sample(2, g), threshold(2, g));
+      bits.above_tau_h = packBits(m);
     }
-    storeGroupBits(planes.valid, u, valid);
-    storeGroupBits(planes.above_minus_tau, u, above_minus_tau);
-    storeGroupBits(planes.above_tau, u, above_tau);
-    storeGroupBits(planes.above_tau_h, u, above_tau_h);
-    const unsigned obstacle_lanes = valid & above_tau & ~above_tau_h;
-    if (obstacle_lanes != 0) {
-      f32 z;
-      if constexpr (kRaw) {
-        z = splat(1.0f) / (sample * slope + inverse_offset);  // lanes without depth are not obstacles
-      } else {
-        z = sample * milli;
-      }
-      // Grid coordinates in cells: the row coefficients already include 1 / cell size.
-      const f32 x_cells = z * (forward0 + forward_du * u_f) - x_min;
-      const f32 y_cells = z * (left0 + left_du * u_f) - y_min;
-      const i32 in_grid = (x_cells >= 0.0f) & (x_cells < num_x) & (y_cells >= 0.0f) & (y_cells < num_y);
-      // Lanes outside the grid are zeroed (all bits clear is 0.0f), so every conversion is in range.
-      const f32 ix = __builtin_convertvector(__builtin_convertvector((f32)((i32)x_cells & in_grid), i32), f32);
-      const i32 iy = __builtin_convertvector((f32)((i32)y_cells & in_grid), i32);
-      const i32 projected = __builtin_convertvector(ix * num_y_cells, i32) + iy;
-      const i32 key = select(in_grid, projected, outside) * kSlots + int(PixelClass::kObstacle);
-      num_obstacles += compressStore(key, obstacle_lanes, obstacle_keys + num_obstacles);
+    return bits;
+  };
+  // One group's obstacle lanes, projected to their cells: keys appended in pixel order.
+  auto project = [&](const std::uint16_t* s_ptr, int u, unsigned obstacle_lanes) __attribute__((always_inline)) {
+    const f32 sample = __builtin_convertvector(widenU16(s_ptr), f32);
+    f32 z;
+    if constexpr (kRaw) {
+      z = splat(1.0f) / (sample * slope + inverse_offset);  // lanes without depth are not obstacles
+    } else {
+      z = sample * milli;
     }
+    // Grid coordinates in cells: the row coefficients already include 1 / cell size.
+    const f32 x_cells = z * (forward0 + load<f32>(forward_du_u + u)) - x_min;
+    const f32 y_cells = z * (left0 + load<f32>(left_du_u + u)) - y_min;
+    const i32 in_grid = (x_cells >= 0.0f) & (x_cells < num_x) & (y_cells >= 0.0f) & (y_cells < num_y);
+    // Lanes outside the grid are zeroed (all bits clear is 0.0f), so every conversion is in range.
+    const f32 ix = __builtin_convertvector(__builtin_convertvector((f32)((i32)x_cells & in_grid), i32), f32);
+    const i32 iy = __builtin_convertvector((f32)((i32)y_cells & in_grid), i32);
+    const i32 projected = __builtin_convertvector(ix * num_y_cells, i32) + iy;
+    const i32 key = select(in_grid, projected, outside) * kSlots + int(PixelClass::kObstacle);
+    num_obstacles += compressStore(key, obstacle_lanes, obstacle_keys + num_obstacles);
   };
 
-  int u = 0;
-  for (; u + N <= width; u += N) group(samples + u, column_table + u, u, (1u << N) - 1);
-  if (u < width) {
-    // The last partial group goes through the same code on padded copies.
-    const int rest = width - u;
-    std::uint16_t s_pad[N] = {};
-    float col_pad[N] = {};
-    std::memcpy(s_pad, samples + u, rest * sizeof(std::uint16_t));
-    std::memcpy(col_pad, column_table + u, rest * sizeof(float));
-    group(s_pad, col_pad, u, (1u << rest) - 1);
-    u += N;
-  }
-  // Whole words: groups past the width leave their bits clear.
-  for (; u < 64 * words; u += N) {
-    for (std::uint64_t* plane : {planes.valid, planes.above_minus_tau, planes.above_tau, planes.above_tau_h})
-      storeGroupBits(plane, u, 0);
-  }
-  // Planes hold valid pixels only.
+  // A word is 64 / N groups, classified kGroupsPerPack at a time into bits (see packBits).
+  constexpr int kGroupsPerWord = 64 / N;
+  static_assert(kGroupsPerWord % kGroupsPerPack == 0, "a word holds whole packs");
+  std::uint16_t padded[64];  // the last word's samples when the width ends inside it
   for (int k = 0; k < words; ++k) {
-    const std::uint64_t valid = planes.valid[k];
-    planes.above_minus_tau[k] &= valid;
-    planes.above_tau[k] &= valid;
-    planes.above_tau_h[k] &= valid;
-    planes.unmasked_invalid[k] = ~valid & ~mask[k] & p.live_bits[k];
+    const std::uint16_t* word_samples = samples + 64 * k;
+    if (64 * (k + 1) > width) {
+      std::memset(padded, 0, sizeof padded);
+      std::memcpy(padded, word_samples, static_cast<std::size_t>(width - 64 * k) * sizeof(std::uint16_t));
+      word_samples = padded;
+    }
+    std::uint64_t valid = 0, above_minus_tau = 0, above_tau = 0, above_tau_h = 0;
+    for (int pack = 0; pack < kGroupsPerWord / kGroupsPerPack; ++pack) {
+      const int offset = pack * kGroupsPerPack * N;
+      const PackBits bits = classifyPack(word_samples + offset, 64 * k + offset);
+      valid |= bits.valid << offset;
+      above_minus_tau |= bits.above_minus_tau << offset;
+      above_tau |= bits.above_tau << offset;
+      above_tau_h |= bits.above_tau_h << offset;
+    }
+    valid &= p.live_bits[k];
+    planes.valid[k] = valid;
+    planes.above_minus_tau[k] = above_minus_tau & valid;
+    planes.above_tau[k] = above_tau & valid;
+    planes.above_tau_h[k] = above_tau_h & valid;
+    const std::uint64_t invalid = ~valid & p.live_bits[k];
+    planes.unmasked_invalid[k] = invalid & ~mask[k];
+    sum.no_reading += popcount(invalid & ~mask[k]);
+    sum.no_reading_masked += popcount(invalid & mask[k]);
+    sum.pass_under += popcount(above_tau_h & valid);
+    sum.below_floor += popcount(valid & ~above_minus_tau);
+    // Obstacles are a minority of pixels, in few groups: those are projected one group at a time.
+    std::uint64_t obstacles = valid & above_tau & ~above_tau_h;
+    constexpr std::uint64_t kGroupLanes = (std::uint64_t{1} << N) - 1;
+    while (obstacles != 0) {
+      const int offset = __builtin_ctzll(obstacles) / N * N;
+      project(word_samples + offset, 64 * k + offset, static_cast<unsigned>((obstacles >> offset) & kGroupLanes));
+      obstacles &= ~(kGroupLanes << offset);
+    }
   }
+  totals = sum;
   addKeyRuns(obstacle_keys, num_obstacles, p.counts);
 }
 
@@ -206,92 +222,95 @@ inline void classifyRow(const FramePass& p, int v, RowPlanes planes) {
 inline void markPoleSources(const FramePass& p, const RowPlanes& above, const RowPlanes& row) {
   const int words = p.words;
   if (!p.pole_sources_in_blocks) {
-    std::memcpy(row.pole_source, row.unmasked_invalid, static_cast<std::size_t>(words) * sizeof(std::uint64_t));
+    std::uint64_t any = 0;
+    for (int k = 0; k < words; ++k) any |= row.pole_source[k] = row.unmasked_invalid[k];
+    *row.any_pole_source = any;
     return;
   }
   std::uint64_t* tall = row.pole_source;  // first the columns of 3, then the sources, in place
+  std::uint64_t any_tall = 0;
   for (int k = 0; k < words; ++k) {
     row.invalid_two_rows[k] = row.unmasked_invalid[k] & above.unmasked_invalid[k];
-    tall[k] = row.unmasked_invalid[k] & above.invalid_two_rows[k];
+    any_tall |= tall[k] = row.unmasked_invalid[k] & above.invalid_two_rows[k];
   }
+  *row.any_pole_source = any_tall;  // no column of 3 (all tall words clear): no source
+  if (any_tall == 0) return;
   // Bit u of word k is pixel 64 k + u. start: pixels u with u, u + 1 and u + 2 tall (bits from the
   // next word shift in at the top); a source is any pixel of such a run (bits from the previous
-  // word's starts shift in at the bottom). Ascending, each word's start is kept for the next.
-  std::uint64_t previous_start = 0;
+  // word's starts shift in at the bottom). Planes have a zero word before and after, so both loops
+  // are plain element-wise ones (which the compiler vectorises).
+  std::uint64_t* __restrict start = p.start_bits;
   for (int k = 0; k < words; ++k) {
-    const std::uint64_t t = tall[k];
-    const std::uint64_t next = k + 1 < words ? tall[k + 1] : 0;
-    const std::uint64_t start = t & ((t >> 1) | (next << 63)) & ((t >> 2) | (next << 62));
-    tall[k] = start | (start << 1) | (previous_start >> 63) | (start << 2) | (previous_start >> 62);
-    previous_start = start;
+    const std::uint64_t t = tall[k], next = tall[k + 1];
+    start[k] = t & ((t >> 1) | (next << 63)) & ((t >> 2) | (next << 62));
   }
+  std::uint64_t any_source = 0;
+  for (int k = 0; k < words; ++k) {
+    const std::uint64_t source = start[k] | (start[k] << 1) | (start[k - 1] >> 63) | (start[k] << 2) | (start[k - 1] >> 62);
+    tall[k] = source;
+    any_source |= source;
+  }
+  *row.any_pole_source = any_source;
 }
 
 // Pass 2, row v (once rows v - 1 and v + 1 have their pole sources): floor pixels with a pole source
 // among their 8 neighbours become pole pixels; then the floor and pole pixels are counted in
-// the row's floor-cell runs, and the rest in totals.
-inline void finishRow(const FramePass& p, int v, const RowPlanes& above, const RowPlanes& row,
-                      const RowPlanes& below, RowTotals& totals) {
+// the row's floor-cell runs.
+inline void finishRow(const FramePass& p, int v, const RowPlanes& above, const RowPlanes& row, const RowPlanes& below) {
   const int words = p.words;
-  RowTotals sum = totals;  // in locals: the stores below might alias it
   std::uint64_t* floor = p.floor_bits;
   std::uint64_t* pole = p.pole_bits;
   std::uint64_t any_floor = 0, any_pole = 0;
-  std::uint64_t previous_near = 0;
-  std::uint64_t near = above.pole_source[0] | row.pole_source[0] | below.pole_source[0];
-  const std::uint64_t* mask = p.mask_bits + static_cast<std::size_t>(v) * words;
-  for (int k = 0; k < words; ++k) {
-    const std::uint64_t next_near =
-        k + 1 < words ? above.pole_source[k + 1] | row.pole_source[k + 1] | below.pole_source[k + 1] : 0;
-    // The 8-neighbourhood: the three rows' source columns, spread one pixel left and right.
-    const std::uint64_t spread = near | (near << 1) | (previous_near >> 63) | (near >> 1) | (next_near << 63);
-    const std::uint64_t floor_like = row.above_minus_tau[k] & ~row.above_tau[k];
-    const std::uint64_t poles = floor_like & spread & p.pole_enable;
-    floor[k] = floor_like & ~poles;
-    pole[k] = poles;
-    any_floor |= floor_like;
-    any_pole |= poles;
-    const std::uint64_t invalid = ~row.valid[k] & p.live_bits[k];
-    sum.no_reading += popcount(invalid & ~mask[k]);
-    sum.no_reading_masked += popcount(invalid & mask[k]);
-    sum.pass_under += popcount(row.above_tau_h[k]);
-    sum.below_floor += popcount(row.valid[k] & ~row.above_minus_tau[k]);
-    previous_near = near;
-    near = next_near;
-  }
-  totals = sum;
-  if (any_floor == 0) return;
-  // rank(u): the set bits before pixel u. Runs tile the row, so each run costs one rank.
-  floor[words] = pole[words] = 0;
-  std::uint32_t* floor_before = p.floor_before;
-  std::uint32_t* pole_before = p.pole_before;
-  floor_before[0] = pole_before[0] = 0;
-  for (int k = 0; k < words; ++k) {
-    floor_before[k + 1] = floor_before[k] + popcount(floor[k]);
-    pole_before[k + 1] = pole_before[k] + popcount(pole[k]);
-  }
-  // Set bits before a run's end.
-  auto rank = [](const std::uint64_t* bits, const std::uint32_t* before, const FloorRun& run)
-                  __attribute__((always_inline)) { return before[run.end_word] + popcount(bits[run.end_word] & run.end_bits); };
-  const FloorRun* run = p.floor_runs + p.floor_run_begin[v];
-  const FloorRun* const end = p.floor_runs + p.floor_run_begin[v + 1];
-  std::uint32_t* counts = p.counts;
-  std::uint32_t floor_done = 0, pole_done = 0;
-  if (any_pole == 0) {
-    for (; run != end; ++run) {
-      const std::uint32_t floor_now = rank(floor, floor_before, *run);
-      counts[run->key + int(PixelClass::kFloor)] += floor_now - floor_done;
-      floor_done = floor_now;
+  if ((*above.any_pole_source | *row.any_pole_source | *below.any_pole_source) == 0 || p.pole_enable == 0) {
+    for (int k = 0; k < words; ++k) {  // no source nearby: every floor-like pixel is floor
+      any_floor |= floor[k] = row.above_minus_tau[k] & ~row.above_tau[k];
+      pole[k] = 0;
     }
-    return;
+  } else {
+    // The three rows' sources OR-ed (planes have a zero word before and after).
+    auto near = [&](int k) __attribute__((always_inline)) {
+      return above.pole_source[k] | row.pole_source[k] | below.pole_source[k];
+    };
+    for (int k = 0; k < words; ++k) {
+      // The 8-neighbourhood: the three rows' source columns, spread one pixel left and right.
+      const std::uint64_t spread = near(k) | (near(k) << 1) | (near(k - 1) >> 63) | (near(k) >> 1) | (near(k + 1) << 63);
+      const std::uint64_t floor_like = row.above_minus_tau[k] & ~row.above_tau[k];
+      const std::uint64_t poles = floor_like & spread;
+      floor[k] = floor_like;  // poles included: see below
+      pole[k] = poles;
+      any_floor |= floor_like;
+      any_pole |= poles;
+    }
   }
-  for (; run != end; ++run) {
-    const std::uint32_t floor_now = rank(floor, floor_before, *run);
-    const std::uint32_t pole_now = rank(pole, pole_before, *run);
-    counts[run->key + int(PixelClass::kFloor)] += floor_now - floor_done;
-    counts[run->key + int(PixelClass::kPoleFloor)] += pole_now - pole_done;
-    floor_done = floor_now;
-    pole_done = pole_now;
+  if (any_floor == 0) return;
+  // Every floor-like pixel is counted as floor in its run, word by word: a word's pixels are cut at
+  // the starts of runs within it. The few poles are then moved one by one.
+  const std::uint64_t* run_starts = p.floor_run_starts + static_cast<std::size_t>(v) * words;
+  const std::int32_t* run_of_word = p.floor_run_of_word + static_cast<std::size_t>(v) * words;
+  const std::int32_t* keys = p.floor_run_keys;
+  std::uint32_t* counts = p.counts;
+  for (int k = 0; k < words; ++k) {
+    std::uint64_t rest = floor[k];
+    if (rest == 0) continue;
+    int run = run_of_word[k];
+    for (std::uint64_t starts = run_starts[k] & ~std::uint64_t{1}; starts != 0 && rest != 0; starts &= starts - 1, ++run) {
+      const std::uint64_t before = (starts & -starts) - 1;  // the pixels before the next run's start
+      counts[keys[run] + int(PixelClass::kFloor)] += popcount(rest & before);
+      rest &= ~before;
+    }
+    counts[keys[run] + int(PixelClass::kFloor)] += popcount(rest);
+  }
+  if (any_pole == 0) return;
+  for (int k = 0; k < words; ++k) {
+    for (std::uint64_t bits = pole[k]; bits != 0; bits &= bits - 1) {
+      const int bit = __builtin_ctzll(bits);
+      // The run holding pixel 64 k + bit: the word's first, and one more for each start after pixel 0
+      // up to this one.
+      const std::uint64_t up_to_bit = bit == 63 ? ~std::uint64_t{0} : (std::uint64_t{2} << bit) - 1;
+      const int run = run_of_word[k] + popcount(run_starts[k] & ~std::uint64_t{1} & up_to_bit);
+      --counts[keys[run] + int(PixelClass::kFloor)];
+      ++counts[keys[run] + int(PixelClass::kPoleFloor)];
+    }
   }
 }
 
@@ -318,15 +337,14 @@ inline void runFramePass(const FramePass& p) {
   const bool one_sign = p.raw_sign[0] == p.raw_sign[1] && p.raw_sign[1] == p.raw_sign[2];
   for (int v = 0; v <= height; ++v) {
     if (v < height) {
-      if (!p.raw) classifyRow<SampleKind::kMillimetres>(p, v, planes(v));
-      else if (one_sign) classifyRow<SampleKind::kRawOneSign>(p, v, planes(v));
-      else classifyRow<SampleKind::kRaw>(p, v, planes(v));
+      if (!p.raw) classifyRow<SampleKind::kMillimetres>(p, v, planes(v), totals);
+      else if (one_sign) classifyRow<SampleKind::kRawOneSign>(p, v, planes(v), totals);
+      else classifyRow<SampleKind::kRaw>(p, v, planes(v), totals);
       markPoleSources(p, v > 0 ? planes(v - 1) : p.edge, planes(v));
     }
     if (v == 0) continue;
     const int done = v - 1;  // row done is final now that the row below it is classified
-    finishRow(p, done, done > 0 ? planes(done - 1) : p.edge, planes(done), done + 1 < height ? planes(done + 1) : p.edge,
-              totals);
+    finishRow(p, done, done > 0 ? planes(done - 1) : p.edge, planes(done), done + 1 < height ? planes(done + 1) : p.edge);
     if (p.classes_out) writeClasses(p, done, planes(done), p.classes_out + static_cast<std::size_t>(done) * p.width);
   }
   std::uint32_t* outside = p.counts + static_cast<std::size_t>(p.outside_cell) * kSlots;

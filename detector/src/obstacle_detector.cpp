@@ -172,6 +172,7 @@ void ObstacleDetector::prepareEncoding(const DepthEncoding& encoding) {
   // Raw: above theta <=> n . ray + (d - theta) (slope s + offset) > 0 <=> K s + C > 0 with
   // K = (d - theta) slope and C = n . ray + (d - theta) offset, linear in u along a row. Divided by
   // |K| (when not 0): sign(K) s > -C / |K| = a + b u.
+  // b does not depend on the row: it is a column term.
   raw_rows_.resize(rows_.size());
   for (int i = 0; i < 3; ++i) {
     const double k = (d - theta[i]) * encoding.raw_inverse_depth_slope;
@@ -179,10 +180,16 @@ void ObstacleDetector::prepareEncoding(const DepthEncoding& encoding) {
     const double scale = k != 0 ? std::abs(k) : 1.0;
     for (std::size_t v = 0; v < rows_.size(); ++v) {
       const double c0 = rows_[v].height0 + (d - theta[i]) * encoding.raw_inverse_depth_offset;
-      raw_rows_[v].threshold[i] = {static_cast<float>(-c0 / scale), static_cast<float>(-rows_[v].height_du / scale)};
+      raw_rows_[v].a[i] = static_cast<float>(-c0 / scale);
     }
+    fillColumnTerm(static_cast<ColumnTerm>(kRawB0 + i), static_cast<float>(-height_du_ / scale));
   }
   prepared_encoding_ = encoding;
+}
+
+void ObstacleDetector::fillColumnTerm(ColumnTerm term, float coefficient) {
+  float* column = columnTerm(term);
+  for (int u = 0; u < prepared_width_; ++u) column[u] = coefficient * static_cast<float>(u);  // in float, as the kernels did
 }
 
 void ObstacleDetector::prepare(const DepthImage& frame) {
@@ -194,23 +201,27 @@ void ObstacleDetector::prepare(const DepthImage& frame) {
   const GroundFrame ground(plane_);
   // The ray of pixel (u, v) is ((u - cx)/fx, (v - cy)/fy, 1); its dot product with any fixed vector a
   // is linear in u along a row: a . ray = (a_y (v - cy)/fy + a_z - a_x cx/fx) + (a_x/fx) u.
-  auto linear = [&](const Eigen::Vector3d& a, int v, float* at0, float* per_u) {
-    *at0 = static_cast<float>(a.y() * (v - k.cy) / k.fy + a.z() - a.x() * k.cx / k.fx);
-    *per_u = static_cast<float>(a.x() / k.fx);
+  // The coefficient of u is the same in every row: a column term.
+  auto at_u0 = [&](const Eigen::Vector3d& a, int v) {
+    return static_cast<float>(a.y() * (v - k.cy) / k.fy + a.z() - a.x() * k.cx / k.fx);
   };
+  auto per_u = [&](const Eigen::Vector3d& a) { return static_cast<float>(a.x() / k.fx); };
+  // Ground coordinates of a point p are forward . (p - origin) = forward . p since origin lies along
+  // the normal, which is perpendicular to forward and left.
+  // In cells rather than metres, which saves the hot loop a multiplication.
+  const double inverse_cell = 1.0 / params_.grid.cell_size_m;
+  const Eigen::Vector3d forward_cells = ground.forward * inverse_cell, left_cells = ground.left * inverse_cell;
   rows_.resize(frame.height);
-  for (int v = 0; v < frame.height; ++v) {
-    auto& r = rows_[v];
-    linear(plane_.normal, v, &r.height0, &r.height_du);
-    // Ground coordinates of a point p are forward . (p - origin) = forward . p since origin lies along
-    // the normal, which is perpendicular to forward and left.
-    // In cells rather than metres, which saves the hot loop a multiplication.
-    const double inverse_cell = 1.0 / params_.grid.cell_size_m;
-    linear(ground.forward * inverse_cell, v, &r.forward0, &r.forward_du);
-    linear(ground.left * inverse_cell, v, &r.left0, &r.left_du);
-  }
-  column_index_.assign(frame.width + kMaxLanes, 0.0f);
-  for (int u = 0; u < frame.width; ++u) column_index_[u] = static_cast<float>(u);
+  for (int v = 0; v < frame.height; ++v)
+    rows_[v] = {at_u0(plane_.normal, v), at_u0(forward_cells, v), at_u0(left_cells, v)};
+  // Columns are read a whole 64-pixel word at a time.
+  column_stride_ = static_cast<std::size_t>(frame.width + 63) / 64 * 64 + kMaxLanes;
+  column_terms_.assign(kNumColumnTerms * column_stride_, 0.0f);
+  prepared_width_ = frame.width;
+  height_du_ = per_u(plane_.normal);
+  fillColumnTerm(kHeightDu, height_du_);
+  fillColumnTerm(kForwardDu, per_u(forward_cells));
+  fillColumnTerm(kLeftDu, per_u(left_cells));
 
   // Floor and pole pixels go to the cell where their ray meets the floor plane: such a pixel lies on
   // the floor within tau, and the ray's intersection is its position without the depth noise, which
@@ -218,14 +229,11 @@ void ObstacleDetector::prepare(const DepthImage& frame) {
   // runs of one such cell.
   const auto& g = params_.grid;
   const int outside = g.numCells();
-  floor_runs_.clear();
-  floor_run_begin_.assign(frame.height + 1, 0);
-  auto endRunAt = [&](int u) {
-    floor_runs_.back().end_word = u / 64;
-    floor_runs_.back().end_bits = (std::uint64_t{1} << (u % 64)) - 1;
-  };
+  words_ = (frame.width + 63) / 64;
+  floor_run_keys_.clear();
+  floor_run_starts_.assign(static_cast<std::size_t>(words_) * frame.height, 0);
+  floor_run_of_word_.assign(static_cast<std::size_t>(words_) * frame.height, 0);
   for (int v = 0; v < frame.height; ++v) {
-    floor_run_begin_[v] = static_cast<int>(floor_runs_.size());
     int run_cell = -1;
     for (int u = 0; u < frame.width; ++u) {
       const Eigen::Vector3d ray((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
@@ -235,18 +243,17 @@ void ObstacleDetector::prepare(const DepthImage& frame) {
         const Eigen::Vector3d q = ground.fromCamera(ray * (-plane_.offset / toward_floor));
         cell = g.cellIndex(q.x(), q.y()).value_or(outside);
       }
+      const std::size_t word = static_cast<std::size_t>(v) * words_ + u / 64;
       if (cell != run_cell) {
-        if (run_cell >= 0) endRunAt(u);
-        floor_runs_.push_back({0, 0, cell * kNumPixelClassSlots});
+        floor_run_keys_.push_back(cell * kNumPixelClassSlots);
+        floor_run_starts_[word] |= std::uint64_t{1} << (u % 64);
         run_cell = cell;
       }
+      if (u % 64 == 0) floor_run_of_word_[word] = static_cast<std::int32_t>(floor_run_keys_.size()) - 1;
     }
-    endRunAt(frame.width);
   }
-  floor_run_begin_[frame.height] = static_cast<int>(floor_runs_.size());
 
   // The mask as bits, and which bits of a row are pixels.
-  words_ = (frame.width + 63) / 64;
   mask_bits_.assign(static_cast<std::size_t>(words_) * frame.height, 0);
   for (int v = 0; v < frame.height; ++v)
     for (int u = 0; u < frame.width; ++u)
@@ -256,10 +263,10 @@ void ObstacleDetector::prepare(const DepthImage& frame) {
   if (frame.width % 64 != 0) live_bits_.back() = (std::uint64_t{1} << (frame.width % 64)) - 1;
 
   // Work space: the planes of each of 3 rows and the edge row (which stays 0: no invalid pixel).
-  planes_.assign(4 * kBitPlanesPerRow * static_cast<std::size_t>(words_), 0);
-  obstacle_keys_.assign(frame.width + kMaxLanes, 0);
+  // Each plane has a zero word before and after it; then each row's any_pole_source, then start_bits.
+  planes_.assign(4 * kBitPlanesPerRow * static_cast<std::size_t>(words_ + 2) + 4 + (words_ + 2), 0);
   row_bits_.assign(2 * static_cast<std::size_t>(words_ + 1), 0);
-  row_ranks_.assign(2 * static_cast<std::size_t>(words_ + 1), 0);
+  obstacle_keys_.assign(frame.width + kMaxLanes, 0);
   prepared_intrinsics_ = k;
   prepared_width_ = frame.width;
   prepared_encoding_.reset();
@@ -282,15 +289,15 @@ struct RowPlanes {
   std::uint64_t* unmasked_invalid;  // no reading, outside the calibration mask
   std::uint64_t* invalid_two_rows;  // unmasked invalid here and in the row above
   std::uint64_t* pole_source;       // unmasked invalid pixels that raise poles (DetectorParams::pole_min_block_px)
+  std::uint64_t* any_pole_source;   // one word: not 0 when pole_source has a bit set
 };
-static_assert(sizeof(RowPlanes) == kBitPlanesPerRow * sizeof(std::uint64_t*));
+static_assert(sizeof(RowPlanes) == (kBitPlanesPerRow + 1) * sizeof(std::uint64_t*));
 
 // Pixels counted in the cell outside the grid, summed over a frame.
 struct RowTotals {
   std::int64_t no_reading, no_reading_masked, pass_under, below_floor;
 };
 
-using FloorRun = ObstacleDetector::FloorRun;
 
 // What the passes over a frame need, in plain pointers and floats.
 struct FramePass {
@@ -303,22 +310,24 @@ struct FramePass {
   const ObstacleDetector::RawRowThresholds* raw_rows;  // raw: per row
   float millimetre_limit[3];                          // millimetres: 1000 (theta - d) per threshold
   const ObstacleDetector::RowCoefficients* rows;
-  const float* column;                // u as a float, u = 0 .. width - 1 (+ padding)
+  const float* column_terms[ObstacleDetector::kNumColumnTerms];  // see ObstacleDetector::ColumnTerm
   const std::uint64_t* mask_bits;     // calibration mask, 1 = masked, `words` a row
   const std::uint64_t* live_bits;     // `words`: 1 for u < width
-  const FloorRun* floor_runs;         // per row, the runs of one floor cell, tiling the row
-  const int* floor_run_begin;         // height + 1: row v's runs are [begin[v], begin[v + 1])
+  // Floor runs (ObstacleDetector::prepare): per run its key; per word of a row, the bits where runs
+  // start and the run holding the word's first pixel.
+  const std::int32_t* floor_run_keys;
+  const std::uint64_t* floor_run_starts;
+  const std::int32_t* floor_run_of_word;
   float x_min, y_min, num_x, num_y, num_y_cells;  // grid in cells
   std::int32_t outside_cell;
   std::uint64_t pole_enable;  // all ones, or 0 when infinite poles are off
   bool pole_sources_in_blocks;  // pole_min_block_px 3: sources are bottom rows of 3 x 3 invalid blocks
   RowPlanes planes[3];  // rows v % 3
   RowPlanes edge;       // above the first and below the last row: all floor, no invalid pixel
-  std::int32_t* obstacle_keys;  // width + padding
   std::uint64_t* floor_bits;    // words + 1
   std::uint64_t* pole_bits;     // words + 1
-  std::uint32_t* floor_before;  // words + 1
-  std::uint32_t* pole_before;   // words + 1
+  std::uint64_t* start_bits;    // words, with a zero word before and after (markPoleSources)
+  std::int32_t* obstacle_keys;  // width + padding
   std::uint32_t* counts;
   std::uint8_t* classes_out;  // or nullptr
 };
@@ -334,6 +343,20 @@ inline int compressStoreScalar(const V& values, unsigned lanes, std::int32_t* ou
   }
   return n;
 }
+
+// For each 8-bit lane set, the indices of its lanes in order, one byte each (the rest 0): the
+// permutation that packs those lanes to the bottom of an 8-lane vector.
+struct CompressTable {
+  std::uint64_t lane_indices[256];
+  constexpr CompressTable() : lane_indices{} {
+    for (unsigned lanes = 0; lanes < 256; ++lanes) {
+      int n = 0;
+      for (unsigned lane = 0; lane < 8; ++lane)
+        if (lanes & (1u << lane)) lane_indices[lanes] |= std::uint64_t{lane} << (8 * n++);
+    }
+  }
+};
+constexpr CompressTable kCompress8;
 
 namespace baseline {
 constexpr int N = 4;
@@ -361,15 +384,23 @@ inline unsigned signBits(i32 mask) {
 inline int compressStore(i32 values, unsigned lanes, std::int32_t* out) {
   return compressStoreScalar<N>(values, lanes, out);
 }
+// Lane masks are vectors of all-ones or zero lanes; a pack of 4 groups is 16 bits.
+using Mask = i32;
+inline Mask gtMask(f32 a, f32 b) { return a > b; }
+inline Mask geMask(f32 a, f32 b) { return a >= b; }
+inline Mask leMask(f32 a, f32 b) { return a <= b; }
+inline Mask maskAnd(Mask a, Mask b) { return a & b; }
+constexpr int kGroupsPerPack = 4;
+inline std::uint64_t packBits(const Mask (&m)[kGroupsPerPack]) {
 #if defined(__x86_64__)
-inline unsigned gtBits(f32 a, f32 b) { return static_cast<unsigned>(_mm_movemask_ps(_mm_cmpgt_ps(a, b))); }
-inline unsigned geBits(f32 a, f32 b) { return static_cast<unsigned>(_mm_movemask_ps(_mm_cmpge_ps(a, b))); }
-inline unsigned leBits(f32 a, f32 b) { return static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(a, b))); }
+  const __m128i bytes = _mm_packs_epi16(_mm_packs_epi32((__m128i)m[0], (__m128i)m[1]), _mm_packs_epi32((__m128i)m[2], (__m128i)m[3]));
+  return static_cast<std::uint64_t>(_mm_movemask_epi8(bytes));
 #else
-inline unsigned gtBits(f32 a, f32 b) { return signBits(a > b); }
-inline unsigned geBits(f32 a, f32 b) { return signBits(a >= b); }
-inline unsigned leBits(f32 a, f32 b) { return signBits(a <= b); }
+  std::uint64_t bits = 0;
+  for (int g = 0; g < kGroupsPerPack; ++g) bits |= std::uint64_t{signBits(m[g])} << (g * N);
+  return bits;
 #endif
+}
 #include "detector_kernels.inl"
 }  // namespace baseline
 
@@ -385,12 +416,25 @@ inline i32 widenU16(const std::uint16_t* p) {
 }
 inline unsigned signBits(i32 mask) { return static_cast<unsigned>(_mm256_movemask_ps((__m256)mask)); }
 inline int compressStore(i32 values, unsigned lanes, std::int32_t* out) {
-  return compressStoreScalar<N>(values, lanes, out);
+  // A table permutation, stored whole: a lane-by-lane loop mispredicts its exit in every group.
+  const __m256i indices = _mm256_cvtepu8_epi32(_mm_cvtsi64_si128(static_cast<long long>(kCompress8.lane_indices[lanes])));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(out), _mm256_permutevar8x32_epi32((__m256i)values, indices));
+  return __builtin_popcount(lanes);
 }
-inline unsigned cmpBits(__m256 c) { return static_cast<unsigned>(_mm256_movemask_ps(c)); }
-inline unsigned gtBits(f32 a, f32 b) { return cmpBits(_mm256_cmp_ps(a, b, _CMP_GT_OQ)); }
-inline unsigned geBits(f32 a, f32 b) { return cmpBits(_mm256_cmp_ps(a, b, _CMP_GE_OQ)); }
-inline unsigned leBits(f32 a, f32 b) { return cmpBits(_mm256_cmp_ps(a, b, _CMP_LE_OQ)); }
+using Mask = i32;
+inline Mask gtMask(f32 a, f32 b) { return (Mask)_mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+inline Mask geMask(f32 a, f32 b) { return (Mask)_mm256_cmp_ps(a, b, _CMP_GE_OQ); }
+inline Mask leMask(f32 a, f32 b) { return (Mask)_mm256_cmp_ps(a, b, _CMP_LE_OQ); }
+inline Mask maskAnd(Mask a, Mask b) { return a & b; }
+constexpr int kGroupsPerPack = 4;
+// Four groups' masks to 32 bits: packed to bytes (which interleaves the 128-bit halves: dword j of
+// the result is group j % 4's lanes 0-3 or, from j = 4, its lanes 4-7), put back in order.
+inline std::uint64_t packBits(const Mask (&m)[kGroupsPerPack]) {
+  const __m256i bytes = _mm256_packs_epi16(_mm256_packs_epi32((__m256i)m[0], (__m256i)m[1]),
+                                           _mm256_packs_epi32((__m256i)m[2], (__m256i)m[3]));
+  const __m256i ordered = _mm256_permutevar8x32_epi32(bytes, _mm256_setr_epi32(0, 4, 1, 5, 2, 6, 3, 7));
+  return static_cast<std::uint32_t>(_mm256_movemask_epi8(ordered));
+}
 #include "detector_kernels.inl"
 }  // namespace avx2
 POLEGUARD_TARGET_END
@@ -415,9 +459,15 @@ inline int compressStore(i32 values, unsigned lanes, std::int32_t* out) {
   _mm512_storeu_si512(out, packed);
   return __builtin_popcount(lanes);
 }
-inline unsigned gtBits(f32 a, f32 b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
-inline unsigned geBits(f32 a, f32 b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
-inline unsigned leBits(f32 a, f32 b) { return _mm512_cmp_ps_mask(a, b, _CMP_LE_OQ); }
+using Mask = unsigned;  // the compare's 16 lane bits
+inline Mask gtMask(f32 a, f32 b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
+inline Mask geMask(f32 a, f32 b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
+inline Mask leMask(f32 a, f32 b) { return _mm512_cmp_ps_mask(a, b, _CMP_LE_OQ); }
+inline Mask maskAnd(Mask a, Mask b) { return a & b; }
+constexpr int kGroupsPerPack = 4;
+inline std::uint64_t packBits(const Mask (&m)[kGroupsPerPack]) {
+  return std::uint64_t{m[0]} | std::uint64_t{m[1]} << 16 | std::uint64_t{m[2]} << 32 | std::uint64_t{m[3]} << 48;
+}
 #include "detector_kernels.inl"
 }  // namespace avx512
 #pragma GCC diagnostic pop
@@ -474,11 +524,12 @@ void ObstacleDetector::detect(const DepthImage& frame, FrameDetection& out, std:
   pass.raw_rows = raw_rows_.data();
   pass.words = words_;
   pass.rows = rows_.data();
-  pass.column = column_index_.data();
+  for (int term = 0; term < kNumColumnTerms; ++term) pass.column_terms[term] = columnTerm(static_cast<ColumnTerm>(term));
   pass.mask_bits = mask_bits_.data();
   pass.live_bits = live_bits_.data();
-  pass.floor_runs = floor_runs_.data();
-  pass.floor_run_begin = floor_run_begin_.data();
+  pass.floor_run_keys = floor_run_keys_.data();
+  pass.floor_run_starts = floor_run_starts_.data();
+  pass.floor_run_of_word = floor_run_of_word_.data();
   pass.x_min = static_cast<float>(g.x_min_m / g.cell_size_m);
   pass.y_min = static_cast<float>(g.y_min_m / g.cell_size_m);
   pass.num_x = static_cast<float>(g.numX());
@@ -488,17 +539,17 @@ void ObstacleDetector::detect(const DepthImage& frame, FrameDetection& out, std:
   pass.pole_enable = params_.infinite_poles ? ~std::uint64_t{0} : 0;
   pass.pole_sources_in_blocks = params_.pole_min_block_px == 3;
   auto planes_of = [&](int row) {
-    std::uint64_t* base = planes_.data() + static_cast<std::size_t>(row) * kBitPlanesPerRow * words_;
-    auto plane = [&](int i) { return base + static_cast<std::size_t>(i) * words_; };
-    return detector_kernels::RowPlanes{plane(0), plane(1), plane(2), plane(3), plane(4), plane(5), plane(6)};
+    std::uint64_t* base = planes_.data() + static_cast<std::size_t>(row) * kBitPlanesPerRow * (words_ + 2);
+    auto plane = [&](int i) { return base + static_cast<std::size_t>(i) * (words_ + 2) + 1; };
+    std::uint64_t* any_pole_source = planes_.data() + 4 * kBitPlanesPerRow * static_cast<std::size_t>(words_ + 2) + row;
+    return detector_kernels::RowPlanes{plane(0), plane(1), plane(2), plane(3), plane(4), plane(5), plane(6), any_pole_source};
   };
   for (int row = 0; row < 3; ++row) pass.planes[row] = planes_of(row);
   pass.edge = planes_of(3);
-  pass.obstacle_keys = obstacle_keys_.data();
+  pass.start_bits = planes_.data() + 4 * kBitPlanesPerRow * static_cast<std::size_t>(words_ + 2) + 4 + 1;
   pass.floor_bits = row_bits_.data();
   pass.pole_bits = row_bits_.data() + words_ + 1;
-  pass.floor_before = row_ranks_.data();
-  pass.pole_before = row_ranks_.data() + words_ + 1;
+  pass.obstacle_keys = obstacle_keys_.data();
   pass.counts = out.counts.data();
   pass.classes_out = classes ? reinterpret_cast<std::uint8_t*>(classes->data()) : nullptr;
   static_assert(sizeof(PixelClass) == 1);

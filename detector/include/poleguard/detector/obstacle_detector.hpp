@@ -139,30 +139,26 @@ class ObstacleDetector {
   static constexpr int kMaxLanes = 16;
 
  public:
+  // Along a row, a . ray is linear in u: a row's value at u = 0 plus a column's term, the same in
+  // every row (see prepare).
   struct RowCoefficients {
-    float height0, height_du;    // n . ray = height0 + height_du * u
-    float forward0, forward_du;  // forward . ray / cell size
-    float left0, left_du;        // left . ray / cell size
+    float height0;   // n . ray = height0 + height_du * u
+    float forward0;  // forward . ray / cell size = forward0 + forward_du * u
+    float left0;     // left . ray / cell size = left0 + left_du * u
   };
-  // A run of pixels of one row whose rays meet the floor in one cell; a row's runs tile it, so each
-  // starts where the one before ends.
-  // Raw samples: per row and height threshold (-tau, tau, tau_h), a pixel is above it when
-  // sign * sample > a + b * u (see prepareEncoding).
+  // Per column u, each coefficient times u as the hot loop would compute it (float(coefficient * u)),
+  // padded with zeros to whole 64-pixel words and kMaxLanes beyond.
+  enum ColumnTerm { kHeightDu, kForwardDu, kLeftDu, kRawB0, kRawB1, kRawB2, kNumColumnTerms };
+  // Raw samples: per row and height threshold i (-tau, tau, tau_h), a pixel is above it when
+  // sign * sample > a[i] + b_i * u (see prepareEncoding; b_i * u is the column term kRawB0 + i).
   struct RawRowThresholds {
-    struct {
-      float a, b;
-    } threshold[3];
-  };
-  struct FloorRun {
-    // The run ends before pixel 64 * end_word + n, where end_bits has the n lowest bits set.
-    std::uint64_t end_bits;
-    std::int32_t end_word;
-    std::int32_t key;  // cell * kNumPixelClassSlots (the cell outside the grid for rays that miss it)
+    float a[3];
   };
 
  private:
   void prepare(const DepthImage& frame);
   void prepareEncoding(const DepthEncoding& encoding);
+  void fillColumnTerm(ColumnTerm term, float coefficient);
 
   DetectorParams params_;
   GroundPlane plane_;
@@ -174,23 +170,27 @@ class ObstacleDetector {
   int prepared_width_ = 0;
   int words_ = 0;  // 64-bit words of one bit a pixel in a row
   std::vector<RowCoefficients> rows_;
+  float height_du_ = 0.0f;  // n . ray's coefficient of u
   // Tables valid for prepared_encoding_ (and the above).
   std::optional<DepthEncoding> prepared_encoding_;
   std::pair<int, int> valid_samples_{1, 0};
   float raw_sign_[3] = {};
   float millimetre_limit_[3] = {};
   std::vector<RawRowThresholds> raw_rows_;
-  std::vector<float> column_index_;
-  std::vector<FloorRun> floor_runs_;
-  std::vector<int> floor_run_begin_;
+  std::vector<float> column_terms_;  // kNumColumnTerms tables of column_stride_ floats
+  std::size_t column_stride_ = 0;
+  float* columnTerm(ColumnTerm term) { return column_terms_.data() + term * column_stride_; }
+  // Floor runs: the pixels of a row whose rays meet the floor in one cell; a row's runs tile it.
+  std::vector<std::int32_t> floor_run_keys_;    // per run, in order: cell * kNumPixelClassSlots
+  std::vector<std::uint64_t> floor_run_starts_;  // words a row: bit u of word k set where a run starts at 64 k + u
+  std::vector<std::int32_t> floor_run_of_word_;  // words a row: the run holding pixel 64 k
   std::vector<std::uint64_t> mask_bits_;
   std::vector<std::uint64_t> live_bits_;
-  // Work space: bit planes of three rows and an edge row, obstacle keys of a row, one row's floor and
-  // pole bits and their running counts.
+  // Work space: bit planes of three rows and an edge row (each with a zero word before and after),
+  // one row's floor and pole bits, a row's obstacle keys.
   std::vector<std::uint64_t> planes_;
-  std::vector<std::int32_t> obstacle_keys_;
   std::vector<std::uint64_t> row_bits_;
-  std::vector<std::uint32_t> row_ranks_;
+  std::vector<std::int32_t> obstacle_keys_;
 };
 
 // Where a floor (or pole) pixel goes in the grid.
