@@ -396,42 +396,53 @@ TEST(ObstacleDetector, PoleCellsOfBothFloorRulesAgreeWithinACell) {
 
 // Every vector path this CPU runs (baseline, AVX2, AVX-512) against the baseline, on every real
 // frame of shared/data/real (raw 11-bit and millimetres, their own sizes), with the floor calibrated
-// in it (or a level one where none is found) and its calibration mask: counts, validity and every
-// pixel's class the same, bit for bit; with both pole rules (the paper's, and 3 x 3 blocks, the default).
+// in it (or a level one where none is found) and two masks: its calibration mask (which masks every
+// pixel with no reading in that frame, so no pole is raised) and its border only (poles raised):
+// counts, validity and every pixel's class the same, bit for bit; with both pole rules (the
+// paper's, and 3 x 3 blocks, the default).
 TEST(ObstacleDetector, EveryVectorPathIsBitIdenticalToTheBaselineOnEveryRealFrame) {
   const auto paths = ObstacleDetector::availableVectorPaths();
   ASSERT_FALSE(paths.empty());
   int compared = 0;
+  long poles_compared = 0;
   for (const RealFrame& real : realFrames()) {
     SCOPED_TRACE(real.name);
     const DepthImage frame = loadRealFrame(real);
     const CalibrationResult c = calibrate({frame}, CalibrationParams{});
     const GroundPlane plane = c.fit.acceptable() ? c.calibration.plane : GroundPlane{{0.0, -1.0, 0.0}, 1.0};
-    const CalibrationMask mask = c.fit.acceptable() ? c.calibration.mask : CalibrationMask::none(frame.width, frame.height);
-    for (const DetectorParams& params : {everyInvalidPixelRaisesPoles(), DetectorParams{}}) {
-      SCOPED_TRACE("pole_min_block_px " + std::to_string(params.pole_min_block_px));
-      ObstacleDetector baseline(params, plane, mask);
-      baseline.setVectorPath(ObstacleDetector::VectorPath::kBaseline);
-      FrameDetection expected;
-      std::vector<PixelClass> expected_classes;
-      baseline.detect(frame, expected, &expected_classes);
-      for (const auto path : paths) {
-        SCOPED_TRACE(toString(path));
-        ObstacleDetector detector(params, plane, mask);
-        detector.setVectorPath(path);
-        FrameDetection got;
-        std::vector<PixelClass> classes;
-        detector.detect(frame, got, &classes);
-        EXPECT_EQ(got.counts, expected.counts);
-        EXPECT_EQ(got.num_invalid, expected.num_invalid);
-        EXPECT_EQ(got.num_invalid_unmasked, expected.num_invalid_unmasked);
-        EXPECT_TRUE(classes == expected_classes) << "a pixel's class differs";
-        ++compared;
+    const CalibrationMask calibration_mask =
+        c.fit.acceptable() ? c.calibration.mask : CalibrationMask::none(frame.width, frame.height);
+    const CalibrationMask border_mask = CalibrationMask::borderFromFrames({frame}, 0.95, 0.3, 10.0);
+    for (const auto& [mask_name, mask] : {std::pair<const char*, const CalibrationMask&>{"calibration mask", calibration_mask},
+                                           std::pair<const char*, const CalibrationMask&>{"border mask", border_mask}}) {
+      for (const DetectorParams& params : {everyInvalidPixelRaisesPoles(), DetectorParams{}}) {
+        SCOPED_TRACE(std::string(mask_name) + ", pole_min_block_px " + std::to_string(params.pole_min_block_px));
+        ObstacleDetector baseline(params, plane, mask);
+        baseline.setVectorPath(ObstacleDetector::VectorPath::kBaseline);
+        FrameDetection expected;
+        std::vector<PixelClass> expected_classes;
+        baseline.detect(frame, expected, &expected_classes);
+        for (const auto path : paths) {
+          SCOPED_TRACE(toString(path));
+          ObstacleDetector detector(params, plane, mask);
+          detector.setVectorPath(path);
+          FrameDetection got;
+          std::vector<PixelClass> classes;
+          detector.detect(frame, got, &classes);
+          EXPECT_EQ(got.counts, expected.counts);
+          EXPECT_EQ(got.num_invalid, expected.num_invalid);
+          EXPECT_EQ(got.num_invalid_unmasked, expected.num_invalid_unmasked);
+          EXPECT_TRUE(classes == expected_classes) << "a pixel's class differs";
+          ++compared;
+        }
+        for (int cell = 0; cell <= expected.num_cells; ++cell) poles_compared += expected.count(cell, PixelClass::kPoleFloor);
       }
     }
   }
   EXPECT_GE(realFrames().size(), 10u);  // the shared data are there: the loop compared something
-  std::printf("%d comparisons: %zu real frames x 2 pole rules x %zu vector paths\n", compared, realFrames().size(), paths.size());
+  EXPECT_GT(poles_compared, 1000) << "the comparisons raised (almost) no pole";
+  std::printf("%d comparisons: %zu real frames x 2 masks x 2 pole rules x %zu vector paths; %ld pole pixels\n", compared,
+              realFrames().size(), paths.size(), poles_compared);
 }
 
 TEST(CalibrationMask, UnionOfNoReadingPixelsDilatedByOne) {
