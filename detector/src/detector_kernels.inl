@@ -1,6 +1,7 @@
 // The detector's per-row passes, included once per instruction set by obstacle_detector.cpp inside a
-// namespace that defines N (lanes), the vector types f32 and i32, and widenU16, signBits and
-// compressStore. Everything here is plain per-lane arithmetic, so every copy computes the same numbers.
+// namespace that defines N (lanes), the vector types f32 and i32, widenU16, signBits and compressStore,
+// and the lane masks: Mask, gtMask, geMask, leMask, maskAnd, and packBits (kGroupsPerPack groups' masks
+// to bits). Everything here is plain per-lane arithmetic, so every copy computes the same numbers.
 //
 // A row is classified into bit planes, one bit a pixel in 64-bit words: valid depth, and above -tau,
 // above tau and above tau_h. Every class is a combination of these, so counting a class over a
@@ -261,7 +262,7 @@ inline void finishRow(const FramePass& p, int v, const RowPlanes& above, const R
   std::uint64_t* floor = p.floor_bits;
   std::uint64_t* pole = p.pole_bits;
   std::uint64_t any_floor = 0, any_pole = 0;
-  if ((*above.any_pole_source | *row.any_pole_source | *below.any_pole_source) == 0 || p.pole_enable == 0) {
+  if ((*above.any_pole_source | *row.any_pole_source | *below.any_pole_source) == 0 || !p.infinite_poles) {
     for (int k = 0; k < words; ++k) {  // no source nearby: every floor-like pixel is floor
       any_floor |= floor[k] = row.above_minus_tau[k] & ~row.above_tau[k];
       pole[k] = 0;

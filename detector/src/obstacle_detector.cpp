@@ -14,6 +14,19 @@ namespace poleguard {
 
 namespace {
 constexpr int kBitPlanesPerRow = 7;  // the pointers of detector_kernels::RowPlanes
+constexpr int kPlaneRows = 4;        // three rows v % 3 and the edge row
+
+// The work space planes_: kPlaneRows x kBitPlanesPerRow planes, each a row's words with a zero word
+// before and after; then each row's any_pole_source word; then start_bits, with its zero words.
+struct PlaneLayout {
+  std::size_t plane_words;  // words + 2
+  std::size_t planes() const { return kPlaneRows * kBitPlanesPerRow * plane_words; }
+  std::size_t plane(int row, int i) const { return (static_cast<std::size_t>(row) * kBitPlanesPerRow + i) * plane_words + 1; }
+  std::size_t anyPoleSource(int row) const { return planes() + row; }
+  std::size_t startBits() const { return planes() + kPlaneRows + 1; }
+  std::size_t size() const { return planes() + kPlaneRows + plane_words; }
+};
+PlaneLayout planeLayout(int words) { return {static_cast<std::size_t>(words) + 2}; }
 }  // namespace
 
 int GridGeometry::numX() const { return static_cast<int>(std::lround((x_max_m - x_min_m) / cell_size_m)); }
@@ -263,12 +276,10 @@ void ObstacleDetector::prepare(const DepthImage& frame) {
   if (frame.width % 64 != 0) live_bits_.back() = (std::uint64_t{1} << (frame.width % 64)) - 1;
 
   // Work space: the planes of each of 3 rows and the edge row (which stays 0: no invalid pixel).
-  // Each plane has a zero word before and after it; then each row's any_pole_source, then start_bits.
-  planes_.assign(4 * kBitPlanesPerRow * static_cast<std::size_t>(words_ + 2) + 4 + (words_ + 2), 0);
+  planes_.assign(planeLayout(words_).size(), 0);
   row_bits_.assign(2 * static_cast<std::size_t>(words_ + 1), 0);
   obstacle_keys_.assign(frame.width + kMaxLanes, 0);
   prepared_intrinsics_ = k;
-  prepared_width_ = frame.width;
   prepared_encoding_.reset();
 }
 
@@ -320,7 +331,7 @@ struct FramePass {
   const std::int32_t* floor_run_of_word;
   float x_min, y_min, num_x, num_y, num_y_cells;  // grid in cells
   std::int32_t outside_cell;
-  std::uint64_t pole_enable;  // all ones, or 0 when infinite poles are off
+  bool infinite_poles;  // false: no pole is raised
   bool pole_sources_in_blocks;  // pole_min_block_px 3: sources are bottom rows of 3 x 3 invalid blocks
   RowPlanes planes[3];  // rows v % 3
   RowPlanes edge;       // above the first and below the last row: all floor, no invalid pixel
@@ -536,17 +547,17 @@ void ObstacleDetector::detect(const DepthImage& frame, FrameDetection& out, std:
   pass.num_y = static_cast<float>(g.numY());
   pass.num_y_cells = static_cast<float>(g.numY());
   pass.outside_cell = out.num_cells;
-  pass.pole_enable = params_.infinite_poles ? ~std::uint64_t{0} : 0;
+  pass.infinite_poles = params_.infinite_poles;
   pass.pole_sources_in_blocks = params_.pole_min_block_px == 3;
+  const PlaneLayout layout = planeLayout(words_);
   auto planes_of = [&](int row) {
-    std::uint64_t* base = planes_.data() + static_cast<std::size_t>(row) * kBitPlanesPerRow * (words_ + 2);
-    auto plane = [&](int i) { return base + static_cast<std::size_t>(i) * (words_ + 2) + 1; };
-    std::uint64_t* any_pole_source = planes_.data() + 4 * kBitPlanesPerRow * static_cast<std::size_t>(words_ + 2) + row;
-    return detector_kernels::RowPlanes{plane(0), plane(1), plane(2), plane(3), plane(4), plane(5), plane(6), any_pole_source};
+    auto plane = [&](int i) { return planes_.data() + layout.plane(row, i); };
+    return detector_kernels::RowPlanes{plane(0), plane(1), plane(2), plane(3), plane(4), plane(5), plane(6),
+                                       planes_.data() + layout.anyPoleSource(row)};
   };
   for (int row = 0; row < 3; ++row) pass.planes[row] = planes_of(row);
   pass.edge = planes_of(3);
-  pass.start_bits = planes_.data() + 4 * kBitPlanesPerRow * static_cast<std::size_t>(words_ + 2) + 4 + 1;
+  pass.start_bits = planes_.data() + layout.startBits();
   pass.floor_bits = row_bits_.data();
   pass.pole_bits = row_bits_.data() + words_ + 1;
   pass.obstacle_keys = obstacle_keys_.data();
