@@ -12,6 +12,7 @@ box:                           # the box looked at, ground frame (x forward, y l
 # linear_accel_mps2: 0.6
 # angular_accel_radps2: 6.0
 # min_avoid_angular_radps: 0.5 # an obstacle dead ahead still turns the robot (high_speed: 1.5)
+# in_place_turn_discount: 0.0  # a turning wish the guard refuses: turning in place its way comes this much nearer (high_speed: 1.0)
 angular_gain_per_s: 6.0        # c2: |w| = c2 * |angle of the occupied cells' centroid|, away from it
 stop_distance_m: 0.3           # v = c1 (d - this): at rest this far from the nearest cell (0: the paper's v = c1 d)
 turn_side_look_m: 1.5          # a turn goes away from the occupied cells this far around (0: the box's, the paper)

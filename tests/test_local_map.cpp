@@ -263,5 +263,40 @@ TEST(MotionCheck, CandidatesStartAtTheWishAndEndAtHoldingStill) {
   EXPECT_TRUE(has(-0.1, 0.0));
 }
 
+// The wish (0.31 m/s, 1.5 rad/s left) cannot be had. Without a discount, the nearest is driving on
+// slower while turning the same way: 2 * (0.31 - 0.217) / 0.8 = 0.23 for (0.217, 1.5) against
+// 2 * 0.31 / 0.8 = 0.775 for turning in place at 1.5. A discount of 1.0 puts turning in place the
+// wish's way (0.775 - 1.0 < 0) before anything that still drives on; never the other way.
+TEST(MotionCheck, ADiscountPutsTurningInPlaceTheWishsWayFirst) {
+  auto firstInPlace = [](const std::vector<Candidate>& c) {
+    for (std::size_t i = 0; i < c.size(); ++i)
+      if (c[i].linear_mps == 0.0 && c[i].angular_radps != 0.0) return i;
+    return c.size();
+  };
+  const auto plain = candidatesNear(0.31, 1.5, 0.8, 5.6, 0.1);
+  EXPECT_DOUBLE_EQ(plain.front().linear_mps, 0.31);
+  EXPECT_GT(plain[1].linear_mps, 0.0);
+  EXPECT_GT(firstInPlace(plain), 5u);
+
+  const auto discounted = candidatesNear(0.31, 1.5, 0.8, 5.6, 0.1, 0.0, 1.0);
+  EXPECT_DOUBLE_EQ(discounted.front().linear_mps, 0.0);  // before the wish itself: the wish is not had
+  EXPECT_DOUBLE_EQ(discounted.front().angular_radps, 1.5);
+  for (std::size_t i = 0; i < 6; ++i) {
+    if (discounted[i].linear_mps == 0.0) {
+      EXPECT_GT(discounted[i].angular_radps, 0.0) << i;
+    }
+  }
+  // Turning right in place, against the wish, gets no discount.
+  std::size_t right = 0;
+  while (right < discounted.size() && !(discounted[right].linear_mps == 0.0 && discounted[right].angular_radps < 0.0)) ++right;
+  std::size_t right_plain = 0;
+  while (right_plain < plain.size() && !(plain[right_plain].linear_mps == 0.0 && plain[right_plain].angular_radps < 0.0)) ++right_plain;
+  ASSERT_LT(right, discounted.size());
+  EXPECT_GE(right, right_plain);
+  // A wish that does not turn gets no discount either.
+  const auto straight = candidatesNear(0.5, 0.0, 0.8, 5.6, 0.1, 0.0, 1.0);
+  EXPECT_GT(firstInPlace(straight), 5u);
+}
+
 }  // namespace
 }  // namespace poleguard

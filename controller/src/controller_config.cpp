@@ -19,6 +19,12 @@ ControllerParams speedProfile(const std::string& name) {
     // 1000-1019, all families, 30 s: 52.6 % of top speed at 0.5, 56.9 % at 1.5 (corridor, clutter
     // and crowd: 48.5 % at 1.5, 55.4 % at 2.5, but at 2.5 the suite's crowd_9 turned into a person).
     p.min_avoid_angular_radps = 1.5;
+    // A turning wish the guard refuses (a front corner at the inner corner of a bend, a box's edge):
+    // driving on slower while turning was the nearest candidate, and it brought the corner nearer
+    // until only backing off was left. Turning in place the wish's way first: tuning seeds
+    // 1000-1019, all families, 30 s: 60.4 % of top speed against 56.9 %, 3 contacts against 4
+    // (clutter 51.7 % against 43.8 %, corridor 39.6 % against 42.8 %).
+    p.in_place_turn_discount = 1.0;
     return p;
   }
   throw std::invalid_argument("unknown speed profile '" + name + "' (normal, high_speed)");
@@ -101,6 +107,7 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     m.finish();
   }
   p.trapped_after_s = r.getInRange("trapped_after_s", p.trapped_after_s, 0.0, 60.0);
+  p.in_place_turn_discount = r.getInRange("in_place_turn_discount", p.in_place_turn_discount, 0.0, 5.0);
   p.escape_turn_radps = r.getInRange("escape_turn_radps", p.escape_turn_radps, 0.1, 10.0);
   p.frame_period_s = r.getInRange("frame_period_s", p.frame_period_s, 0.001, 1.0);
   p.odometry_max_age_s = r.getInRange("odometry_max_age_s", p.odometry_max_age_s, 0.0, 5.0);

@@ -87,7 +87,7 @@ SweepVerdict checkSweep(const LocalMap& map, const Pose2& centre, double v_now, 
 }
 
 std::vector<Candidate> candidatesNear(double wish_v, double wish_w, double max_v, double max_w, double backoff_v,
-                                      double creep_v) {
+                                      double creep_v, double in_place_turn_discount) {
   std::vector<Candidate> out;
   // A wish to turn in place that cannot be had may be had by creeping forward out of where it is.
   if (wish_v == 0.0 && creep_v > 0.0)
@@ -117,6 +117,7 @@ std::vector<Candidate> candidatesNear(double wish_v, double wish_w, double max_v
     if (c.linear_mps < 0.0) cost += 1.5;
     if (c.linear_mps == 0.0 && c.angular_radps == 0.0) cost += 4.0;  // holding still is the last resort
     if (wish_v == 0.0 && c.linear_mps > 0.0) cost += 0.75;           // after turning in place either way
+    if (wish_w != 0.0 && c.linear_mps == 0.0 && c.angular_radps * wish_w > 0.0) cost -= in_place_turn_discount;
     return cost;
   };
   std::stable_sort(out.begin(), out.end(), [&](const Candidate& a, const Candidate& b) { return cost(a) < cost(b); });

@@ -42,6 +42,6 @@ struct Candidate {
 // turning in place either way, backing straight; for a wish to turn in place, with creep_v > 0, also
 // creeping forward at creep_v (not while blind: what filled the image is just ahead).
 std::vector<Candidate> candidatesNear(double wish_v, double wish_w, double max_v, double max_w, double backoff_v,
-                                      double creep_v = 0.0);
+                                      double creep_v = 0.0, double in_place_turn_discount = 0.0);
 
 }  // namespace poleguard
