@@ -12,7 +12,6 @@ box:                           # the box looked at, ground frame (x forward, y l
 # linear_accel_mps2: 0.6
 # angular_accel_radps2: 6.0
 # min_avoid_angular_radps: 0.5 # an obstacle dead ahead still turns the robot (high_speed: 1.5)
-# in_place_turn_discount: 0.0  # a turning wish the guard refuses: turning in place its way comes this much nearer (high_speed: 1.0)
 angular_gain_per_s: 6.0        # c2: |w| = c2 * |angle of the occupied cells' centroid|, away from it
 stop_distance_m: 0.3           # v = c1 (d - this): at rest this far from the nearest cell (0: the paper's v = c1 d)
 turn_side_look_m: 1.5          # a turn goes away from the occupied cells this far around (0: the box's, the paper)
@@ -40,6 +39,7 @@ motion_check:                  # a command's sweep: as now for the latency, the 
   commit_s: 0.3
   linear_decel_mps2: 1.0
 trapped_after_s: 1.5           # nothing admissible this long: turn in place through unseen (never occupied) space
+in_place_turn_discount: 0.0    # a turning wish the guard refuses: turning in place its way comes this much nearer (1.0: faster, met more people)
 escape_turn_radps: 1.5         # the check's turns in place (out of a nook: back off, then turn) go this fast
 near_memory:                   # the footprint (also the map's); without the map: cells seen near the robot lately
   centre_behind_sensor_m: 0.22 # the robot's turning centre, behind the sensor (the simulator's robot)

@@ -76,7 +76,7 @@ TEST(ControllerConfig, ProfilesGiveThePaperSpeedsAndKeysOverrideThem) {
   EXPECT_EQ(normal.law.min_avoid_angular_radps, 0.5);
   EXPECT_EQ(fast.law.min_avoid_angular_radps, 1.5);
   EXPECT_EQ(normal.law.in_place_turn_discount, 0.0);
-  EXPECT_EQ(fast.law.in_place_turn_discount, 1.0);
+  EXPECT_EQ(fast.law.in_place_turn_discount, 0.0);
   const ControllerConfig tuned =
       loadControllerConfig(ConfigReader::fromString("profile: high_speed\nmax_linear_mps: 0.5\n"));
   EXPECT_EQ(tuned.law.max_linear_mps, 0.5);

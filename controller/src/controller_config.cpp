@@ -19,12 +19,6 @@ ControllerParams speedProfile(const std::string& name) {
     // 1000-1019, all families, 30 s: 52.6 % of top speed at 0.5, 56.9 % at 1.5 (corridor, clutter
     // and crowd: 48.5 % at 1.5, 55.4 % at 2.5, but at 2.5 the suite's crowd_9 turned into a person).
     p.min_avoid_angular_radps = 1.5;
-    // A turning wish the guard refuses (a front corner at the inner corner of a bend, a box's edge):
-    // driving on slower while turning was the nearest candidate, and it brought the corner nearer
-    // until only backing off was left. Turning in place the wish's way first: tuning seeds
-    // 1000-1019, all families, 30 s: 60.4 % of top speed against 56.9 %, 3 contacts against 4
-    // (clutter 51.7 % against 43.8 %, corridor 39.6 % against 42.8 %).
-    p.in_place_turn_discount = 1.0;
     return p;
   }
   throw std::invalid_argument("unknown speed profile '" + name + "' (normal, high_speed)");

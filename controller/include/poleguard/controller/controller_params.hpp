@@ -22,8 +22,9 @@ struct ControllerParams {
   double angular_gain_per_s = 6.0;   // c2: |w| = c2 * |angle of the occupied cells' centroid|
   double min_avoid_angular_radps = 0.5;  // an obstacle dead ahead still turns the robot (high_speed: 1.5)
   // The guard's choice instead of a turning wish it cannot have: turning in place the wish's way
-  // counts as this much nearer to the wish (0: speed lost weighs as much as anything; high_speed: 1.0,
-  // before anything that still drives on).
+  // counts as this much nearer to the wish (0, the default: speed lost weighs as much as anything;
+  // 1.0: before anything that still drives on). At high_speed 1.0 was faster (60.6 % of the top
+  // speed on seeds 2400-2499) but met more people (crowd and mixed: 15 contacts against 9 at 0).
   double in_place_turn_discount = 0.0;
   // Which way to turn, when a turn starts: away from the centroid of the occupied cells up to this far
   // ahead and to each side (the box included), so that the robot does not turn into a wall it drives
