@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "poleguard/controller/controller.hpp"
@@ -268,15 +269,16 @@ TEST(MotionCheck, CandidatesStartAtTheWishAndEndAtHoldingStill) {
 // 2 * 0.31 / 0.8 = 0.775 for turning in place at 1.5. A discount of 1.0 puts turning in place the
 // wish's way (0.775 - 1.0 < 0) before anything that still drives on; never the other way.
 TEST(MotionCheck, ADiscountPutsTurningInPlaceTheWishsWayFirst) {
-  auto firstInPlace = [](const std::vector<Candidate>& c) {
-    for (std::size_t i = 0; i < c.size(); ++i)
-      if (c[i].linear_mps == 0.0 && c[i].angular_radps != 0.0) return i;
-    return c.size();
+  // Where the first candidate that `is` stands (the list's size when there is none).
+  auto firstWhere = [](const std::vector<Candidate>& c, auto is) {
+    return static_cast<std::size_t>(std::find_if(c.begin(), c.end(), is) - c.begin());
   };
+  auto inPlace = [](const Candidate& k) { return k.linear_mps == 0.0 && k.angular_radps != 0.0; };
+  auto inPlaceRight = [](const Candidate& k) { return k.linear_mps == 0.0 && k.angular_radps < 0.0; };
   const auto plain = candidatesNear(0.31, 1.5, 0.8, 5.6, 0.1);
   EXPECT_DOUBLE_EQ(plain.front().linear_mps, 0.31);
   EXPECT_GT(plain[1].linear_mps, 0.0);
-  EXPECT_GT(firstInPlace(plain), 5u);
+  EXPECT_GT(firstWhere(plain, inPlace), 5u);
 
   const auto discounted = candidatesNear(0.31, 1.5, 0.8, 5.6, 0.1, 0.0, 1.0);
   EXPECT_DOUBLE_EQ(discounted.front().linear_mps, 0.0);  // before the wish itself: the wish is not had
@@ -287,15 +289,11 @@ TEST(MotionCheck, ADiscountPutsTurningInPlaceTheWishsWayFirst) {
     }
   }
   // Turning right in place, against the wish, gets no discount.
-  std::size_t right = 0;
-  while (right < discounted.size() && !(discounted[right].linear_mps == 0.0 && discounted[right].angular_radps < 0.0)) ++right;
-  std::size_t right_plain = 0;
-  while (right_plain < plain.size() && !(plain[right_plain].linear_mps == 0.0 && plain[right_plain].angular_radps < 0.0)) ++right_plain;
-  ASSERT_LT(right, discounted.size());
-  EXPECT_GE(right, right_plain);
+  ASSERT_LT(firstWhere(discounted, inPlaceRight), discounted.size());
+  EXPECT_GE(firstWhere(discounted, inPlaceRight), firstWhere(plain, inPlaceRight));
   // A wish that does not turn gets no discount either.
   const auto straight = candidatesNear(0.5, 0.0, 0.8, 5.6, 0.1, 0.0, 1.0);
-  EXPECT_GT(firstInPlace(straight), 5u);
+  EXPECT_GT(firstWhere(straight, inPlace), 5u);
 }
 
 }  // namespace
