@@ -60,6 +60,75 @@ TEST(LocalMap, AnObstacleIsClearedOnlyByItsFloorSeenAgainNotByTime) {
   EXPECT_EQ(map.at(1.2825, 0.0625), MapCell::kObstacle);
 }
 
+GridView gridAt(std::int64_t utime, GridView g) {
+  g.utime = utime;
+  return g;
+}
+
+// Floor seen everywhere at t = 0; at 0.1 s grid cells (8..9, 20..21) hold an obstacle and nothing
+// else is seen (what a frame sees as floor then is not where the one who came went). They cover
+// odometry x [1.22, 1.47), y [0, 0.25); the 4 x 5 map cells wholly on them, x [1.25, 1.45), had their
+// floor seen: something came there, one sighting at their mean (1.35, 0.125). The map cells the grid
+// cells cover only in part are marked occupied but are no arrival (the edge of a wall's grid cell
+// takes in the floor beside it).
+TEST(LocalMap, SomethingSeenWhereItsFloorWasIsAMoverThatMayBeAnywhereItCouldWalkTo) {
+  LocalMapParams p = bare();
+  p.mover_speed_mps = 1.0;
+  p.mover_reach_m = 0.15;
+  p.mover_reach_max_m = 0.8;
+  p.mover_memory_s = 3.0;
+  p.mover_min_cells = 3;
+  p.mover_bin_m = 0.25;
+  auto seen = [&](LocalMap& map) {
+    map.update(gridAt(0, gridOf(kFloor)), {}, false);
+    map.update(gridAt(100'000, gridOf(0, {{8, 20}, {8, 21}, {9, 20}, {9, 21}})), {}, false);
+  };
+  LocalMap map(p, Footprint{});
+  seen(map);
+  ASSERT_EQ(map.moverSightings().size(), 1u);
+  EXPECT_NEAR(map.moverSightings()[0].x, 1.35, 1e-9);
+  EXPECT_NEAR(map.moverSightings()[0].y, 0.125, 1e-9);
+  EXPECT_EQ(map.at(1.235, 0.125), MapCell::kObstacle);
+  // Nothing seen since. At 0.6 s the reach is 0.15 + 0.5 = 0.65 m: (1.325, 0.575) is 0.45 m from the
+  // sighting, (1.325, 0.825) 0.70 m.
+  map.update(gridAt(600'000, gridOf(0)), {}, false);
+  EXPECT_TRUE(map.mayHoldMover(1.325, 0.575));
+  EXPECT_FALSE(map.mayHoldMover(1.325, 0.825));
+  EXPECT_FALSE(map.mayHoldMover(0.0, 0.0));  // the robot stands there
+  // Moving at 0.8 m/s its stopping sweep (to 0.98 m) enters that floor: blocked as possibly walked into.
+  MotionCheckParams check;
+  EXPECT_EQ(checkSweep(map, {}, 0.8, 0.0, 0.8, 0.0, check).blocker, Blocker::kMover);
+  EXPECT_TRUE(checkSweep(map, {}, 0.8, 0.0, 0.8, 0.0, check, true).ok());  // a trapped robot's last resort
+  // At 2.1 s the reach is at its most, 0.8 m; at 3.2 s the sighting is 3.1 s old and forgotten.
+  map.update(gridAt(2'100'000, gridOf(0)), {}, false);
+  EXPECT_TRUE(map.mayHoldMover(1.325, 0.875));   // 0.75 m
+  EXPECT_FALSE(map.mayHoldMover(1.325, 0.975));  // 0.85 m
+  map.update(gridAt(3'200'000, gridOf(0)), {}, false);
+  EXPECT_TRUE(map.moverSightings().empty());
+  EXPECT_FALSE(map.mayHoldMover(1.325, 0.575));
+  // Floor seen again after the sighting is evidence: nothing came there.
+  LocalMap again(p, Footprint{});
+  seen(again);
+  again.update(gridAt(600'000, gridOf(kFloor, {{8, 20}, {8, 21}, {9, 20}, {9, 21}})), {}, false);
+  EXPECT_FALSE(again.mayHoldMover(1.325, 0.575));
+  EXPECT_EQ(again.moverSightings().size(), 1u);  // the obstacle stays where it was: no new arrival
+}
+
+TEST(LocalMap, AnObstacleFirstSeenOnUnseenFloorOrWithMoversOffIsNoSighting) {
+  LocalMapParams p = bare();
+  p.mover_speed_mps = 1.0;
+  LocalMap map(p, Footprint{});
+  map.update(gridAt(0, gridOf(kFloor, {{8, 20}, {8, 21}, {9, 20}, {9, 21}})), {}, false);  // a wall
+  map.update(gridAt(100'000, gridOf(kFloor, {{8, 20}, {8, 21}, {9, 20}, {9, 21}})), {}, false);
+  EXPECT_TRUE(map.moverSightings().empty());
+  LocalMap off(bare(), Footprint{});  // mover_speed_mps 0
+  off.update(gridAt(0, gridOf(kFloor)), {}, false);
+  off.update(gridAt(100'000, gridOf(0, {{8, 20}, {8, 21}, {9, 20}, {9, 21}})), {}, false);
+  EXPECT_TRUE(off.moverSightings().empty());
+  off.update(gridAt(600'000, gridOf(0)), {}, false);
+  EXPECT_FALSE(off.mayHoldMover(1.325, 0.575));
+}
+
 // A map cell is its floor seen only when the whole of it lies on grid cells that saw floor. With the
 // robot at x = 0.01 the grid's row 7 covers odometry x [1.105, 1.23) and row 8 [1.23, 1.355): the
 // map cell x [1.20, 1.25) lies 3 cm on row 7 and 2 cm on row 8.
@@ -128,6 +197,53 @@ TEST(LocalMap, NearFloorIsAssumedFreeOnlyInAFrameThatIsNotBlind) {
   EXPECT_EQ(blind.at(0.72, 0.0), MapCell::kUnknown);
   EXPECT_EQ(clear.at(0.72, 0.0), MapCell::kFree);
   EXPECT_EQ(clear.at(0.72, 0.6), MapCell::kUnknown);  // out of view and beside the footprint's way
+}
+
+// The camera's floor from 0.6 m on, as a frame sees it: nothing nearer. With `wedge`, nothing either
+// within 12 degrees of straight ahead out to 1.5 m: something within the camera's minimum range there.
+GridView floorFromCamera(bool wedge) {
+  GridView g = gridOf(0);
+  for (int ix = 0; ix < g.num_x; ++ix)
+    for (int iy = 0; iy < g.num_y; ++iy) {
+      const double gx = (ix + 0.5) * g.cell_size_m, gy = g.y_min_m + (iy + 0.5) * g.cell_size_m;
+      const double range = std::hypot(gx, gy);
+      const bool hidden = wedge && std::abs(std::atan2(gy, gx)) < 12.0 * M_PI / 180.0 && range < 1.5;
+      if (range >= 0.6 && !hidden) g.cells[static_cast<std::size_t>(ix) * g.num_y + iy] = kFloor;
+    }
+  return g;
+}
+
+TEST(LocalMap, NearFloorIsNotAssumedFreeOnABearingWhereTheImageSawNothingNear) {
+  // A grid cell counts for the bearings its corners span (at 0.65 m, 7.8 degrees either side of its
+  // centre): straight ahead the nearest corner of a floor cell is past 1.4 m; 20 degrees off, about 0.5 m.
+  const std::vector<double> open = nearestSeenByBearing(floorFromCamera(false));
+  const std::vector<double> hidden = nearestSeenByBearing(floorFromCamera(true));
+  const auto bin = [](double deg) { return static_cast<std::size_t>((deg * M_PI / 180.0 + kBearingSpanRad / 2) / kBearingBinRad); };
+  EXPECT_LT(open[bin(0.0)], 0.7);
+  EXPECT_GT(hidden[bin(0.0)], 1.3);
+  EXPECT_LT(hidden[bin(20.0)], 0.7);
+  EXPECT_EQ(open.size(), 60u);
+  LocalMapParams p = bare();
+  p.near_clear_range_m = 0.8;
+  p.hidden_near_view_unknown = true;
+  LocalMap needs(p, Footprint{}), open_view(p, Footprint{});
+  needs.update(floorFromCamera(true), {0.0, 0.0, 0.0}, false);
+  open_view.update(floorFromCamera(false), {0.0, 0.0, 0.0}, false);
+  // 0.4 m from the sensor (0.22 m ahead of the centre), straight on and 20 degrees left.
+  EXPECT_EQ(needs.at(0.62, 0.0), MapCell::kUnknown);
+  EXPECT_EQ(needs.at(0.596, 0.137), MapCell::kFree);
+  EXPECT_EQ(open_view.at(0.62, 0.0), MapCell::kFree);
+  // Floor seen free before is unknown once hidden so.
+  needs.update(floorFromCamera(false), {-0.2, 0.0, 0.0}, false);
+  needs.update(floorFromCamera(false), {0.0, 0.0, 0.0}, false);
+  ASSERT_EQ(needs.at(0.62, 0.0), MapCell::kFree);
+  needs.update(floorFromCamera(true), {0.0, 0.0, 0.0}, false);
+  EXPECT_EQ(needs.at(0.62, 0.0), MapCell::kUnknown);
+  EXPECT_EQ(needs.at(0.596, 0.137), MapCell::kFree);
+  p.hidden_near_view_unknown = false;  // as before: nothing in the image says what is not there
+  LocalMap assumed(p, Footprint{});
+  assumed.update(floorFromCamera(true), {0.0, 0.0, 0.0}, false);
+  EXPECT_EQ(assumed.at(0.62, 0.0), MapCell::kFree);
 }
 
 // The turning circle (radius hypot(0.25, 0.25) + 0.1 = 0.454 m) is assumed free in a frame that is

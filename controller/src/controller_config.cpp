@@ -87,6 +87,13 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     l.turning_disc_free = m.get<bool>("turning_disc_free", l.turning_disc_free);
     l.turning_disc_ahead_free = m.get<bool>("turning_disc_ahead_free", l.turning_disc_ahead_free);
     l.near_clear_in_front = m.get<bool>("near_clear_in_front", l.near_clear_in_front);
+    l.hidden_near_view_unknown = m.get<bool>("hidden_near_view_unknown", l.hidden_near_view_unknown);
+    l.mover_speed_mps = m.getInRange("mover_speed_mps", l.mover_speed_mps, 0.0, 5.0);
+    l.mover_reach_m = m.getInRange("mover_reach_m", l.mover_reach_m, 0.0, 2.0);
+    l.mover_reach_max_m = m.getInRange("mover_reach_max_m", l.mover_reach_max_m, 0.0, 5.0);
+    l.mover_memory_s = m.getInRange("mover_memory_s", l.mover_memory_s, 0.0, 30.0);
+    l.mover_min_cells = m.getIntInRange("mover_min_cells", l.mover_min_cells, 1, 1000);
+    l.mover_bin_m = m.getInRange("mover_bin_m", l.mover_bin_m, 0.05, 2.0);
     p.law_sees_map = m.get<bool>("law_sees_map", p.law_sees_map);
     if (l.recentre_after_m > l.resolution_m * l.size_cells / 4) m.fail("recentre_after_m", "must be at most a quarter of the window's side");
     m.finish();

@@ -59,6 +59,8 @@ LocalMap::LocalMap(LocalMapParams params, Footprint footprint) : params_(params)
   cells_.assign(n, MapCell::kUnknown);
   confidence_.assign(n, 0);
   touched_.assign(n, 0);
+  floor_seen_us_.assign(n, kNever);
+  may_hold_mover_.assign(n, 0);
 }
 
 long LocalMap::indexOf(double x, double y) const {
@@ -70,6 +72,11 @@ long LocalMap::indexOf(double x, double y) const {
 MapCell LocalMap::at(double x, double y) const {
   const long k = indexOf(x, y);
   return k < 0 ? MapCell::kUnknown : cells_[static_cast<std::size_t>(k)];
+}
+
+bool LocalMap::mayHoldMover(double x, double y) const {
+  const long k = indexOf(x, y);
+  return k >= 0 && may_hold_mover_[static_cast<std::size_t>(k)] != 0;
 }
 
 std::size_t LocalMap::count(MapCell kind) const { return static_cast<std::size_t>(std::count(cells_.begin(), cells_.end(), kind)); }
@@ -86,6 +93,7 @@ void LocalMap::recentre(const Pose2& centre) {
   const long di = want_i - origin_i_, dj = want_j - origin_j_;
   std::vector<MapCell> cells(cells_.size(), MapCell::kUnknown);
   std::vector<std::uint8_t> confidence(cells_.size(), 0);
+  std::vector<std::int64_t> floor_seen(cells_.size(), kNever);
   if (started_)
     for (int i = 0; i < n; ++i) {
       const long oi = i + di;
@@ -96,10 +104,13 @@ void LocalMap::recentre(const Pose2& centre) {
         const auto from = static_cast<std::size_t>(oi * n + oj), to = static_cast<std::size_t>(i) * n + j;
         cells[to] = cells_[from];
         confidence[to] = confidence_[from];
+        floor_seen[to] = floor_seen_us_[from];
       }
     }
   cells_.swap(cells);
   confidence_.swap(confidence);
+  floor_seen_us_.swap(floor_seen);
+  std::fill(may_hold_mover_.begin(), may_hold_mover_.end(), 0);
   std::fill(touched_.begin(), touched_.end(), 0u);
   origin_i_ = want_i;
   origin_j_ = want_j;
@@ -117,7 +128,7 @@ void LocalMap::markDisc(const Pose2& centre, double radius, MapCell kind, bool o
     }
 }
 
-void LocalMap::markFootprint(const Pose2& centre) {
+void LocalMap::markFootprint(const Pose2& centre, std::int64_t now_us) {
   const double res = params_.resolution_m, c = std::cos(centre.theta), s = std::sin(centre.theta);
   for (double bx = -footprint_.half_length_m; bx <= footprint_.half_length_m; bx += res / 2)
     for (double by = -footprint_.half_width_m; by <= footprint_.half_width_m; by += res / 2) {
@@ -125,6 +136,7 @@ void LocalMap::markFootprint(const Pose2& centre) {
       if (k < 0) continue;
       cells_[static_cast<std::size_t>(k)] = MapCell::kDriven;
       confidence_[static_cast<std::size_t>(k)] = 0;
+      floor_seen_us_[static_cast<std::size_t>(k)] = now_us;  // nothing else stands where the robot does
     }
 }
 
@@ -155,6 +167,8 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
     }
   }
   ++frame_;
+  const std::int64_t now_us = grid.utime;
+  const bool movers = params_.mover_speed_mps > 0.0;
   const GridPlacement placed(grid, centre, footprint_.centre_behind_origin_m, params_.resolution_m);
   auto forEachPoint = [&](int ix, int iy, auto&& visit) {
     placed.forEachSample(ix, iy, [&](double x, double y) {
@@ -165,17 +179,19 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
   // Whether the whole of map cell k lies on grid cells that saw floor and nothing on it: only then is
   // its floor seen. A cell on the edge of an obstacle's grid cell, or of space the grid did not see,
   // is neither freed nor cleared by the floor beside it (that eroded the near face of a box).
-  auto wholeCellIsFloor = [&](std::size_t k) {
+  auto wholeCellIs = [&](std::size_t k, bool floor) {
     const double res = params_.resolution_m, inset = 0.01 * res;
     const auto n = static_cast<std::size_t>(params_.size_cells);
     const double x0 = (origin_i_ + static_cast<long>(k / n)) * res, y0 = (origin_j_ + static_cast<long>(k % n)) * res;
     for (const double x : {x0 + inset, x0 + res - inset})
       for (const double y : {y0 + inset, y0 + res - inset}) {
         const auto flags = placed.flagsAt(x, y);
-        if (!flags || !(*flags & kCellFloor) || (*flags & kCellOccupied)) return false;
+        if (!flags) return false;
+        if (floor ? (!(*flags & kCellFloor) || (*flags & kCellOccupied)) : !(*flags & kCellOccupied)) return false;
       }
     return true;
   };
+  auto wholeCellIsFloor = [&](std::size_t k) { return wholeCellIs(k, true); };
   // Floor first, obstacles second: a map cell that straddles both in one frame stays occupied.
   for (int ix = 0; ix < grid.num_x; ++ix)
     for (int iy = 0; iy < grid.num_y; ++iy) {
@@ -184,14 +200,20 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
       forEachPoint(ix, iy, [&](std::size_t k) {
         MapCell& cell = cells_[k];
         if (cell == MapCell::kUnknown) {
-          if (wholeCellIsFloor(k)) cell = MapCell::kFree;
+          if (wholeCellIsFloor(k)) {
+            cell = MapCell::kFree;
+            floor_seen_us_[k] = now_us;
+          }
         } else if (occupied(cell) && touched_[k] != frame_ && wholeCellIsFloor(k)) {
           touched_[k] = frame_;
           if (confidence_[k] > 0) --confidence_[k];
           if (confidence_[k] == 0) cell = MapCell::kFree;
+        } else if (movers && !occupied(cell) && floor_seen_us_[k] != now_us && wholeCellIsFloor(k)) {
+          floor_seen_us_[k] = now_us;
         }
       });
     }
+  std::vector<std::size_t> arrivals;
   const auto full = static_cast<std::uint8_t>(std::clamp(params_.clear_after_frames, 1, 255));
   for (int ix = 0; ix < grid.num_x; ++ix)
     for (int iy = 0; iy < grid.num_y; ++iy) {
@@ -199,6 +221,11 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
       if (!(flags & kCellOccupied)) continue;
       const MapCell kind = (flags & kCellObstacle) ? MapCell::kObstacle : MapCell::kPole;
       forEachPoint(ix, iy, [&](std::size_t k) {
+        // Wholly on occupied grid cells: not the edge of a grid cell that also holds the floor beside
+        // an obstacle (seen from a step further on, a wall's cell takes in floor seen before).
+        if (movers && !occupied(cells_[k]) && floor_seen_us_[k] != kNever && floor_seen_us_[k] < now_us &&
+            wholeCellIs(k, false))
+          arrivals.push_back(k);
         if (cells_[k] != MapCell::kObstacle) cells_[k] = kind;  // an obstacle seen is not downgraded to a pole
         confidence_[k] = full;
         touched_[k] = frame_;
@@ -215,6 +242,14 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
   if (!blind) {
     // Unknown floor just ahead, in view or in front of the footprint, nearer than the camera's floor.
     const double r = params_.near_clear_range_m, res = params_.resolution_m;
+    const std::vector<double> nearest_seen = nearestSeenByBearing(grid);
+    const double seen_within = r + grid.cell_size_m;
+    auto bearingSeenNear = [&](double gx, double gy) {
+      if (!params_.hidden_near_view_unknown) return true;
+      const double bearing = std::atan2(gy, gx);
+      const auto bin = static_cast<long>(std::floor((bearing + kBearingSpanRad / 2) / kBearingBinRad));
+      return bin >= 0 && bin < static_cast<long>(nearest_seen.size()) && nearest_seen[static_cast<std::size_t>(bin)] <= seen_within;
+    };
     const double half_w = footprint_.half_width_m + 2 * res;
     for (double gx = res / 2; gx <= r; gx += res / 2)
       for (double gy = -r; gy <= r; gy += res / 2) {
@@ -222,10 +257,92 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
         const bool in_front = (params_.near_clear_in_front || (first_frame && params_.start_disc_free)) && std::abs(gy) <= half_w;
         if (!(in_view || in_front) || gx * gx + gy * gy > r * r) continue;
         const long k = indexOf(placed.odometryX(gx, gy), placed.odometryY(gx, gy));
-        if (k >= 0 && cells_[static_cast<std::size_t>(k)] == MapCell::kUnknown) cells_[static_cast<std::size_t>(k)] = MapCell::kFree;
+        if (k < 0) continue;
+        MapCell& cell = cells_[static_cast<std::size_t>(k)];
+        if (in_view && !in_front && !bearingSeenNear(gx, gy)) {
+          if (cell == MapCell::kFree || cell == MapCell::kDriven) cell = MapCell::kUnknown;  // hidden now
+          continue;
+        }
+        if (cell == MapCell::kUnknown) cell = MapCell::kFree;
+        // In view and nearer than the camera's floor: what stood there would be in the image.
+        if (in_view && !occupied(cell)) floor_seen_us_[static_cast<std::size_t>(k)] = now_us;
       }
   }
-  markFootprint(centre);
+  markFootprint(centre, now_us);
+  if (movers) {
+    noteSightings(arrivals, now_us);
+    markMoverReach(now_us);
+  }
+}
+
+std::vector<double> nearestSeenByBearing(const GridView& grid) {
+  const auto bins = static_cast<std::size_t>(std::ceil(kBearingSpanRad / kBearingBinRad));
+  std::vector<double> nearest(bins, std::numeric_limits<double>::infinity());
+  const double half_diagonal = grid.cell_size_m * M_SQRT1_2;
+  for (int ix = 0; ix < grid.num_x; ++ix)
+    for (int iy = 0; iy < grid.num_y; ++iy) {
+      if (grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy] == 0) continue;
+      const double gx = grid.x_min_m + (ix + 0.5) * grid.cell_size_m, gy = grid.y_min_m + (iy + 0.5) * grid.cell_size_m;
+      const double range = std::hypot(gx, gy);
+      if (range <= half_diagonal) continue;
+      const double bearing = std::atan2(gy, gx), spread = std::asin(half_diagonal / range);
+      const double near = range - half_diagonal;
+      const long b0 = static_cast<long>(std::floor((bearing - spread + kBearingSpanRad / 2) / kBearingBinRad));
+      const long b1 = static_cast<long>(std::floor((bearing + spread + kBearingSpanRad / 2) / kBearingBinRad));
+      for (long b = std::max(0L, b0); b <= std::min(static_cast<long>(bins) - 1, b1); ++b)
+        nearest[static_cast<std::size_t>(b)] = std::min(nearest[static_cast<std::size_t>(b)], near);
+    }
+  return nearest;
+}
+
+void LocalMap::noteSightings(const std::vector<std::size_t>& arrivals, std::int64_t now_us) {
+  const auto keep_us = static_cast<std::int64_t>(params_.mover_memory_s * 1e6);
+  sightings_.erase(std::remove_if(sightings_.begin(), sightings_.end(),
+                                  [&](const MoverSighting& s) { return now_us - s.utime > keep_us; }),
+                   sightings_.end());
+  // Arrivals binned in squares of mover_bin_m: a bin with enough of them is a sighting at their mean.
+  struct Bin {
+    long bx, by;
+    double sx = 0.0, sy = 0.0;
+    int n = 0;
+  };
+  std::vector<Bin> bins;
+  const double res = params_.resolution_m, bin = params_.mover_bin_m;
+  const auto n = static_cast<std::size_t>(params_.size_cells);
+  for (const std::size_t k : arrivals) {
+    const double x = (origin_i_ + static_cast<long>(k / n) + 0.5) * res, y = (origin_j_ + static_cast<long>(k % n) + 0.5) * res;
+    const long bx = static_cast<long>(std::floor(x / bin)), by = static_cast<long>(std::floor(y / bin));
+    auto it = std::find_if(bins.begin(), bins.end(), [&](const Bin& b) { return b.bx == bx && b.by == by; });
+    if (it == bins.end()) it = bins.insert(bins.end(), Bin{bx, by});
+    it->sx += x;
+    it->sy += y;
+    ++it->n;
+  }
+  for (const Bin& b : bins)
+    if (b.n >= params_.mover_min_cells) sightings_.push_back({b.sx / b.n, b.sy / b.n, now_us});
+  constexpr std::size_t kMostSightings = 512;  // the oldest go first
+  if (sightings_.size() > kMostSightings)
+    sightings_.erase(sightings_.begin(), sightings_.begin() + static_cast<long>(sightings_.size() - kMostSightings));
+}
+
+void LocalMap::markMoverReach(std::int64_t now_us) {
+  std::fill(may_hold_mover_.begin(), may_hold_mover_.end(), 0);
+  const double res = params_.resolution_m;
+  const long n = params_.size_cells;
+  for (const MoverSighting& s : sightings_) {
+    const double age_s = (now_us - s.utime) * 1e-6;
+    const double r = std::min(params_.mover_reach_max_m, params_.mover_reach_m + params_.mover_speed_mps * age_s);
+    const long i0 = std::max(0L, static_cast<long>(std::floor((s.x - r) / res)) - origin_i_);
+    const long i1 = std::min(n - 1, static_cast<long>(std::floor((s.x + r) / res)) - origin_i_);
+    const long j0 = std::max(0L, static_cast<long>(std::floor((s.y - r) / res)) - origin_j_);
+    const long j1 = std::min(n - 1, static_cast<long>(std::floor((s.y + r) / res)) - origin_j_);
+    for (long i = i0; i <= i1; ++i)
+      for (long j = j0; j <= j1; ++j) {
+        const double dx = (origin_i_ + i + 0.5) * res - s.x, dy = (origin_j_ + j + 0.5) * res - s.y;
+        const auto k = static_cast<std::size_t>(i * n + j);
+        if (dx * dx + dy * dy <= r * r && floor_seen_us_[k] < s.utime) may_hold_mover_[k] = 1;
+      }
+  }
 }
 
 }  // namespace poleguard

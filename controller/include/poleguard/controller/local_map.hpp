@@ -55,6 +55,11 @@ struct LocalMapParams {
   // floor nearer than about 0.6 m.
   double near_clear_range_m = 0.8;
   double view_half_angle_rad = 0.497;  // half of 57 degrees
+  // With this, only on bearings where the frame saw something (floor, points or a pole) no farther
+  // than near_clear_range_m plus a grid cell. On a bearing where it did not, the image is invalid
+  // down to its bottom edge: something stands nearer than the camera's floor (a person within its
+  // 0.4 m minimum range, a low box), and that floor in view, free or driven before, is unknown now.
+  bool hidden_near_view_unknown = false;
   // Also the strip in front of the footprint outside the view (what stands there is not in the image).
   bool near_clear_in_front = false;
   // In a frame that is not blind, unknown cells of the robot's turning circle are taken as free
@@ -69,7 +74,31 @@ struct LocalMapParams {
   // the strip in front of its footprint up to near_clear_range_m: it was put down there, facing the
   // way it is to go, and that strip outside the 57 degree view is seen only by driving into it.
   bool start_disc_free = true;
+  // Someone who walks out of the view. An obstacle seen on a cell whose floor was seen is something
+  // that came there (a person stepping in, not a wall: the wall was there when its floor was not
+  // seen). Such arrivals, at least mover_min_cells of them in one frame within a mover_bin_m square,
+  // are a sighting. Floor out of view within reach of a sighting (mover_reach_m plus mover_speed_mps
+  // times its age, at most mover_reach_max_m) and not seen since may hold the one who came; the
+  // sweep check keeps out of it for mover_memory_s. mover_speed_mps 0 turns this off.
+  double mover_speed_mps = 0.0;
+  double mover_reach_m = 0.15;
+  double mover_reach_max_m = 0.8;
+  double mover_memory_s = 3.0;
+  int mover_min_cells = 3;
+  double mover_bin_m = 0.25;
 };
+
+// Where something that moved was last seen coming, odometry frame.
+struct MoverSighting {
+  double x = 0.0, y = 0.0;
+  std::int64_t utime = 0;
+};
+
+// For bearings from the sensor's floor origin in bins of kBearingBinRad over kBearingSpanRad (from
+// -span/2), the nearest range at which the frame saw anything (floor, points or a pole), by the
+// nearest corner of its grid cells; infinity where it saw nothing.
+constexpr double kBearingSpanRad = 1.2, kBearingBinRad = 0.02;
+std::vector<double> nearestSeenByBearing(const GridView& grid);
 
 class LocalMap {
  public:
@@ -85,6 +114,10 @@ class LocalMap {
   GridView withRemembered(GridView grid, const Pose2& centre) const;
   // The cell holding an odometry-frame point; unknown outside the window.
   MapCell at(double x, double y) const;
+  // Whether the cell holding a point (free or driven) may hold someone who walked out of the view
+  // since (the mover_* parameters): as of the last update.
+  bool mayHoldMover(double x, double y) const;
+  const std::vector<MoverSighting>& moverSightings() const { return sightings_; }
   // The window: size_cells x size_cells, cell (i, j) covers x in [origin_x + i*res, +res), likewise y;
   // index i * size + j.
   double originX() const { return origin_i_ * params_.resolution_m; }
@@ -103,13 +136,20 @@ class LocalMap {
   // The disc's cells, or (max_ahead_m) only those no farther ahead of centre, along its heading.
   void markDisc(const Pose2& centre, double radius, MapCell kind, bool only_unknown,
                 double max_ahead_m = std::numeric_limits<double>::infinity());
-  void markFootprint(const Pose2& centre);
+  void markFootprint(const Pose2& centre, std::int64_t now_us);
 
   LocalMapParams params_;
   Footprint footprint_;
   std::vector<MapCell> cells_;
   std::vector<std::uint8_t> confidence_;  // of an occupied cell: frames of floor still needed to clear it
   std::vector<std::uint32_t> touched_;    // the frame that last changed a cell's confidence
+  // When each cell's floor was last seen (or the robot stood on it); kNever if it was not.
+  static constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::min();
+  std::vector<std::int64_t> floor_seen_us_;
+  std::vector<std::uint8_t> may_hold_mover_;
+  std::vector<MoverSighting> sightings_;
+  void noteSightings(const std::vector<std::size_t>& arrivals, std::int64_t now_us);
+  void markMoverReach(std::int64_t now_us);
   std::uint32_t frame_ = 0;
   long origin_i_ = 0, origin_j_ = 0;  // the window's lower corner, in cells from the odometry origin
   bool started_ = false;
