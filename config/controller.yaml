@@ -33,6 +33,12 @@ local_map:                     # what was seen around the robot, in the odometry
   start_disc_free: true        # the turning circle where the robot was put down is free
   turning_disc_free: true      # not blind: unknown cells of the turning circle are free
   turning_disc_ahead_free: false # not its crescent ahead of the front edge outside the view (in no image)
+  mover_speed_mps: 1.0         # an obstacle seen on floor seen before came there: the floor out of view it could
+  mover_reach_m: 0.15          #   walk to since (this + speed x age, at most reach_max) and not seen since
+  mover_reach_max_m: 0.8       #   blocks the sweep check for memory_s; 0 speed: off
+  mover_memory_s: 3.0
+  mover_min_cells: 3           # arrivals wholly on obstacle grid cells in one bin_m square that make a sighting
+  mover_bin_m: 0.25
 motion_check:                  # a command's sweep: as now for the latency, the command for commit_s, then braking
   margin_m: 0.05
   latency_s: 0.15

@@ -10,7 +10,7 @@
 namespace poleguard {
 namespace {
 
-constexpr std::uint8_t kObstacle = 1, kFloor = 4;
+constexpr std::uint8_t kObstacle = 1, kPole = 2, kFloor = 4;
 
 // 40 x 40 cells of 0.125 m, x from 0, y from -2.5 (the detector's grid); every cell `fill`.
 GridView gridOf(std::uint8_t fill, std::initializer_list<std::pair<int, int>> obstacles = {}) {
@@ -121,7 +121,25 @@ TEST(LocalMap, AnObstacleFirstSeenOnUnseenFloorOrWithMoversOffIsNoSighting) {
   map.update(gridAt(0, gridOf(kFloor, {{8, 20}, {8, 21}, {9, 20}, {9, 21}})), {}, false);  // a wall
   map.update(gridAt(100'000, gridOf(kFloor, {{8, 20}, {8, 21}, {9, 20}, {9, 21}})), {}, false);
   EXPECT_TRUE(map.moverSightings().empty());
-  LocalMap off(bare(), Footprint{});  // mover_speed_mps 0
+  // One grid cell, x [1.22, 1.345), y [0, 0.125), holds wholly only the 2 map cells x [1.25, 1.30):
+  // fewer than 3, no sighting (the edge of a wall's grid cell seen from a step further on).
+  LocalMap edge(p, Footprint{});
+  edge.update(gridAt(0, gridOf(kFloor)), {}, false);
+  edge.update(gridAt(100'000, gridOf(0, {{8, 20}})), {}, false);
+  EXPECT_EQ(edge.at(1.225, 0.025), MapCell::kObstacle);
+  EXPECT_TRUE(edge.moverSightings().empty());
+  // Poles where the floor was seen (drop-out on a glossy floor): no sighting.
+  LocalMap poles(p, Footprint{});
+  poles.update(gridAt(0, gridOf(kFloor)), {}, false);
+  GridView dropped = gridOf(0);
+  for (int ix : {8, 9})
+    for (int iy : {20, 21}) dropped.cells[static_cast<std::size_t>(ix) * dropped.num_y + iy] = kPole;
+  poles.update(gridAt(100'000, dropped), {}, false);
+  EXPECT_EQ(poles.at(1.275, 0.125), MapCell::kPole);
+  EXPECT_TRUE(poles.moverSightings().empty());
+  LocalMapParams no_movers = bare();
+  no_movers.mover_speed_mps = 0.0;
+  LocalMap off(no_movers, Footprint{});
   off.update(gridAt(0, gridOf(kFloor)), {}, false);
   off.update(gridAt(100'000, gridOf(0, {{8, 20}, {8, 21}, {9, 20}, {9, 21}})), {}, false);
   EXPECT_TRUE(off.moverSightings().empty());
@@ -197,53 +215,6 @@ TEST(LocalMap, NearFloorIsAssumedFreeOnlyInAFrameThatIsNotBlind) {
   EXPECT_EQ(blind.at(0.72, 0.0), MapCell::kUnknown);
   EXPECT_EQ(clear.at(0.72, 0.0), MapCell::kFree);
   EXPECT_EQ(clear.at(0.72, 0.6), MapCell::kUnknown);  // out of view and beside the footprint's way
-}
-
-// The camera's floor from 0.6 m on, as a frame sees it: nothing nearer. With `wedge`, nothing either
-// within 12 degrees of straight ahead out to 1.5 m: something within the camera's minimum range there.
-GridView floorFromCamera(bool wedge) {
-  GridView g = gridOf(0);
-  for (int ix = 0; ix < g.num_x; ++ix)
-    for (int iy = 0; iy < g.num_y; ++iy) {
-      const double gx = (ix + 0.5) * g.cell_size_m, gy = g.y_min_m + (iy + 0.5) * g.cell_size_m;
-      const double range = std::hypot(gx, gy);
-      const bool hidden = wedge && std::abs(std::atan2(gy, gx)) < 12.0 * M_PI / 180.0 && range < 1.5;
-      if (range >= 0.6 && !hidden) g.cells[static_cast<std::size_t>(ix) * g.num_y + iy] = kFloor;
-    }
-  return g;
-}
-
-TEST(LocalMap, NearFloorIsNotAssumedFreeOnABearingWhereTheImageSawNothingNear) {
-  // A grid cell counts for the bearings its corners span (at 0.65 m, 7.8 degrees either side of its
-  // centre): straight ahead the nearest corner of a floor cell is past 1.4 m; 20 degrees off, about 0.5 m.
-  const std::vector<double> open = nearestSeenByBearing(floorFromCamera(false));
-  const std::vector<double> hidden = nearestSeenByBearing(floorFromCamera(true));
-  const auto bin = [](double deg) { return static_cast<std::size_t>((deg * M_PI / 180.0 + kBearingSpanRad / 2) / kBearingBinRad); };
-  EXPECT_LT(open[bin(0.0)], 0.7);
-  EXPECT_GT(hidden[bin(0.0)], 1.3);
-  EXPECT_LT(hidden[bin(20.0)], 0.7);
-  EXPECT_EQ(open.size(), 60u);
-  LocalMapParams p = bare();
-  p.near_clear_range_m = 0.8;
-  p.hidden_near_view_unknown = true;
-  LocalMap needs(p, Footprint{}), open_view(p, Footprint{});
-  needs.update(floorFromCamera(true), {0.0, 0.0, 0.0}, false);
-  open_view.update(floorFromCamera(false), {0.0, 0.0, 0.0}, false);
-  // 0.4 m from the sensor (0.22 m ahead of the centre), straight on and 20 degrees left.
-  EXPECT_EQ(needs.at(0.62, 0.0), MapCell::kUnknown);
-  EXPECT_EQ(needs.at(0.596, 0.137), MapCell::kFree);
-  EXPECT_EQ(open_view.at(0.62, 0.0), MapCell::kFree);
-  // Floor seen free before is unknown once hidden so.
-  needs.update(floorFromCamera(false), {-0.2, 0.0, 0.0}, false);
-  needs.update(floorFromCamera(false), {0.0, 0.0, 0.0}, false);
-  ASSERT_EQ(needs.at(0.62, 0.0), MapCell::kFree);
-  needs.update(floorFromCamera(true), {0.0, 0.0, 0.0}, false);
-  EXPECT_EQ(needs.at(0.62, 0.0), MapCell::kUnknown);
-  EXPECT_EQ(needs.at(0.596, 0.137), MapCell::kFree);
-  p.hidden_near_view_unknown = false;  // as before: nothing in the image says what is not there
-  LocalMap assumed(p, Footprint{});
-  assumed.update(floorFromCamera(true), {0.0, 0.0, 0.0}, false);
-  EXPECT_EQ(assumed.at(0.62, 0.0), MapCell::kFree);
 }
 
 // The turning circle (radius hypot(0.25, 0.25) + 0.1 = 0.454 m) is assumed free in a frame that is

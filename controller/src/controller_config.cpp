@@ -87,7 +87,6 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     l.turning_disc_free = m.get<bool>("turning_disc_free", l.turning_disc_free);
     l.turning_disc_ahead_free = m.get<bool>("turning_disc_ahead_free", l.turning_disc_ahead_free);
     l.near_clear_in_front = m.get<bool>("near_clear_in_front", l.near_clear_in_front);
-    l.hidden_near_view_unknown = m.get<bool>("hidden_near_view_unknown", l.hidden_near_view_unknown);
     l.mover_speed_mps = m.getInRange("mover_speed_mps", l.mover_speed_mps, 0.0, 5.0);
     l.mover_reach_m = m.getInRange("mover_reach_m", l.mover_reach_m, 0.0, 2.0);
     l.mover_reach_max_m = m.getInRange("mover_reach_max_m", l.mover_reach_max_m, 0.0, 5.0);

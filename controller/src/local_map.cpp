@@ -187,11 +187,12 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
       for (const double y : {y0 + inset, y0 + res - inset}) {
         const auto flags = placed.flagsAt(x, y);
         if (!flags) return false;
-        if (floor ? (!(*flags & kCellFloor) || (*flags & kCellOccupied)) : !(*flags & kCellOccupied)) return false;
+        if (floor ? (!(*flags & kCellFloor) || (*flags & kCellOccupied)) : !(*flags & kCellObstacle)) return false;
       }
     return true;
   };
   auto wholeCellIsFloor = [&](std::size_t k) { return wholeCellIs(k, true); };
+  auto wholeCellIsPoints = [&](std::size_t k) { return wholeCellIs(k, false); };
   // Floor first, obstacles second: a map cell that straddles both in one frame stays occupied.
   for (int ix = 0; ix < grid.num_x; ++ix)
     for (int iy = 0; iy < grid.num_y; ++iy) {
@@ -221,10 +222,11 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
       if (!(flags & kCellOccupied)) continue;
       const MapCell kind = (flags & kCellObstacle) ? MapCell::kObstacle : MapCell::kPole;
       forEachPoint(ix, iy, [&](std::size_t k) {
-        // Wholly on occupied grid cells: not the edge of a grid cell that also holds the floor beside
-        // an obstacle (seen from a step further on, a wall's cell takes in floor seen before).
+        // Wholly on grid cells with obstacle points: not the edge of a grid cell that also holds the
+        // floor beside an obstacle (seen from a step further on, a wall's cell takes in floor seen
+        // before), nor a pole (drop-out on the floor raises them where its floor was seen).
         if (movers && !occupied(cells_[k]) && floor_seen_us_[k] != kNever && floor_seen_us_[k] < now_us &&
-            wholeCellIs(k, false))
+            wholeCellIsPoints(k))
           arrivals.push_back(k);
         if (cells_[k] != MapCell::kObstacle) cells_[k] = kind;  // an obstacle seen is not downgraded to a pole
         confidence_[k] = full;
@@ -242,14 +244,6 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
   if (!blind) {
     // Unknown floor just ahead, in view or in front of the footprint, nearer than the camera's floor.
     const double r = params_.near_clear_range_m, res = params_.resolution_m;
-    const std::vector<double> nearest_seen = nearestSeenByBearing(grid);
-    const double seen_within = r + grid.cell_size_m;
-    auto bearingSeenNear = [&](double gx, double gy) {
-      if (!params_.hidden_near_view_unknown) return true;
-      const double bearing = std::atan2(gy, gx);
-      const auto bin = static_cast<long>(std::floor((bearing + kBearingSpanRad / 2) / kBearingBinRad));
-      return bin >= 0 && bin < static_cast<long>(nearest_seen.size()) && nearest_seen[static_cast<std::size_t>(bin)] <= seen_within;
-    };
     const double half_w = footprint_.half_width_m + 2 * res;
     for (double gx = res / 2; gx <= r; gx += res / 2)
       for (double gy = -r; gy <= r; gy += res / 2) {
@@ -259,10 +253,6 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
         const long k = indexOf(placed.odometryX(gx, gy), placed.odometryY(gx, gy));
         if (k < 0) continue;
         MapCell& cell = cells_[static_cast<std::size_t>(k)];
-        if (in_view && !in_front && !bearingSeenNear(gx, gy)) {
-          if (cell == MapCell::kFree || cell == MapCell::kDriven) cell = MapCell::kUnknown;  // hidden now
-          continue;
-        }
         if (cell == MapCell::kUnknown) cell = MapCell::kFree;
         // In view and nearer than the camera's floor: what stood there would be in the image.
         if (in_view && !occupied(cell)) floor_seen_us_[static_cast<std::size_t>(k)] = now_us;
@@ -273,26 +263,6 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
     noteSightings(arrivals, now_us);
     markMoverReach(now_us);
   }
-}
-
-std::vector<double> nearestSeenByBearing(const GridView& grid) {
-  const auto bins = static_cast<std::size_t>(std::ceil(kBearingSpanRad / kBearingBinRad));
-  std::vector<double> nearest(bins, std::numeric_limits<double>::infinity());
-  const double half_diagonal = grid.cell_size_m * M_SQRT1_2;
-  for (int ix = 0; ix < grid.num_x; ++ix)
-    for (int iy = 0; iy < grid.num_y; ++iy) {
-      if (grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy] == 0) continue;
-      const double gx = grid.x_min_m + (ix + 0.5) * grid.cell_size_m, gy = grid.y_min_m + (iy + 0.5) * grid.cell_size_m;
-      const double range = std::hypot(gx, gy);
-      if (range <= half_diagonal) continue;
-      const double bearing = std::atan2(gy, gx), spread = std::asin(half_diagonal / range);
-      const double near = range - half_diagonal;
-      const long b0 = static_cast<long>(std::floor((bearing - spread + kBearingSpanRad / 2) / kBearingBinRad));
-      const long b1 = static_cast<long>(std::floor((bearing + spread + kBearingSpanRad / 2) / kBearingBinRad));
-      for (long b = std::max(0L, b0); b <= std::min(static_cast<long>(bins) - 1, b1); ++b)
-        nearest[static_cast<std::size_t>(b)] = std::min(nearest[static_cast<std::size_t>(b)], near);
-    }
-  return nearest;
 }
 
 void LocalMap::noteSightings(const std::vector<std::size_t>& arrivals, std::int64_t now_us) {

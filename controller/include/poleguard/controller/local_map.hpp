@@ -55,11 +55,6 @@ struct LocalMapParams {
   // floor nearer than about 0.6 m.
   double near_clear_range_m = 0.8;
   double view_half_angle_rad = 0.497;  // half of 57 degrees
-  // With this, only on bearings where the frame saw something (floor, points or a pole) no farther
-  // than near_clear_range_m plus a grid cell. On a bearing where it did not, the image is invalid
-  // down to its bottom edge: something stands nearer than the camera's floor (a person within its
-  // 0.4 m minimum range, a low box), and that floor in view, free or driven before, is unknown now.
-  bool hidden_near_view_unknown = false;
   // Also the strip in front of the footprint outside the view (what stands there is not in the image).
   bool near_clear_in_front = false;
   // In a frame that is not blind, unknown cells of the robot's turning circle are taken as free
@@ -74,13 +69,14 @@ struct LocalMapParams {
   // the strip in front of its footprint up to near_clear_range_m: it was put down there, facing the
   // way it is to go, and that strip outside the 57 degree view is seen only by driving into it.
   bool start_disc_free = true;
-  // Someone who walks out of the view. An obstacle seen on a cell whose floor was seen is something
-  // that came there (a person stepping in, not a wall: the wall was there when its floor was not
-  // seen). Such arrivals, at least mover_min_cells of them in one frame within a mover_bin_m square,
+  // Someone who walks out of the view. Obstacle points seen on a cell whose floor was seen are
+  // something that came there (a person stepping in, not a wall: the wall was there when its floor
+  // was not seen; not a pole, which drop-out raises on floor seen before). Such arrivals, cells
+  // wholly on grid cells with points, at least mover_min_cells of them in one frame within a mover_bin_m square,
   // are a sighting. Floor out of view within reach of a sighting (mover_reach_m plus mover_speed_mps
   // times its age, at most mover_reach_max_m) and not seen since may hold the one who came; the
   // sweep check keeps out of it for mover_memory_s. mover_speed_mps 0 turns this off.
-  double mover_speed_mps = 0.0;
+  double mover_speed_mps = 1.0;
   double mover_reach_m = 0.15;
   double mover_reach_max_m = 0.8;
   double mover_memory_s = 3.0;
@@ -93,12 +89,6 @@ struct MoverSighting {
   double x = 0.0, y = 0.0;
   std::int64_t utime = 0;
 };
-
-// For bearings from the sensor's floor origin in bins of kBearingBinRad over kBearingSpanRad (from
-// -span/2), the nearest range at which the frame saw anything (floor, points or a pole), by the
-// nearest corner of its grid cells; infinity where it saw nothing.
-constexpr double kBearingSpanRad = 1.2, kBearingBinRad = 0.02;
-std::vector<double> nearestSeenByBearing(const GridView& grid);
 
 class LocalMap {
  public:
