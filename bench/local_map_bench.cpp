@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "median_collector.hpp"
@@ -32,15 +33,39 @@ GridView roomGrid() {
   return g;
 }
 
+// The room with six people, 2 x 2 grid cells each, 1 to 2 m ahead, who walk sideways a grid cell
+// every other frame (1.9 m/s) and back to where they began after 8 steps, so that frame after frame
+// they stand on floor seen before: sightings all the time, more than a crowd gives (the movers'
+// worst case).
+constexpr int kWalkFrames = 16;
+GridView roomWithPeople(int frame) {
+  GridView g = roomGrid();
+  const int shift = (frame % kWalkFrames) / 2;
+  for (const auto& [x0, y0] : {std::pair{8, 16}, std::pair{8, 22}, std::pair{11, 13}, std::pair{11, 19}, std::pair{14, 16}, std::pair{14, 22}})
+    for (int ix = x0; ix < x0 + 2; ++ix)  // y0 + 7 + 2 at most: within the 40 cells
+      for (int iy = y0 + shift; iy < y0 + shift + 2; ++iy) g.cells[static_cast<std::size_t>(ix) * g.num_y + iy] = 1 | 4;
+  return g;
+}
+
 void BM_LocalMapUpdate(benchmark::State& state) {
   LocalMap map(LocalMapParams{}, Footprint{});
-  const GridView grid = roomGrid();
+  std::vector<GridView> grids;
+  for (int f = 0; f < kWalkFrames; ++f) grids.push_back(roomWithPeople(f));
   Pose2 pose;
-  for (auto _ : state) {
+  std::int64_t utime = 0;
+  int frame = 0;
+  auto next = [&] {
     pose = compose(pose, arcMotion(0.8, 0.5, 1.0 / 30));  // moving at the high-speed profile's top speed
+    GridView grid = grids[static_cast<std::size_t>(++frame % kWalkFrames)];  // a copy, as the controller's frame is
+    grid.utime = utime += 33'333;        // 30 frames a second
     map.update(grid, pose, false);
+  };
+  for (int i = 0; i < 120; ++i) next();  // 4 s: the sightings of the last 3 s held
+  for (auto _ : state) {
+    next();
     benchmark::DoNotOptimize(map.cells().data());
   }
+  state.counters["sightings"] = static_cast<double>(map.moverSightings().size());
 }
 BENCHMARK(BM_LocalMapUpdate)->Unit(benchmark::kMicrosecond)->Repetitions(15)->ReportAggregatesOnly(true);
 

@@ -99,6 +99,13 @@ TEST(ControllerConfig, ProfilesGiveThePaperSpeedsAndKeysOverrideThem) {
   EXPECT_NE(errorOf("box:\n  x_max_m: -1\n").find("'box.x_max_m' must exceed"), std::string::npos);
   EXPECT_NE(errorOf("max_linear_mps: 3\n").find("'max_linear_mps' must be in"), std::string::npos);
   EXPECT_EQ(errorOf("speed: 1\n"), "controller.yaml: unknown key 'speed'");
+  // At 0.8 m/s a sweep reaches 0.8 x 0.45 + 0.8^2 / 2 + hypot(0.3, 0.3) = 1.104 m: the movers'
+  // window must reach as far (1.25 m by default), unless movers are off.
+  EXPECT_EQ(fast.law.local_map.mover_window_m, 1.25);
+  EXPECT_NE(errorOf("profile: high_speed\nlocal_map:\n  mover_window_m: 1.0\n").find("'local_map.mover_window_m' must be at least 1.10"),
+            std::string::npos);
+  EXPECT_EQ(errorOf("profile: high_speed\nlocal_map:\n  mover_window_m: 1.0\n  mover_speed_mps: 0\n"), "");
+  EXPECT_EQ(errorOf("profile: normal\nlocal_map:\n  mover_window_m: 1.0\n"), "");  // 0.2 m/s: 0.57 m
 }
 
 TEST(BaseDriverConfig, BadValuesAreErrorsThatNameTheKey) {

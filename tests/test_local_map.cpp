@@ -79,6 +79,7 @@ TEST(LocalMap, SomethingSeenWhereItsFloorWasIsAMoverThatMayBeAnywhereItCouldWalk
   p.mover_memory_s = 3.0;
   p.mover_min_cells = 3;
   p.mover_bin_m = 0.25;
+  p.mover_window_m = 2.0;  // marked up to 2 m from the robot's centre along each axis
   auto seen = [&](LocalMap& map) {
     map.update(gridAt(0, gridOf(kFloor)), {}, false);
     map.update(gridAt(100'000, gridOf(0, {{8, 20}, {8, 21}, {9, 20}, {9, 21}})), {}, false);
@@ -95,6 +96,12 @@ TEST(LocalMap, SomethingSeenWhereItsFloorWasIsAMoverThatMayBeAnywhereItCouldWalk
   EXPECT_TRUE(map.mayHoldMover(1.325, 0.575));
   EXPECT_FALSE(map.mayHoldMover(1.325, 0.825));
   EXPECT_FALSE(map.mayHoldMover(0.0, 0.0));  // the robot stands there
+  p.mover_window_m = 1.25;  // the default: x 1.325 is outside the window, not marked
+  LocalMap nearer(p, Footprint{});
+  seen(nearer);
+  nearer.update(gridAt(600'000, gridOf(0)), {}, false);
+  EXPECT_FALSE(nearer.mayHoldMover(1.325, 0.575));
+  EXPECT_TRUE(nearer.mayHoldMover(1.225, 0.575));
   // Moving at 0.8 m/s its stopping sweep (to 0.98 m) enters that floor: blocked as possibly walked into.
   MotionCheckParams check;
   EXPECT_EQ(checkSweep(map, {}, 0.8, 0.0, 0.8, 0.0, check).blocker, Blocker::kMover);

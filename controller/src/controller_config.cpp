@@ -93,6 +93,7 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     l.mover_memory_s = m.getInRange("mover_memory_s", l.mover_memory_s, 0.0, 30.0);
     l.mover_min_cells = m.getIntInRange("mover_min_cells", l.mover_min_cells, 1, 1000);
     l.mover_bin_m = m.getInRange("mover_bin_m", l.mover_bin_m, 0.05, 2.0);
+    l.mover_window_m = m.getInRange("mover_window_m", l.mover_window_m, 0.1, 4.0);
     p.law_sees_map = m.get<bool>("law_sees_map", p.law_sees_map);
     if (l.recentre_after_m > l.resolution_m * l.size_cells / 4) m.fail("recentre_after_m", "must be at most a quarter of the window's side");
     m.finish();
@@ -124,6 +125,17 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
   }
   if (p.min_avoid_angular_radps > p.max_angular_radps)
     r.fail("min_avoid_angular_radps", "must not exceed max_angular_radps");
+  if (p.local_map.mover_speed_mps > 0.0) {
+    // The farthest a command's sweep reaches: at top speed for the latency and commit_s, braking,
+    // and the grown outline's corner beyond that.
+    const MotionCheckParams& k = p.motion_check;
+    const double v = p.max_linear_mps;
+    const double reach = v * (k.latency_s + k.commit_s) + v * v / (2.0 * k.linear_decel_mps2) +
+                         std::hypot(p.near_memory.half_length_m + k.margin_m, p.near_memory.half_width_m + k.margin_m);
+    if (p.local_map.mover_window_m < reach)
+      r.fail("local_map.mover_window_m", "must be at least " + std::to_string(reach) +
+                                             " m, as far as a command's sweep reaches at max_linear_mps");
+  }
   c.lcm_url = r.get<std::string>("lcm_url", "");
   c.stale_check_period_s = r.getInRange("stale_check_period_s", c.stale_check_period_s, 0.005, 1.0);
   c.status_period_s = r.getInRange("status_period_s", c.status_period_s, 0.05, 60.0);

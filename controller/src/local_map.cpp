@@ -191,13 +191,23 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
       }
     return true;
   };
-  auto wholeCellIsFloor = [&](std::size_t k) { return wholeCellIs(k, true); };
   auto wholeCellIsPoints = [&](std::size_t k) { return wholeCellIs(k, false); };
+  auto isFloor = [&](int ix, int iy) {
+    if (ix < 0 || iy < 0 || ix >= grid.num_x || iy >= grid.num_y) return false;
+    const std::uint8_t flags = grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy];
+    return (flags & kCellFloor) && !(flags & kCellOccupied);
+  };
+  // A map cell with a point in a grid cell whose eight neighbours are floor too lies wholly on floor
+  // (its corners are at most a map cell's diagonal from that point): no need to look.
+  const bool small_cells = params_.resolution_m * M_SQRT2 < grid.cell_size_m;
   // Floor first, obstacles second: a map cell that straddles both in one frame stays occupied.
   for (int ix = 0; ix < grid.num_x; ++ix)
     for (int iy = 0; iy < grid.num_y; ++iy) {
-      const std::uint8_t flags = grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy];
-      if (!(flags & kCellFloor) || (flags & kCellOccupied)) continue;
+      if (!isFloor(ix, iy)) continue;
+      bool interior = small_cells;
+      for (int dx = -1; dx <= 1 && interior; ++dx)
+        for (int dy = -1; dy <= 1 && interior; ++dy) interior = isFloor(ix + dx, iy + dy);
+      auto wholeCellIsFloor = [&](std::size_t k) { return interior || wholeCellIs(k, true); };
       forEachPoint(ix, iy, [&](std::size_t k) {
         MapCell& cell = cells_[k];
         if (cell == MapCell::kUnknown) {
@@ -261,7 +271,7 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
   markFootprint(centre, now_us);
   if (movers) {
     noteSightings(arrivals, now_us);
-    markMoverReach(now_us);
+    markMoverReach(centre, now_us);
   }
 }
 
@@ -290,28 +300,45 @@ void LocalMap::noteSightings(const std::vector<std::size_t>& arrivals, std::int6
   }
   for (const Bin& b : bins)
     if (b.n >= params_.mover_min_cells) sightings_.push_back({b.sx / b.n, b.sy / b.n, now_us});
-  constexpr std::size_t kMostSightings = 512;  // the oldest go first
+  constexpr std::size_t kMostSightings = 64;  // the oldest go first (crowd runs held at most 7)
   if (sightings_.size() > kMostSightings)
     sightings_.erase(sightings_.begin(), sightings_.begin() + static_cast<long>(sightings_.size() - kMostSightings));
 }
 
-void LocalMap::markMoverReach(std::int64_t now_us) {
+void LocalMap::markMoverReach(const Pose2& centre, std::int64_t now_us) {
   std::fill(may_hold_mover_.begin(), may_hold_mover_.end(), 0);
   const double res = params_.resolution_m;
   const long n = params_.size_cells;
+  const double w = params_.mover_window_m;  // only near the robot, where a sweep can reach
+  const long lo_i = std::max(0L, static_cast<long>(std::floor((centre.x - w) / res)) - origin_i_);
+  const long hi_i = std::min(n - 1, static_cast<long>(std::floor((centre.x + w) / res)) - origin_i_);
+  const long lo_j = std::max(0L, static_cast<long>(std::floor((centre.y - w) / res)) - origin_j_);
+  const long hi_j = std::min(n - 1, static_cast<long>(std::floor((centre.y + w) / res)) - origin_j_);
   for (const MoverSighting& s : sightings_) {
     const double age_s = (now_us - s.utime) * 1e-6;
     const double r = std::min(params_.mover_reach_max_m, params_.mover_reach_m + params_.mover_speed_mps * age_s);
-    const long i0 = std::max(0L, static_cast<long>(std::floor((s.x - r) / res)) - origin_i_);
-    const long i1 = std::min(n - 1, static_cast<long>(std::floor((s.x + r) / res)) - origin_i_);
-    const long j0 = std::max(0L, static_cast<long>(std::floor((s.y - r) / res)) - origin_j_);
-    const long j1 = std::min(n - 1, static_cast<long>(std::floor((s.y + r) / res)) - origin_j_);
-    for (long i = i0; i <= i1; ++i)
-      for (long j = j0; j <= j1; ++j) {
-        const double dx = (origin_i_ + i + 0.5) * res - s.x, dy = (origin_j_ + j + 0.5) * res - s.y;
-        const auto k = static_cast<std::size_t>(i * n + j);
-        if (dx * dx + dy * dy <= r * r && floor_seen_us_[k] < s.utime) may_hold_mover_[k] = 1;
-      }
+    const long i0 = std::max(lo_i, static_cast<long>(std::floor((s.x - r) / res)) - origin_i_);
+    const long i1 = std::min(hi_i, static_cast<long>(std::floor((s.x + r) / res)) - origin_i_);
+    for (long i = i0; i <= i1; ++i) {
+      const double dx = (origin_i_ + i + 0.5) * res - s.x;
+      if (dx * dx > r * r) continue;
+      // The cells of the row whose centres lie in the disc: the chord's ends from the square root,
+      // then moved to where the exact test says.
+      auto inside = [&](long j) {
+        const double dy = (origin_j_ + j + 0.5) * res - s.y;
+        return dx * dx + dy * dy <= r * r;
+      };
+      const double half = std::sqrt(r * r - dx * dx);
+      long j0 = static_cast<long>(std::floor((s.y - half) / res)) - origin_j_;
+      long j1 = static_cast<long>(std::floor((s.y + half) / res)) - origin_j_;
+      while (!inside(j0) && j0 <= j1) ++j0;
+      while (inside(j0 - 1)) --j0;
+      while (!inside(j1) && j1 >= j0) --j1;
+      while (inside(j1 + 1)) ++j1;
+      const std::int64_t* seen = floor_seen_us_.data() + i * n;
+      std::uint8_t* mark = may_hold_mover_.data() + i * n;
+      for (long j = std::max(lo_j, j0); j <= std::min(hi_j, j1); ++j) mark[j] |= static_cast<std::uint8_t>(seen[j] < s.utime);
+    }
   }
 }
 

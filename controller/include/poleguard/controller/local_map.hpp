@@ -82,6 +82,10 @@ struct LocalMapParams {
   double mover_memory_s = 3.0;
   int mover_min_cells = 3;
   double mover_bin_m = 0.25;
+  // Sightings' reach is marked only this far from the robot's centre along each axis, so that the
+  // cost stays bounded however many sightings there are: at least as far as a command's sweep
+  // reaches (the controller's config checks that; at 0.8 m/s it is 1.1 m).
+  double mover_window_m = 1.25;
 };
 
 // Where something that moved was last seen coming, odometry frame.
@@ -105,7 +109,8 @@ class LocalMap {
   // The cell holding an odometry-frame point; unknown outside the window.
   MapCell at(double x, double y) const;
   // Whether the cell holding a point (free or driven) may hold someone who walked out of the view
-  // since (the mover_* parameters): as of the last update.
+  // since (the mover_* parameters): as of the last update, within mover_window_m of the robot's
+  // centre along each axis; false farther off.
   bool mayHoldMover(double x, double y) const;
   const std::vector<MoverSighting>& moverSightings() const { return sightings_; }
   // The window: size_cells x size_cells, cell (i, j) covers x in [origin_x + i*res, +res), likewise y;
@@ -139,7 +144,7 @@ class LocalMap {
   std::vector<std::uint8_t> may_hold_mover_;
   std::vector<MoverSighting> sightings_;
   void noteSightings(const std::vector<std::size_t>& arrivals, std::int64_t now_us);
-  void markMoverReach(std::int64_t now_us);
+  void markMoverReach(const Pose2& centre, std::int64_t now_us);
   std::uint32_t frame_ = 0;
   long origin_i_ = 0, origin_j_ = 0;  // the window's lower corner, in cells from the odometry origin
   bool started_ = false;
