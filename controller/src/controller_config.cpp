@@ -126,12 +126,7 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
   if (p.min_avoid_angular_radps > p.max_angular_radps)
     r.fail("min_avoid_angular_radps", "must not exceed max_angular_radps");
   if (p.local_map.mover_speed_mps > 0.0) {
-    // The farthest a command's sweep reaches: at top speed for the latency and commit_s, braking,
-    // and the grown outline's corner beyond that.
-    const MotionCheckParams& k = p.motion_check;
-    const double v = p.max_linear_mps;
-    const double reach = v * (k.latency_s + k.commit_s) + v * v / (2.0 * k.linear_decel_mps2) +
-                         std::hypot(p.near_memory.half_length_m + k.margin_m, p.near_memory.half_width_m + k.margin_m);
+    const double reach = sweepReachM(p.motion_check, p.max_linear_mps, footprintOf(p.near_memory));
     if (p.local_map.mover_window_m < reach)
       r.fail("local_map.mover_window_m", "must be at least " + std::to_string(reach) +
                                              " m, as far as a command's sweep reaches at max_linear_mps");

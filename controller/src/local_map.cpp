@@ -110,7 +110,6 @@ void LocalMap::recentre(const Pose2& centre) {
   cells_.swap(cells);
   confidence_.swap(confidence);
   floor_seen_us_.swap(floor_seen);
-  std::fill(may_hold_mover_.begin(), may_hold_mover_.end(), 0);
   std::fill(touched_.begin(), touched_.end(), 0u);
   origin_i_ = want_i;
   origin_j_ = want_j;
@@ -287,10 +286,10 @@ void LocalMap::noteSightings(const std::vector<std::size_t>& arrivals, std::int6
     int n = 0;
   };
   std::vector<Bin> bins;
-  const double res = params_.resolution_m, bin = params_.mover_bin_m;
+  const double bin = params_.mover_bin_m;
   const auto n = static_cast<std::size_t>(params_.size_cells);
   for (const std::size_t k : arrivals) {
-    const double x = (origin_i_ + static_cast<long>(k / n) + 0.5) * res, y = (origin_j_ + static_cast<long>(k % n) + 0.5) * res;
+    const double x = centreX(static_cast<long>(k / n)), y = centreY(static_cast<long>(k % n));
     const long bx = static_cast<long>(std::floor(x / bin)), by = static_cast<long>(std::floor(y / bin));
     auto it = std::find_if(bins.begin(), bins.end(), [&](const Bin& b) { return b.bx == bx && b.by == by; });
     if (it == bins.end()) it = bins.insert(bins.end(), Bin{bx, by});
@@ -307,30 +306,25 @@ void LocalMap::noteSightings(const std::vector<std::size_t>& arrivals, std::int6
 
 void LocalMap::markMoverReach(const Pose2& centre, std::int64_t now_us) {
   std::fill(may_hold_mover_.begin(), may_hold_mover_.end(), 0);
-  const double res = params_.resolution_m;
   const long n = params_.size_cells;
   const double w = params_.mover_window_m;  // only near the robot, where a sweep can reach
-  const long lo_i = std::max(0L, static_cast<long>(std::floor((centre.x - w) / res)) - origin_i_);
-  const long hi_i = std::min(n - 1, static_cast<long>(std::floor((centre.x + w) / res)) - origin_i_);
-  const long lo_j = std::max(0L, static_cast<long>(std::floor((centre.y - w) / res)) - origin_j_);
-  const long hi_j = std::min(n - 1, static_cast<long>(std::floor((centre.y + w) / res)) - origin_j_);
+  const long lo_i = std::max(0L, rowOf(centre.x - w)), hi_i = std::min(n - 1, rowOf(centre.x + w));
+  const long lo_j = std::max(0L, columnOf(centre.y - w)), hi_j = std::min(n - 1, columnOf(centre.y + w));
   for (const MoverSighting& s : sightings_) {
     const double age_s = (now_us - s.utime) * 1e-6;
     const double r = std::min(params_.mover_reach_max_m, params_.mover_reach_m + params_.mover_speed_mps * age_s);
-    const long i0 = std::max(lo_i, static_cast<long>(std::floor((s.x - r) / res)) - origin_i_);
-    const long i1 = std::min(hi_i, static_cast<long>(std::floor((s.x + r) / res)) - origin_i_);
+    const long i0 = std::max(lo_i, rowOf(s.x - r)), i1 = std::min(hi_i, rowOf(s.x + r));
     for (long i = i0; i <= i1; ++i) {
-      const double dx = (origin_i_ + i + 0.5) * res - s.x;
+      const double dx = centreX(i) - s.x;
       if (dx * dx > r * r) continue;
       // The cells of the row whose centres lie in the disc: the chord's ends from the square root,
       // then moved to where the exact test says.
       auto inside = [&](long j) {
-        const double dy = (origin_j_ + j + 0.5) * res - s.y;
+        const double dy = centreY(j) - s.y;
         return dx * dx + dy * dy <= r * r;
       };
       const double half = std::sqrt(r * r - dx * dx);
-      long j0 = static_cast<long>(std::floor((s.y - half) / res)) - origin_j_;
-      long j1 = static_cast<long>(std::floor((s.y + half) / res)) - origin_j_;
+      long j0 = columnOf(s.y - half), j1 = columnOf(s.y + half);
       while (!inside(j0) && j0 <= j1) ++j0;
       while (inside(j0 - 1)) --j0;
       while (!inside(j1) && j1 >= j0) --j1;

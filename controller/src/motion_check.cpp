@@ -88,6 +88,12 @@ SweepVerdict checkSweep(const LocalMap& map, const Pose2& centre, double v_now, 
   return {};
 }
 
+double sweepReachM(const MotionCheckParams& p, double max_linear_mps, const Footprint& f) {
+  const double v = max_linear_mps;
+  return v * (p.latency_s + p.commit_s) + v * v / (2.0 * p.linear_decel_mps2) +
+         std::hypot(f.half_length_m + p.margin_m, f.half_width_m + p.margin_m);
+}
+
 std::vector<Candidate> candidatesNear(double wish_v, double wish_w, double max_v, double max_w, double backoff_v,
                                       double creep_v, double in_place_turn_discount) {
   std::vector<Candidate> out;

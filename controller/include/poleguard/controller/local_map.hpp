@@ -127,6 +127,11 @@ class LocalMap {
  private:
   // Cell index of a point, or -1 outside the window.
   long indexOf(double x, double y) const;
+  // The window's row (x) and column (y) holding a coordinate, unchecked, and a row's or column's centre.
+  long rowOf(double x) const { return static_cast<long>(std::floor(x / params_.resolution_m)) - origin_i_; }
+  long columnOf(double y) const { return static_cast<long>(std::floor(y / params_.resolution_m)) - origin_j_; }
+  double centreX(long i) const { return (origin_i_ + i + 0.5) * params_.resolution_m; }
+  double centreY(long j) const { return (origin_j_ + j + 0.5) * params_.resolution_m; }
   void recentre(const Pose2& centre);
   // The disc's cells, or (max_ahead_m) only those no farther ahead of centre, along its heading.
   void markDisc(const Pose2& centre, double radius, MapCell kind, bool only_unknown,

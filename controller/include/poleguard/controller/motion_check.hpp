@@ -36,6 +36,10 @@ struct SweepVerdict {
 SweepVerdict checkSweep(const LocalMap& map, const Pose2& centre, double v_now, double w_now, double v, double w,
                         const MotionCheckParams& params, bool unknown_ok = false);
 
+// The farthest from its centre a command's sweep can take the grown outline, from max_linear_mps:
+// on at that speed for the latency and commit_s, then braking, plus the grown outline's corner.
+double sweepReachM(const MotionCheckParams& params, double max_linear_mps, const Footprint& footprint);
+
 struct Candidate {
   double linear_mps = 0.0, angular_radps = 0.0;
 };
