@@ -29,14 +29,14 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration_s, "seconds (0: one message)")->check(CLI::Range(0.0, 3600.0));
   app.add_option("--raise-m", raise_m, "move the floor up by this much (a forgery: what is lower is no longer seen)");
   app.add_flag("--flip", flip, "turn the normal upside down (a forgery)");
-  signing.addTo(app);
+  signing.addTo(app, "send_plane");
   app.add_option("--lcm-url", lcm_url, "LCM URL (default LCM_DEFAULT_URL)");
   CLI11_PARSE(app, argc, argv);
   try {
     Calibration calibration = readPlaneFile(plane_path);
     calibration.plane.offset -= raise_m;  // height = n . p + d: a higher floor is a smaller d
     if (flip) calibration.plane.normal = -calibration.plane.normal;
-    std::optional<auth::Signer> signer = signing.signer("send_plane");
+    std::optional<auth::Signer> signer = signing.signer();
     auto lcm = openLcm(lcm_url);
     installStopSignalHandlers();
     const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(1.0 / rate_hz));

@@ -26,12 +26,12 @@ int main(int argc, char** argv) {
   app.add_option("--rate", rate_hz, "messages per second")->check(CLI::Range(0.1, 5000.0));
   app.add_option("--duration", duration_s, "seconds")->check(CLI::Range(0.0, 3600.0));
   app.add_option("--lcm-url", lcm_url, "LCM URL (default LCM_DEFAULT_URL)");
-  signing.addTo(app);
+  signing.addTo(app, "send_velocity");
   app.add_option("--utime-offset-s", utime_offset_s, "shift each command's utime from now by this much (stale or future)");
   app.add_option("--fixed-utime", fixed_utime, "give every command this utime");
   CLI11_PARSE(app, argc, argv);
   try {
-    std::optional<auth::Signer> signer = signing.signer("send_velocity");
+    std::optional<auth::Signer> signer = signing.signer();
     auto lcm = openLcm(lcm_url);
     installStopSignalHandlers();
     const auto period = std::chrono::duration<double>(1.0 / rate_hz);

@@ -3,7 +3,9 @@
 # in real time, the detector with its plane file and --plane-from-bus, a crate 0.3 m high ahead,
 # while others publish GROUND_PLANE: unsigned with the floor raised 0.3 m (the crate would vanish into
 # it), with a key of its own and the normal flipped, and signed with the bus key but implausible
-# (flipped; 3 m up). Every one is refused and counted by the detector (exactly as many as were sent),
+# (flipped; 3 m up), each under a sender name of its own (one name, and the detector would refuse all
+# but the newest session's as replays, never judging the plane). Every one is refused and counted by
+# the detector (exactly as many as were sent), each signed one for the reason its plane is wrong,
 # the robot avoids the crate; one signed, plausible plane is taken. Then plane files whose normal
 # points down, or is tilted 60 degrees, stop the detector at start with the reason.
 #   forged_planes_test.sh BUILD_DIR
@@ -27,8 +29,8 @@ grep -q -- "--plane-from-bus" "$work/launch.yaml" || fail "the detector's comman
 cat >> "$work/launch.yaml" <<YAML
   - {name: forger_raised, restart: false, command: [sh, -c, "sleep 2 && exec $send_plane $work/plane.yaml --sign none --raise-m 0.3 --rate 10 --duration 3600"]}
   - {name: forger_flipped, restart: false, command: [sh, -c, "sleep 2 && exec $send_plane $work/plane.yaml --sign own-key --flip --rate 10 --duration 3600"]}
-  - {name: signed_flipped, restart: false, command: [sh, -c, "sleep 2 && exec $send_plane $work/plane.yaml --flip --rate 2 --duration 3600"]}
-  - {name: signed_high, restart: false, command: [sh, -c, "sleep 2 && exec $send_plane $work/plane.yaml --raise-m -3.0 --rate 2 --duration 3600"]}
+  - {name: signed_flipped, restart: false, command: [sh, -c, "sleep 2 && exec $send_plane $work/plane.yaml --sender signed_flipped --flip --rate 2 --duration 3600"]}
+  - {name: signed_high, restart: false, command: [sh, -c, "sleep 2 && exec $send_plane $work/plane.yaml --sender signed_high --raise-m -3.0 --rate 2 --duration 3600"]}
 YAML
 "$build/launch/poleguard_launch" "$work/launch.yaml" > "$work/launch.log" 2>&1 &
 launch_pid=$!
@@ -51,7 +53,10 @@ done
 updates=$(grep -c "ground plane updated" "$work/logs/detector.log" || true)
 [ "$updates" -eq 1 ] || fail "the detector took $updates planes from the bus, not the one signed and plausible"
 grep -q "signed by 'send_plane'" "$work/logs/detector.log" || fail "the genuine plane's signer is not named"
-grep -q "implausible: the floor normal is .*: it points down" "$work/logs/detector.log" || fail "no reason given for the flipped plane"
+grep -q "from 'signed_flipped' rejected as implausible: the floor normal is .*: it points down" "$work/logs/detector.log" ||
+  fail "the signed flipped plane was not refused for pointing down"
+grep -q "from 'signed_high' rejected as implausible: camera height 3\.[0-9]* m is outside" "$work/logs/detector.log" ||
+  fail "the signed plane 3 m up was not refused for its height"
 "$build/tools/poleguard_scenario_report" --world "$work/world.yaml" --log "$work/bus.lcmlog" --output-dir "$work/report" \
   --require-no-collisions --min-distance-m 1.5 || fail "the robot touched the crate or did not drive"
 
