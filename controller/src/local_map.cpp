@@ -325,9 +325,12 @@ void LocalMap::markMoverReach(const Pose2& centre, std::int64_t now_us) {
   const double w = params_.mover_window_m;  // only near the robot, where a sweep can reach
   const long lo_i = std::max(0L, rowOf(centre.x - w)), hi_i = std::min(n - 1, rowOf(centre.x + w));
   const long lo_j = std::max(0L, columnOf(centre.y - w)), hi_j = std::min(n - 1, columnOf(centre.y + w));
+  const auto fresh_us = static_cast<std::int64_t>(params_.mover_fresh_s * 1e6);
   for (const MoverSighting& s : sightings_) {
     const double age_s = (now_us - s.utime) * 1e-6;
     const double r = std::min(params_.mover_reach_max_m, params_.mover_reach_m + params_.mover_speed_mps * age_s);
+    // Floor seen at or after this holds nobody: seen since the sighting, and lately.
+    const std::int64_t cleared_before = std::max(s.utime, now_us - fresh_us);
     const long i0 = std::max(lo_i, rowOf(s.x - r)), i1 = std::min(hi_i, rowOf(s.x + r));
     for (long i = i0; i <= i1; ++i) {
       const double dx = centreX(i) - s.x;
@@ -346,7 +349,7 @@ void LocalMap::markMoverReach(const Pose2& centre, std::int64_t now_us) {
       while (inside(j1 + 1)) ++j1;
       const std::int64_t* seen = floor_seen_us_.data() + i * n;
       std::uint8_t* mark = may_hold_mover_.data() + i * n;
-      for (long j = std::max(lo_j, j0); j <= std::min(hi_j, j1); ++j) mark[j] |= static_cast<std::uint8_t>(seen[j] < s.utime);
+      for (long j = std::max(lo_j, j0); j <= std::min(hi_j, j1); ++j) mark[j] |= static_cast<std::uint8_t>(seen[j] < cleared_before);
     }
   }
 }

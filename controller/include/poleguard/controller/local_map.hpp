@@ -86,6 +86,12 @@ struct LocalMapParams {
   // edge of the view shows one or two new cells a frame (crowd_2531: 1-2 a frame for 0.2 s, never 3).
   // 0 counts each frame alone.
   double mover_gather_s = 0.1;
+  // Floor seen after a sighting is evidence only as of then: the one who came may walk onto it
+  // later, out of the view (crowd_2628: floor beside the robot's front seen free 0.3 s after the
+  // sighting, the person stepped onto it 0.5 s later and the robot drove into them). So within
+  // reach of a sighting, floor not seen in the last mover_fresh_s may hold them; 60 (the most) is
+  // near enough the older rule, where floor seen once since the sighting held nobody.
+  double mover_fresh_s = 0.3;
   // Sightings' reach is marked only this far from the robot's centre along each axis, so that the
   // cost stays bounded however many sightings there are: at least as far as a command's sweep
   // reaches (the controller's config checks that; at 0.8 m/s it is 1.1 m).
