@@ -80,6 +80,7 @@ TEST(LocalMap, SomethingSeenWhereItsFloorWasIsAMoverThatMayBeAnywhereItCouldWalk
   p.mover_min_cells = 3;
   p.mover_bin_m = 0.25;
   p.mover_window_m = 2.0;  // marked up to 2 m from the robot's centre along each axis
+  p.mover_fresh_s = 0.3;
   auto seen = [&](LocalMap& map) {
     map.update(gridAt(0, gridOf(kFloor)), {}, false);
     map.update(gridAt(100'000, gridOf(0, {{8, 20}, {8, 21}, {9, 20}, {9, 21}})), {}, false);
@@ -117,8 +118,18 @@ TEST(LocalMap, SomethingSeenWhereItsFloorWasIsAMoverThatMayBeAnywhereItCouldWalk
   LocalMap again(p, Footprint{});
   seen(again);
   again.update(gridAt(600'000, gridOf(kFloor, {{8, 20}, {8, 21}, {9, 20}, {9, 21}})), {}, false);
-  EXPECT_FALSE(again.mayHoldMover(1.325, 0.575));
+  EXPECT_FALSE(again.mayHoldMover(1.225, 0.575));
   EXPECT_EQ(again.moverSightings().size(), 1u);  // the obstacle stays where it was: no new arrival
+  // But only as of then: 0.4 s on, not seen since, they may have walked onto it (mover_fresh_s 0.3).
+  // (Within the default 1.25 m window: x 1.225.)
+  again.update(gridAt(1'000'000, gridOf(0)), {}, false);
+  EXPECT_TRUE(again.mayHoldMover(1.225, 0.575));
+  p.mover_fresh_s = 60.0;  // floor seen once since the sighting holds nobody for good
+  LocalMap for_good(p, Footprint{});
+  seen(for_good);
+  for_good.update(gridAt(600'000, gridOf(kFloor, {{8, 20}, {8, 21}, {9, 20}, {9, 21}})), {}, false);
+  for_good.update(gridAt(1'000'000, gridOf(0)), {}, false);
+  EXPECT_FALSE(for_good.mayHoldMover(1.225, 0.575));
 }
 
 TEST(LocalMap, AnObstacleFirstSeenOnUnseenFloorOrWithMoversOffIsNoSighting) {
