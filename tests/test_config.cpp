@@ -106,8 +106,6 @@ TEST(ControllerConfig, ProfilesGiveThePaperSpeedsAndKeysOverrideThem) {
             std::string::npos);
   EXPECT_EQ(errorOf("profile: high_speed\nlocal_map:\n  mover_window_m: 1.0\n  mover_speed_mps: 0\n"), "");
   EXPECT_EQ(errorOf("profile: normal\nlocal_map:\n  mover_window_m: 1.0\n"), "");  // 0.2 m/s: 0.57 m
-  EXPECT_EQ(fast.law.local_map.mover_gather_s, 0.1);
-  EXPECT_NE(errorOf("local_map:\n  mover_gather_s: -0.1\n").find("'local_map.mover_gather_s' must be in"), std::string::npos);
   EXPECT_EQ(fast.law.local_map.mover_fresh_s, 0.3);
   EXPECT_NE(errorOf("local_map:\n  mover_fresh_s: 61\n").find("'local_map.mover_fresh_s' must be in"), std::string::npos);
 }

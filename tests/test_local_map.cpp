@@ -165,34 +165,6 @@ TEST(LocalMap, AnObstacleFirstSeenOnUnseenFloorOrWithMoversOffIsNoSighting) {
   EXPECT_FALSE(off.mayHoldMover(1.325, 0.575));
 }
 
-// Someone at the edge of the view shows a few new cells a frame. Grid cell (8, 20) gives the 2 map
-// cells x [1.25, 1.30), y [0, 0.10) at 0.1 s; (8, 21) the 2 at y [0.15, 0.25) a frame later, their
-// mean (1.275, 0.20). With a 0.3 m bin the earlier cell at y 0.075 is within half a bin of it (0.125
-// m off), the one at 0.025 is not (0.175 m): 2 + 1 = 3, a sighting. Alone, or more than
-// mover_gather_s after, 2 are none.
-TEST(LocalMap, ArrivalsOfTheLastFewFramesNearbyCountTogether) {
-  LocalMapParams p = bare();
-  p.mover_speed_mps = 1.0;
-  p.mover_min_cells = 3;
-  p.mover_bin_m = 0.3;
-  p.mover_gather_s = 0.1;
-  auto sightingsWith = [&](double gather_s, std::int64_t second_us) {
-    p.mover_gather_s = gather_s;
-    LocalMap map(p, Footprint{});
-    map.update(gridAt(0, gridOf(kFloor)), {}, false);
-    map.update(gridAt(100'000, gridOf(0, {{8, 20}})), {}, false);
-    EXPECT_TRUE(map.moverSightings().empty());
-    map.update(gridAt(second_us, gridOf(0, {{8, 21}})), {}, false);
-    return map.moverSightings();
-  };
-  const auto gathered = sightingsWith(0.1, 133'333);
-  ASSERT_EQ(gathered.size(), 1u);
-  EXPECT_NEAR(gathered[0].x, 1.275, 1e-9);
-  EXPECT_NEAR(gathered[0].y, 0.20, 1e-9);
-  EXPECT_TRUE(sightingsWith(0.0, 133'333).empty());
-  EXPECT_TRUE(sightingsWith(0.1, 233'333).empty());
-}
-
 // A map cell is its floor seen only when the whole of it lies on grid cells that saw floor. With the
 // robot at x = 0.01 the grid's row 7 covers odometry x [1.105, 1.23) and row 8 [1.23, 1.355): the
 // map cell x [1.20, 1.25) lies 3 cm on row 7 and 2 cm on row 8.

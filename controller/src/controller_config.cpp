@@ -93,7 +93,6 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     l.mover_memory_s = m.getInRange("mover_memory_s", l.mover_memory_s, 0.0, 30.0);
     l.mover_min_cells = m.getIntInRange("mover_min_cells", l.mover_min_cells, 1, 1000);
     l.mover_bin_m = m.getInRange("mover_bin_m", l.mover_bin_m, 0.05, 2.0);
-    l.mover_gather_s = m.getInRange("mover_gather_s", l.mover_gather_s, 0.0, 1.0);
     l.mover_fresh_s = m.getInRange("mover_fresh_s", l.mover_fresh_s, 0.0, 60.0);
     l.mover_window_m = m.getInRange("mover_window_m", l.mover_window_m, 0.1, 4.0);
     p.law_sees_map = m.get<bool>("law_sees_map", p.law_sees_map);

@@ -279,8 +279,7 @@ void LocalMap::noteSightings(const std::vector<std::size_t>& arrivals, std::int6
   sightings_.erase(std::remove_if(sightings_.begin(), sightings_.end(),
                                   [&](const MoverSighting& s) { return now_us - s.utime > keep_us; }),
                    sightings_.end());
-  // Arrivals binned in squares of mover_bin_m: a bin with enough of them, counting those of the last
-  // mover_gather_s within half a bin of its mean, is a sighting at their mean.
+  // Arrivals binned in squares of mover_bin_m: a bin with enough of them is a sighting at their mean.
   struct Bin {
     long bx, by;
     double sx = 0.0, sy = 0.0;
@@ -289,11 +288,6 @@ void LocalMap::noteSightings(const std::vector<std::size_t>& arrivals, std::int6
   std::vector<Bin> bins;
   const double bin = params_.mover_bin_m;
   const auto n = static_cast<std::size_t>(params_.size_cells);
-  const auto gather_us = static_cast<std::int64_t>(params_.mover_gather_s * 1e6);
-  recent_arrivals_.erase(std::remove_if(recent_arrivals_.begin(), recent_arrivals_.end(),
-                                        [&](const MoverSighting& a) { return now_us - a.utime > gather_us || a.utime >= now_us; }),
-                         recent_arrivals_.end());
-  const std::size_t earlier = recent_arrivals_.size();
   for (const std::size_t k : arrivals) {
     const double x = centreX(static_cast<long>(k / n)), y = centreY(static_cast<long>(k % n));
     const long bx = static_cast<long>(std::floor(x / bin)), by = static_cast<long>(std::floor(y / bin));
@@ -302,18 +296,9 @@ void LocalMap::noteSightings(const std::vector<std::size_t>& arrivals, std::int6
     it->sx += x;
     it->sy += y;
     ++it->n;
-    if (gather_us > 0) recent_arrivals_.push_back({x, y, now_us});
   }
-  for (const Bin& b : bins) {
-    const double mx = b.sx / b.n, my = b.sy / b.n;
-    const auto before = std::count_if(recent_arrivals_.begin(), recent_arrivals_.begin() + static_cast<long>(earlier),
-                                      [&](const MoverSighting& a) { return std::abs(a.x - mx) <= bin / 2 && std::abs(a.y - my) <= bin / 2; });
-    if (b.n + before >= params_.mover_min_cells) sightings_.push_back({mx, my, now_us});
-  }
-  constexpr std::size_t kMostArrivals = 1024;  // a frame's worth many times over: the oldest go first
-  if (recent_arrivals_.size() > kMostArrivals)
-    recent_arrivals_.erase(recent_arrivals_.begin(),
-                           recent_arrivals_.begin() + static_cast<long>(recent_arrivals_.size() - kMostArrivals));
+  for (const Bin& b : bins)
+    if (b.n >= params_.mover_min_cells) sightings_.push_back({b.sx / b.n, b.sy / b.n, now_us});
   constexpr std::size_t kMostSightings = 64;  // the oldest go first (crowd runs held at most 7)
   if (sightings_.size() > kMostSightings)
     sightings_.erase(sightings_.begin(), sightings_.begin() + static_cast<long>(sightings_.size() - kMostSightings));

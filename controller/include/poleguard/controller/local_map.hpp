@@ -82,10 +82,6 @@ struct LocalMapParams {
   double mover_memory_s = 3.0;
   int mover_min_cells = 3;
   double mover_bin_m = 0.25;
-  // Arrivals of the frames of this long before count with a frame's own: someone stepping in at the
-  // edge of the view shows one or two new cells a frame (crowd_2531: 1-2 a frame for 0.2 s, never 3).
-  // 0 counts each frame alone.
-  double mover_gather_s = 0.1;
   // Floor seen after a sighting is evidence only as of then: the one who came may walk onto it
   // later, out of the view (crowd_2628: floor beside the robot's front seen free 0.3 s after the
   // sighting, the person stepped onto it 0.5 s later and the robot drove into them). So within
@@ -158,7 +154,6 @@ class LocalMap {
   std::vector<std::int64_t> floor_seen_us_;
   std::vector<std::uint8_t> may_hold_mover_;
   std::vector<MoverSighting> sightings_;
-  std::vector<MoverSighting> recent_arrivals_;  // the last mover_gather_s of arrivals, at their cells' centres
   void noteSightings(const std::vector<std::size_t>& arrivals, std::int64_t now_us);
   void markMoverReach(const Pose2& centre, std::int64_t now_us);
   std::uint32_t frame_ = 0;
