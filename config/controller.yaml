@@ -39,7 +39,7 @@ local_map:                     # what was seen around the robot, in the odometry
   mover_memory_s: 3.0
   mover_min_cells: 3           # arrivals wholly on obstacle grid cells in one bin_m square that make a sighting
   mover_bin_m: 0.25
-  mover_fresh_s: 0.3           # within reach, floor seen since a sighting holds nobody for this long after (60: for good)
+  mover_fresh_s: 0.3           # within reach, floor seen since a sighting holds nobody for this long after (>= memory_s: for good)
 motion_check:                  # a command's sweep: as now for the latency, the command for commit_s, then braking
   margin_m: 0.05
   latency_s: 0.15

@@ -85,8 +85,9 @@ struct LocalMapParams {
   // Floor seen after a sighting is evidence only as of then: the one who came may walk onto it
   // later, out of the view (crowd_2628: floor beside the robot's front seen free 0.3 s after the
   // sighting, the person stepped onto it 0.5 s later and the robot drove into them). So within
-  // reach of a sighting, floor not seen in the last mover_fresh_s may hold them; 60 (the most) is
-  // near enough the older rule, where floor seen once since the sighting held nobody.
+  // reach of a sighting, floor not seen in the last mover_fresh_s may hold them. At least
+  // mover_memory_s (60, the most, is longer than any sighting is kept) gives the older rule: floor
+  // seen once since the sighting holds nobody.
   double mover_fresh_s = 0.3;
   // Sightings' reach is marked only this far from the robot's centre along each axis, so that the
   // cost stays bounded however many sightings there are: at least as far as a command's sweep
