@@ -47,6 +47,8 @@ motion_check:                  # a command's sweep: as now for the latency, the 
   linear_decel_mps2: 1.0
 trapped_after_s: 1.5           # nothing admissible this long: turn in place through unseen (never occupied) space
 in_place_turn_discount: 0.0    # a turning wish the guard refuses: turning in place its way comes this much nearer (1.0: faster, met more people)
+straight_creep_min_share: 0.25 # instead of a refused wish, straight on no slower than this share of the top speed (slower makes no way)
+other_way_cost: 0.5            # instead of a refused turning wish, turning the other way counts this much farther (2.5: no faster)
 escape_turn_radps: 1.5         # the check's turns in place (out of a nook: back off, then turn) go this fast
 near_memory:                   # the footprint (also the map's); without the map: cells seen near the robot lately
   centre_behind_sensor_m: 0.22 # the robot's turning centre, behind the sensor (the simulator's robot)

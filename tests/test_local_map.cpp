@@ -385,7 +385,9 @@ TEST(MotionCheck, ADiscountPutsTurningInPlaceTheWishsWayFirst) {
   EXPECT_GT(plain[1].linear_mps, 0.0);
   EXPECT_GT(firstWhere(plain, inPlace), 5u);
 
-  const auto discounted = candidatesNear(0.31, 1.5, 0.8, 5.6, 0.1, 0.0, 1.0);
+  CandidateChoice discount;
+  discount.in_place_turn_discount = 1.0;
+  const auto discounted = candidatesNear(0.31, 1.5, 0.8, 5.6, 0.1, discount);
   EXPECT_DOUBLE_EQ(discounted.front().linear_mps, 0.0);  // before the wish itself: the wish is not had
   EXPECT_DOUBLE_EQ(discounted.front().angular_radps, 1.5);
   for (std::size_t i = 0; i < 6; ++i) {
@@ -397,8 +399,43 @@ TEST(MotionCheck, ADiscountPutsTurningInPlaceTheWishsWayFirst) {
   ASSERT_LT(firstWhere(discounted, inPlaceRight), discounted.size());
   EXPECT_GE(firstWhere(discounted, inPlaceRight), firstWhere(plain, inPlaceRight));
   // A wish that does not turn gets no discount either.
-  const auto straight = candidatesNear(0.5, 0.0, 0.8, 5.6, 0.1, 0.0, 1.0);
+  const auto straight = candidatesNear(0.5, 0.0, 0.8, 5.6, 0.1, discount);
   EXPECT_GT(firstWhere(straight, inPlace), 5u);
+}
+
+// A wish of 0.16 m/s turning right at 1.5 rad/s (0.5 m from a wall, at high_speed). Driving straight on
+// at that speed is among the candidates by default (0.05 m/s is the least), and left out when the least
+// is a quarter of the top speed, 0.2 m/s: creeping at the wall makes no way.
+TEST(MotionCheck, StraightCreepSlowerThanTheLeastIsLeftOut) {
+  auto straightOn = [](const std::vector<Candidate>& c) {
+    return std::count_if(c.begin(), c.end(), [](const Candidate& k) { return k.linear_mps > 0.0 && k.angular_radps == 0.0; });
+  };
+  EXPECT_GT(straightOn(candidatesNear(0.16, -1.5, 0.8, 5.6, 0.1)), 0);
+  CandidateChoice quarter;
+  quarter.straight_creep_min_mps = 0.2;
+  const auto c = candidatesNear(0.16, -1.5, 0.8, 5.6, 0.1, quarter);
+  EXPECT_EQ(straightOn(c), 0);
+  // The arcs at that speed stay: turning less, the same way.
+  EXPECT_TRUE(std::any_of(c.begin(), c.end(), [](const Candidate& k) { return k.linear_mps == 0.16 && k.angular_radps == -0.5; }));
+  // A faster wish still drives straight on: 0.5 m/s is above the least.
+  EXPECT_GT(straightOn(candidatesNear(0.5, -1.5, 0.8, 5.6, 0.1, quarter)), 0);
+}
+
+// The wish (0.16, -1.5). Turning left at 0.5 rad/s at that speed costs 2 / 2 + 0.5 = 1.5 by default,
+// before backing off (2 * 0.26 / 0.8 + 0.75 + 1.5 = 2.9); at an other-way cost of 2.5 it costs 3.5, after it.
+TEST(MotionCheck, TheOtherWaysCostPutsBackingOffBeforeTurningAgainstTheWish) {
+  auto firstWhere = [](const std::vector<Candidate>& c, auto is) {
+    return std::find_if(c.begin(), c.end(), is) - c.begin();
+  };
+  auto otherWay = [](const Candidate& k) { return k.angular_radps > 0.0; };
+  auto backing = [](const Candidate& k) { return k.linear_mps < 0.0; };
+  const auto plain = candidatesNear(0.16, -1.5, 0.8, 5.6, 0.1);
+  EXPECT_LT(firstWhere(plain, otherWay), firstWhere(plain, backing));
+  CandidateChoice dear;
+  dear.other_way_cost = 2.5;
+  const auto c = candidatesNear(0.16, -1.5, 0.8, 5.6, 0.1, dear);
+  EXPECT_GT(firstWhere(c, otherWay), firstWhere(c, backing));
+  EXPECT_LT(firstWhere(c, otherWay), static_cast<std::ptrdiff_t>(c.size()));  // still tried, last
 }
 
 }  // namespace

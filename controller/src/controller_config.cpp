@@ -110,6 +110,8 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
   }
   p.trapped_after_s = r.getInRange("trapped_after_s", p.trapped_after_s, 0.0, 60.0);
   p.in_place_turn_discount = r.getInRange("in_place_turn_discount", p.in_place_turn_discount, 0.0, 5.0);
+  p.straight_creep_min_share = r.getInRange("straight_creep_min_share", p.straight_creep_min_share, 0.0, 1.0);
+  p.other_way_cost = r.getInRange("other_way_cost", p.other_way_cost, 0.0, 10.0);
   p.escape_turn_radps = r.getInRange("escape_turn_radps", p.escape_turn_radps, 0.1, 10.0);
   p.frame_period_s = r.getInRange("frame_period_s", p.frame_period_s, 0.001, 1.0);
   p.odometry_max_age_s = r.getInRange("odometry_max_age_s", p.odometry_max_age_s, 0.0, 5.0);

@@ -86,10 +86,14 @@ Guarded MapGuard::check(VelocityCommand wanted, const GuardView& view, int turn_
   auto say = [&](const char* what) { addDetail(wanted, std::string(what) + ": " + why); };
   const bool escaped_lately =
       escape_ended_us_ && now_us - *escape_ended_us_ < static_cast<std::int64_t>(params_.escape_turn_min_s * 3e6);
+  CandidateChoice choice;
+  choice.creep_v = view.blind ? 0.0 : std::min(0.1, params_.max_linear_mps);
+  choice.in_place_turn_discount = params_.in_place_turn_discount;
+  choice.straight_creep_min_mps = params_.straight_creep_min_share * params_.max_linear_mps;
+  choice.other_way_cost = params_.other_way_cost;
   for (const Candidate& c : candidatesNear(wanted.linear_mps, wanted.angular_radps, params_.max_linear_mps,
                                            std::max(params_.max_angular_radps, params_.blind_turn_radps),
-                                           params_.backoff_mps, view.blind ? 0.0 : std::min(0.1, params_.max_linear_mps),
-                                           params_.in_place_turn_discount)) {
+                                           params_.backoff_mps, choice)) {
     if (c.linear_mps == 0.0 && c.angular_radps == 0.0) continue;
     // Just out of a turn in place that way, turning in place back the other way is dithering: back off.
     if (escaped_lately && c.linear_mps == 0.0 && c.angular_radps * escape_direction_ < 0.0) continue;

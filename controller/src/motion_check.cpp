@@ -95,7 +95,8 @@ double sweepReachM(const MotionCheckParams& p, double max_linear_mps, const Foot
 }
 
 std::vector<Candidate> candidatesNear(double wish_v, double wish_w, double max_v, double max_w, double backoff_v,
-                                      double creep_v, double in_place_turn_discount) {
+                                      const CandidateChoice& choice) {
+  const double creep_v = choice.creep_v;
   std::vector<Candidate> out;
   // A wish to turn in place that cannot be had may be had by creeping forward out of where it is.
   if (wish_v == 0.0 && creep_v > 0.0)
@@ -111,7 +112,7 @@ std::vector<Candidate> candidatesNear(double wish_v, double wish_w, double max_v
     for (double rate : turn_rates) {
       for (int side : {1, -1}) {
         const double w = side * std::min(rate, max_w);
-        if (w == 0.0 && v > 0.0 && v < 0.05) continue;
+        if (w == 0.0 && v > 0.0 && v < choice.straight_creep_min_mps) continue;
         if (w != wish_w && !(rate == 0.0 && side < 0)) out.push_back({v, w});
       }
     }
@@ -121,11 +122,11 @@ std::vector<Candidate> candidatesNear(double wish_v, double wish_w, double max_v
   // Nearest first: speed lost weighs most, then turning the other way, then how much the turn changes.
   auto cost = [&](const Candidate& c) {
     double cost = 2.0 * std::abs(c.linear_mps - wish_v) / std::max(max_v, 1e-6) + std::abs(c.angular_radps - wish_w) / 2.0;
-    if (wish_w != 0.0 && c.angular_radps * wish_w < 0.0) cost += 0.5;
+    if (wish_w != 0.0 && c.angular_radps * wish_w < 0.0) cost += choice.other_way_cost;
     if (c.linear_mps < 0.0) cost += 1.5;
     if (c.linear_mps == 0.0 && c.angular_radps == 0.0) cost += 4.0;  // holding still is the last resort
     if (wish_v == 0.0 && c.linear_mps > 0.0) cost += 0.75;           // after turning in place either way
-    if (wish_w != 0.0 && c.linear_mps == 0.0 && c.angular_radps * wish_w > 0.0) cost -= in_place_turn_discount;
+    if (wish_w != 0.0 && c.linear_mps == 0.0 && c.angular_radps * wish_w > 0.0) cost -= choice.in_place_turn_discount;
     return cost;
   };
   std::stable_sort(out.begin(), out.end(), [&](const Candidate& a, const Candidate& b) { return cost(a) < cost(b); });

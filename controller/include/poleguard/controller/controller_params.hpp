@@ -26,6 +26,12 @@ struct ControllerParams {
   // 1.0: before anything that still drives on). At high_speed 1.0 was faster (60.6 % of the top
   // speed on seeds 2400-2499) but met more people (crowd and mixed: 15 contacts against 9 at 0).
   double in_place_turn_discount = 0.0;
+  // Instead of a wish it cannot have, the guard creeps straight on no slower than this share of the
+  // top speed (slower makes no way: backing off and turning does).
+  double straight_creep_min_share = 0.25;
+  // Instead of a turning wish it cannot have, turning the other way counts this much farther from the
+  // wish (speed lost: 2 for the whole top speed; backing off: 1.5 more).
+  double other_way_cost = 0.5;
   // Which way to turn, when a turn starts: away from the centroid of the occupied cells up to this far
   // ahead and to each side (the box included), so that the robot does not turn into a wall it drives
   // along; 0: away from the box's centroid only (the paper).

@@ -43,10 +43,17 @@ double sweepReachM(const MotionCheckParams& params, double max_linear_mps, const
 struct Candidate {
   double linear_mps = 0.0, angular_radps = 0.0;
 };
+// How the commands tried instead of a wish are ordered and which are left out.
+struct CandidateChoice {
+  double creep_v = 0.0;                 // a wish to turn in place may be had creeping forward at this (0: not)
+  double in_place_turn_discount = 0.0;  // turning in place a turning wish's way counts this much nearer
+  double straight_creep_min_mps = 0.05;  // driving straight on slower than this is left out
+  double other_way_cost = 0.5;          // turning against a turning wish counts this much farther
+};
 // The commands tried instead of a wish, nearest first: slower, turning more or less or the other way,
 // turning in place either way, backing straight; for a wish to turn in place, with creep_v > 0, also
 // creeping forward at creep_v (not while blind: what filled the image is just ahead).
 std::vector<Candidate> candidatesNear(double wish_v, double wish_w, double max_v, double max_w, double backoff_v,
-                                      double creep_v = 0.0, double in_place_turn_discount = 0.0);
+                                      const CandidateChoice& choice = {});
 
 }  // namespace poleguard
