@@ -6,6 +6,7 @@ add_library(poleguard_p2os
   src/p2os.cpp)
 add_library(poleguard::p2os ALIAS poleguard_p2os)
 target_include_directories(poleguard_p2os PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(poleguard_p2os PUBLIC poleguard::core_types)
 
 # Serial, TCP and pseudo-terminal descriptors for the process shells.
 add_library(poleguard_p2os_transport src/transport.cpp)

@@ -3,6 +3,15 @@ add_library(poleguard_core_types INTERFACE)
 add_library(poleguard::core_types ALIAS poleguard_core_types)
 target_include_directories(poleguard_core_types INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
+# The floor and the camera: ground plane, ground frame, deprojection (Eigen only). The detector finds
+# the floor with it, the simulator renders it.
+add_library(poleguard_floor_geometry src/ground_plane.cpp)
+add_library(poleguard::floor_geometry ALIAS poleguard_floor_geometry)
+target_include_directories(poleguard_floor_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(poleguard_floor_geometry PUBLIC Eigen3::Eigen poleguard::core_types)
+# -ffp-contract=off: the same results on any machine (as the detector's and the simulator's cores).
+target_compile_options(poleguard_floor_geometry PRIVATE -O3 -ffp-contract=off -Wno-psabi)
+
 # Core helpers: no LCM.
 add_library(poleguard_common
   src/config_reader.cpp

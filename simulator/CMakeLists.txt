@@ -3,7 +3,7 @@ add_library(poleguard_simulator_core src/depth_renderer.cpp src/row_workers.cpp 
 add_library(poleguard::simulator_core ALIAS poleguard_simulator_core)
 target_include_directories(poleguard_simulator_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
-target_link_libraries(poleguard_simulator_core PUBLIC Eigen3::Eigen poleguard::core_types poleguard::detector_core
+target_link_libraries(poleguard_simulator_core PUBLIC Eigen3::Eigen poleguard::core_types poleguard::floor_geometry
   PRIVATE Threads::Threads)
 # -ffp-contract=off: the same frames on any machine, whatever it can fuse.
 target_compile_options(poleguard_simulator_core PRIVATE -O3 -ffp-contract=off -fno-math-errno)

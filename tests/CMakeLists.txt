@@ -1,6 +1,7 @@
 include(GoogleTest)
 
 add_executable(poleguard_unit_tests
+  test_architecture.cpp
   test_base_link.cpp
   test_config.cpp
   test_control_law.cpp

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "poleguard/common/depth_image.hpp"
 #include "poleguard/common/process_shell.hpp"
 #include "poleguard/launch/launch_config.hpp"
 #include "poleguard/simulator/simulator_config.hpp"
@@ -21,6 +22,27 @@ std::string configErrorOf(const std::string& yaml) {
     return e.what();
   }
   return "";
+}
+
+// A named choice: the fallback when absent, the value named, and a name not among them an error that
+// lists them; the key counts as read either way (finish() does not call it unknown).
+TEST(ConfigReader, ChoicesByName) {
+  const std::vector<std::pair<std::string, int>> sizes = {{"small", 1}, {"medium", 2}, {"large", 3}};
+  ConfigReader absent = ConfigReader::fromString("{}");
+  EXPECT_EQ(absent.getChoice("size", 2, sizes), 2);
+  EXPECT_NO_THROW(absent.finish());
+  ConfigReader named = ConfigReader::fromString("size: large\n");
+  EXPECT_EQ(named.getChoice("size", 2, sizes), 3);
+  EXPECT_NO_THROW(named.finish());
+  ConfigReader wrong = ConfigReader::fromString("size: huge\n", "x.yaml");
+  try {
+    wrong.getChoice("size", 2, sizes);
+    ADD_FAILURE() << "huge was taken";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("'size' must be small, medium or large, got 'huge'"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(ConfigReader::fromString("format: millimetres\n").getChoice("format", DepthFormat::kRaw11Bit, depthFormatNames()),
+            DepthFormat::kMillimetres);
 }
 
 // The paper's parameters, but for the grid's cell (half its rho) and the pole rule (3 x 3 blocks).

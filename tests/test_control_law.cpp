@@ -22,9 +22,9 @@ GridView emptyGrid(std::int64_t seq) {
 }
 
 void occupy(GridView& g, double x, double y, std::uint8_t flag = 1) {
-  const int ix = static_cast<int>(std::floor((x - g.x_min_m) / g.cell_size_m));
-  const int iy = static_cast<int>(std::floor((y - g.y_min_m) / g.cell_size_m));
-  g.cells[ix * g.num_y + iy] |= flag;
+  const auto at = g.cellAt(x, y);
+  ASSERT_TRUE(at) << x << ", " << y << " is outside the grid";
+  g.cells[g.index(at->ix, at->iy)] |= flag;
 }
 
 ValidityView validity(const GridView& g, double ratio) { return {ratio, g.utime, g.seq}; }
@@ -428,7 +428,7 @@ TEST(ControlLaw, WithTheMapTheLawStillAvoidsWhatIsNowNearerThanTheCameraSees) {
     EXPECT_EQ(step(first).reason, CommandReason::kAvoid);
     GridView second = emptyGrid(2);
     for (int ix = 0; ix < 5; ++ix)
-      for (int iy = 0; iy < second.num_y; ++iy) second.cells[ix * second.num_y + iy] = 0;  // not seen
+      for (int iy = 0; iy < second.num_y; ++iy) second.cells[second.index(ix, iy)] = 0;  // not seen
     at.x_m = 0.5;
     at.utime = second.utime;
     c.onOdometry(at);

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
+#include "poleguard/common/speed_change.hpp"
 #include "poleguard/controller/controller.hpp"
 
 namespace poleguard {
@@ -16,7 +18,7 @@ GridView gridOf(std::uint8_t fill, std::initializer_list<std::pair<int, int>> ob
   GridView g;
   g.num_x = g.num_y = 40;
   g.cells.assign(1600, fill);
-  for (const auto& [ix, iy] : obstacles) g.cells[static_cast<std::size_t>(ix) * g.num_y + iy] |= kObstacle;
+  for (const auto& [ix, iy] : obstacles) g.cells[g.index(ix, iy)] |= kObstacle;
   g.seq = seq;
   g.utime = seq * 33'333;
   return g;
@@ -69,6 +71,23 @@ TEST(FrameInputs, AFrameDeliveredInTimeButCapturedLongAgoIsStale) {
 }
 
 // --- RateLimiter ---
+
+// One rule, hand-worked: 10 ms steps, speeding up at 1 /s^2, slowing at 2, reversing at 3.
+TEST(SpeedChange, EachKindOfChangeHasItsRate) {
+  const SpeedChangeRates rates{1.0, 2.0, 3.0};
+  EXPECT_DOUBLE_EQ(speedToward(0.0, 0.5, rates, 0.01), 0.01);     // from rest: speeding up
+  EXPECT_DOUBLE_EQ(speedToward(0.3, 0.5, rates, 0.01), 0.31);
+  EXPECT_DOUBLE_EQ(speedToward(-0.3, -0.5, rates, 0.01), -0.31);  // the same on the other side
+  EXPECT_DOUBLE_EQ(speedToward(0.3, 0.1, rates, 0.01), 0.28);     // slowing
+  EXPECT_DOUBLE_EQ(speedToward(0.3, 0.0, rates, 0.01), 0.28);     // to rest: slowing
+  EXPECT_DOUBLE_EQ(speedToward(0.3, -0.2, rates, 0.01), 0.27);    // reversing
+  EXPECT_DOUBLE_EQ(speedToward(0.3, 0.295, rates, 0.01), 0.295);  // nearer than a step: there
+  const double at_once = std::numeric_limits<double>::infinity();
+  EXPECT_DOUBLE_EQ(speedToward(0.3, 0.1, {1.0, at_once, 1.0}, 0.01), 0.1);
+  EXPECT_DOUBLE_EQ(speedToward(0.3, -0.1, {1.0, at_once, 1.0}, 0.01), 0.29);  // a reversal is not slowing
+  const SpeedChangeRates body = bodyRates(1.0, 2.0);
+  EXPECT_DOUBLE_EQ(speedToward(0.3, -0.2, body, 0.01), 0.28);  // a body reverses by braking
+}
 
 TEST(RateLimiter, SpeedingUpIsRampedSlowingDownIsNot) {
   RateLimiter limiter({0.8, 5.6, 0.6, 6.0, 1.0 / 30.0});

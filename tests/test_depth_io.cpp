@@ -5,7 +5,7 @@
 #include "poleguard/common/depth_compression.hpp"
 #include "poleguard/common/depth_file.hpp"
 #include "poleguard/common/real_frames.hpp"
-#include "poleguard/detector/ground_plane.hpp"
+#include "poleguard/common/ground_plane.hpp"
 #include "poleguard/simulator/fixture_scene.hpp"
 
 namespace poleguard {

@@ -17,7 +17,7 @@ GridView gridOf(std::uint8_t fill, std::initializer_list<std::pair<int, int>> ob
   GridView g;
   g.num_x = g.num_y = 40;
   g.cells.assign(1600, fill);
-  for (const auto& [ix, iy] : obstacles) g.cells[static_cast<std::size_t>(ix) * g.num_y + iy] = kObstacle;
+  for (const auto& [ix, iy] : obstacles) g.cells[g.index(ix, iy)] = kObstacle;
   return g;
 }
 
@@ -151,7 +151,7 @@ TEST(LocalMap, AnObstacleFirstSeenOnUnseenFloorOrWithMoversOffIsNoSighting) {
   poles.update(gridAt(0, gridOf(kFloor)), {}, false);
   GridView dropped = gridOf(0);
   for (int ix : {8, 9})
-    for (int iy : {20, 21}) dropped.cells[static_cast<std::size_t>(ix) * dropped.num_y + iy] = kPole;
+    for (int iy : {20, 21}) dropped.cells[dropped.index(ix, iy)] = kPole;
   poles.update(gridAt(100'000, dropped), {}, false);
   EXPECT_EQ(poles.at(1.275, 0.125), MapCell::kPole);
   EXPECT_TRUE(poles.moverSightings().empty());
@@ -201,7 +201,7 @@ TEST(LocalMap, TheLawIsGivenWhatTheMapRemembersUnderTheGrid) {
     std::vector<std::pair<int, int>> cells;
     for (int ix = 0; ix < g.num_x; ++ix)
       for (int iy = 0; iy < g.num_y; ++iy)
-        if (g.cells[static_cast<std::size_t>(ix) * g.num_y + iy] != 0) cells.emplace_back(ix, iy);
+        if (g.cells[g.index(ix, iy)] != 0) cells.emplace_back(ix, iy);
     return cells;
   };
   using Cells = std::vector<std::pair<int, int>>;

@@ -223,6 +223,28 @@ TEST(MessageDecoding, ClaimedArrayLengthsBeyondTheBytesAreRejectedBeforeAllocati
   EXPECT_FALSE(decodeMessage(map_decoded, map_bytes.data(), static_cast<int>(map_bytes.size())));
 }
 
+// A type with no strings or arrays is exactly its encoded size: a byte more or less is not one
+// (LCM's own decode would take the longer one and leave the byte unread).
+TEST(MessageDecoding, FixedSizeTypesAreExactlyTheirSize) {
+  base_state_t state{};
+  state.x_m = 1.5;
+  auto bytes = encode(state);
+  base_state_t decoded;
+  ASSERT_TRUE(decodeMessage(decoded, bytes.data(), static_cast<int>(bytes.size())));
+  EXPECT_EQ(decoded.x_m, 1.5);
+  EXPECT_FALSE(decodeMessage(decoded, bytes.data(), static_cast<int>(bytes.size()) - 1));
+  bytes.push_back(0);
+  EXPECT_FALSE(decodeMessage(decoded, bytes.data(), static_cast<int>(bytes.size())));
+
+  const auto validity = encode(depth_validity_t{});
+  depth_validity_t v;
+  EXPECT_TRUE(decodeMessage(v, validity.data(), static_cast<int>(validity.size())));
+  EXPECT_FALSE(plausibleLengths<depth_validity_t>(validity.data(), static_cast<int>(validity.size()) + 1));
+  const auto truth = encode(sim_truth_t{});
+  EXPECT_TRUE(plausibleLengths<sim_truth_t>(truth.data(), static_cast<int>(truth.size())));
+  EXPECT_FALSE(plausibleLengths<sim_truth_t>(truth.data(), static_cast<int>(truth.size()) - 8));
+}
+
 TEST(DetectorNode, CountsAndNeverThrowsOnBadInput) {
   DetectorNode node(loadDetectorConfig(ConfigReader::fromString("{}")), std::nullopt);
   std::string problem;

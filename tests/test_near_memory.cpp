@@ -12,7 +12,7 @@ GridView gridWith(std::initializer_list<std::pair<int, int>> occupied) {
   GridView g;  // 0.125 m cells, x from 0, y from -2.5
   g.num_x = g.num_y = 40;
   g.cells.assign(1600, 0);
-  for (const auto& [ix, iy] : occupied) g.cells[static_cast<std::size_t>(ix) * g.num_y + iy] = 1;
+  for (const auto& [ix, iy] : occupied) g.cells[g.index(ix, iy)] = 1;
   return g;
 }
 

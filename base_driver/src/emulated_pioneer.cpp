@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "poleguard/common/speed_change.hpp"
+
 namespace poleguard::p2os {
 
 namespace {
@@ -18,12 +20,6 @@ bool intArgument(const Packet& p, int* value) {
   return true;
 }
 
-double approach(double from, double to, double up, double down, double dt) {
-  // Speeding up (away from zero) is limited by `up`, slowing down by `down`.
-  const bool slowing = std::abs(to) < std::abs(from) || (to * from < 0.0);
-  const double step = (slowing ? down : up) * dt;
-  return from + std::clamp(to - from, -step, step);
-}
 }  // namespace
 
 EmulatedPioneer::EmulatedPioneer(EmulatorParams params) : params_(std::move(params)) {
@@ -145,8 +141,8 @@ void EmulatedPioneer::integrate(double dt) {
   const bool halted = !open_ || !motors_enabled_ || watchdog_expired_ || stalled_;
   const double want_v = halted ? 0.0 : std::clamp(target_v_mps_, -params_.max_linear_mps, params_.max_linear_mps);
   const double want_w = halted ? 0.0 : std::clamp(target_w_radps_, -params_.max_angular_radps, params_.max_angular_radps);
-  v_mps_ = approach(v_mps_, want_v, params_.accel_mps2, params_.decel_mps2, dt);
-  w_radps_ = approach(w_radps_, want_w, params_.angular_accel_radps2, params_.angular_accel_radps2, dt);
+  v_mps_ = speedToward(v_mps_, want_v, bodyRates(params_.accel_mps2, params_.decel_mps2), dt);
+  w_radps_ = speedToward(w_radps_, want_w, bodyRates(params_.angular_accel_radps2, params_.angular_accel_radps2), dt);
   if (stalled_) v_mps_ = w_radps_ = 0.0;
   // Midpoint heading for the step.
   const double mid = theta_ + w_radps_ * dt / 2.0;

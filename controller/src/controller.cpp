@@ -146,10 +146,10 @@ GridView Controller::rememberedForLaw(const GridView& grid) const {
   const double lane = params_.near_memory.half_width_m;
   for (int ix = 0; ix < grid.num_x; ++ix)
     for (int iy = 0; iy < grid.num_y; ++iy) {
-      const double x = grid.x_min_m + (ix + 0.5) * grid.cell_size_m, y = grid.y_min_m + (iy + 0.5) * grid.cell_size_m;
+      const double x = grid.centreX(ix), y = grid.centreY(iy);
       const bool flank = x >= params_.box_x_min_m && x <= params_.box_x_max_m && std::abs(y) > lane &&
                          y >= params_.box_y_min_m && y <= params_.box_y_max_m;
-      const auto k = static_cast<std::size_t>(ix) * grid.num_y + iy;
+      const auto k = grid.index(ix, iy);
       if (flank) seen.cells[k] = grid.cells[k];
     }
   return seen;

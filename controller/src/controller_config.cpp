@@ -138,9 +138,7 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
   c.stale_check_period_s = r.getInRange("stale_check_period_s", c.stale_check_period_s, 0.005, 1.0);
   c.status_period_s = r.getInRange("status_period_s", c.status_period_s, 0.05, 60.0);
   c.map_period_s = r.getInRange("map_period_s", c.map_period_s, 0.0, 60.0);
-  const std::string clock = r.get<std::string>("clock", "wall");
-  if (clock != "wall" && clock != "message") r.fail("clock", "must be wall or message, not '" + clock + "'");
-  c.message_clock = clock == "message";
+  c.message_clock = r.getChoice<bool>("clock", false, {{"wall", false}, {"message", true}});
   c.auth = auth::readSettings(r);
   r.finish();
   return c;

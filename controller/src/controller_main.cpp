@@ -81,10 +81,7 @@ int main(int argc, char** argv) {
     StatusReporter status(*lcm, "controller", static_cast<std::int64_t>(config.status_period_s * 1e6));
     installStopSignalHandlers();
     const int wait_ms = std::max(1, static_cast<int>(config.stale_check_period_s * 1000));
-    auto counters = [&] {
-      const auto& c = node.counters();
-      return ProcessCounters{c.received, c.published, c.dropped, c.rejected, 0};
-    };
+    auto counters = [&] { return node.counters(); };
     while (!stopRequested()) {
       if (lcm->handleTimeout(wait_ms) < 0 && !stopRequested()) throw std::runtime_error("LCM receive failed");
       shell.publishDue();

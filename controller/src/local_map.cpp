@@ -37,9 +37,9 @@ struct GridPlacement {
   // The flags of the grid cell holding odometry point (x, y); nothing outside the grid.
   std::optional<std::uint8_t> flagsAt(double x, double y) const {
     const double gx = c * (x - ox) + s * (y - oy), gy = -s * (x - ox) + c * (y - oy);
-    const double fx = std::floor((gx - grid.x_min_m) / grid.cell_size_m), fy = std::floor((gy - grid.y_min_m) / grid.cell_size_m);
-    if (!(fx >= 0.0 && fy >= 0.0 && fx < grid.num_x && fy < grid.num_y)) return std::nullopt;
-    return grid.cells[static_cast<std::size_t>(fx) * grid.num_y + static_cast<std::size_t>(fy)];
+    const auto at = grid.cellAt(gx, gy);
+    if (!at) return std::nullopt;
+    return grid.cells[grid.index(at->ix, at->iy)];
   }
   const GridView& grid;
   double c, s, ox, oy;
@@ -144,7 +144,7 @@ GridView LocalMap::withRemembered(GridView grid, const Pose2& centre) const {
   const GridPlacement placed(grid, centre, footprint_.centre_behind_origin_m, params_.resolution_m);
   for (int ix = 0; ix < grid.num_x; ++ix)
     for (int iy = 0; iy < grid.num_y; ++iy) {
-      std::uint8_t& flags = grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy];
+      std::uint8_t& flags = grid.cells[grid.index(ix, iy)];
       if (flags != 0) continue;  // the frame saw this cell: what it saw stands
       placed.forEachSample(ix, iy, [&](double x, double y) {
         const MapCell cell = at(x, y);
@@ -193,7 +193,7 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
   auto wholeCellIsPoints = [&](std::size_t k) { return wholeCellIs(k, false); };
   auto isFloor = [&](int ix, int iy) {
     if (ix < 0 || iy < 0 || ix >= grid.num_x || iy >= grid.num_y) return false;
-    const std::uint8_t flags = grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy];
+    const std::uint8_t flags = grid.cells[grid.index(ix, iy)];
     return (flags & kCellFloor) && !(flags & kCellOccupied);
   };
   // A map cell with a point in a grid cell whose eight neighbours are floor too lies wholly on floor
@@ -227,7 +227,7 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
   const auto full = static_cast<std::uint8_t>(std::clamp(params_.clear_after_frames, 1, 255));
   for (int ix = 0; ix < grid.num_x; ++ix)
     for (int iy = 0; iy < grid.num_y; ++iy) {
-      const std::uint8_t flags = grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy];
+      const std::uint8_t flags = grid.cells[grid.index(ix, iy)];
       if (!(flags & kCellOccupied)) continue;
       const MapCell kind = (flags & kCellObstacle) ? MapCell::kObstacle : MapCell::kPole;
       forEachPoint(ix, iy, [&](std::size_t k) {

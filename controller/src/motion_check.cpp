@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "poleguard/common/speed_change.hpp"
+
 namespace poleguard {
 
 const char* toString(Blocker b) {
@@ -15,10 +17,6 @@ const char* toString(Blocker b) {
   }
   return "?";
 }
-
-namespace {
-double approach(double from, double to, double max_step) { return from + std::clamp(to - from, -max_step, max_step); }
-}  // namespace
 
 SweepVerdict checkSweep(const LocalMap& map, const Pose2& centre, double v_now, double w_now, double v, double w,
                         const MotionCheckParams& p, bool unknown_ok) {
@@ -70,9 +68,9 @@ SweepVerdict checkSweep(const LocalMap& map, const Pose2& centre, double v_now, 
       const bool braking = t >= p.latency_s + p.commit_s;
       target_v = braking ? 0.0 : v;
       target_w = braking ? 0.0 : w;
-      const bool slowing = std::abs(target_v) < std::abs(lin) && target_v * lin >= 0.0;
-      lin = approach(lin, target_v, (slowing ? p.linear_decel_mps2 : p.linear_accel_mps2) * dt);
-      ang = approach(ang, target_w, p.angular_accel_radps2 * dt);
+      // Braking at the base's deceleration; speeding up and reversing at the controller's limit.
+      lin = speedToward(lin, target_v, {p.linear_accel_mps2, p.linear_decel_mps2, p.linear_accel_mps2}, dt);
+      ang = speedToward(ang, target_w, {p.angular_accel_radps2, p.angular_accel_radps2, p.angular_accel_radps2}, dt);
       if (braking && lin == 0.0 && ang == 0.0) break;
     }
     pose = compose(pose, arcMotion(lin, ang, dt));

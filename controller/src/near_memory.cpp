@@ -40,14 +40,6 @@ void NearMemory::update(const GridView& grid, const Motion& moved, std::int64_t 
       cell.y = -sin_t * px + cos_t * py;
     }
   }
-  auto cellIndex = [&](double x, double y, int& ix, int& iy) {
-    // Range-checked before the conversion: a cell far outside the grid must not overflow an int.
-    const double fx = std::floor((x - grid.x_min_m) / grid.cell_size_m), fy = std::floor((y - grid.y_min_m) / grid.cell_size_m);
-    if (!(fx >= 0.0 && fy >= 0.0 && fx < grid.num_x && fy < grid.num_y)) return false;
-    ix = static_cast<int>(fx);
-    iy = static_cast<int>(fy);
-    return true;
-  };
   const auto keep_us = static_cast<std::int64_t>(params_.keep_s * 1e6);
   // Forgotten: too old, too far, or seen again now (then remembered afresh below). Floor seen in a
   // remembered cell does not clear it: a thin table leg leaves most of its cell's floor in view.
@@ -55,18 +47,16 @@ void NearMemory::update(const GridView& grid, const Motion& moved, std::int64_t 
                               [&](const Cell& cell) {
                                 if (now_us - cell.seen_us > keep_us) return true;
                                 if (std::hypot(cell.x + c, cell.y) > params_.region_m) return true;
-                                int ix, iy;
-                                if (!cellIndex(cell.x, cell.y, ix, iy)) return false;
-                                const std::uint8_t flags = grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy];
-                                return (flags & kCellOccupied) != 0;
+                                const auto at = grid.cellAt(cell.x, cell.y);
+                                return at && (grid.cells[grid.index(at->ix, at->iy)] & kCellOccupied) != 0;
                               }),
                cells_.end());
   for (int ix = 0; ix < grid.num_x; ++ix) {
-    const double x = grid.x_min_m + (ix + 0.5) * grid.cell_size_m;
+    const double x = grid.centreX(ix);
     if (x + c - half_cell_m_ > params_.region_m) break;
     for (int iy = 0; iy < grid.num_y; ++iy) {
-      if (!(grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy] & kCellOccupied)) continue;
-      const double y = grid.y_min_m + (iy + 0.5) * grid.cell_size_m;
+      if (!(grid.cells[grid.index(ix, iy)] & kCellOccupied)) continue;
+      const double y = grid.centreY(iy);
       if (std::hypot(x + c, y) <= params_.region_m) cells_.push_back({x, y, now_us});
     }
   }

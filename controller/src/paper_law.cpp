@@ -14,9 +14,8 @@ BoxOccupancy occupancyInBox(const GridView& grid, const ControllerParams& p) {
   const double half = grid.cell_size_m / 2.0;
   for (int ix = 0; ix < grid.num_x; ++ix)
     for (int iy = 0; iy < grid.num_y; ++iy) {
-      if (!(grid.cells[static_cast<std::size_t>(ix) * grid.num_y + iy] & kCellOccupied)) continue;
-      const double x = grid.x_min_m + (ix + 0.5) * grid.cell_size_m;
-      const double y = grid.y_min_m + (iy + 0.5) * grid.cell_size_m;
+      if (!(grid.cells[grid.index(ix, iy)] & kCellOccupied)) continue;
+      const double x = grid.centreX(ix), y = grid.centreY(iy);
       if (x < p.box_x_min_m || x > p.box_x_max_m || y < p.box_y_min_m || y > p.box_y_max_m) continue;
       ++box.occupied_cells;
       sum_x += x;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "poleguard/common/speed_change.hpp"
 
 namespace poleguard {
 
@@ -16,13 +19,13 @@ void RateLimiter::stopNow(std::int64_t now_us) {
 
 VelocityCommand RateLimiter::limit(VelocityCommand wanted, std::int64_t now_us) {
   const double dt = last_us_ ? std::max(0.0, (now_us - *last_us_) * 1e-6) : limits_.first_step_s;
-  auto approach = [](double from, double to, double max_step) { return from + std::clamp(to - from, -max_step, max_step); };
-  const double target_linear = std::clamp(wanted.linear_mps, -limits_.max_linear_mps, limits_.max_linear_mps);
-  const bool slowing = std::abs(target_linear) < std::abs(linear_) && target_linear * linear_ >= 0.0;
-  wanted.linear_mps = slowing ? target_linear : approach(linear_, target_linear, limits_.linear_accel_mps2 * dt);
-  const double target_angular = std::clamp(wanted.angular_radps, -limits_.max_angular_radps, limits_.max_angular_radps);
-  const bool easing = std::abs(target_angular) < std::abs(angular_) && target_angular * angular_ >= 0.0;
-  wanted.angular_radps = easing ? target_angular : approach(angular_, target_angular, limits_.angular_accel_radps2 * dt);
+  // Slowing and easing a turn at once; speeding up and reversing at the limits.
+  constexpr double kAtOnce = std::numeric_limits<double>::infinity();
+  const double a = limits_.linear_accel_mps2, alpha = limits_.angular_accel_radps2;
+  wanted.linear_mps = speedToward(linear_, std::clamp(wanted.linear_mps, -limits_.max_linear_mps, limits_.max_linear_mps),
+                                  {a, kAtOnce, a}, dt);
+  wanted.angular_radps = speedToward(
+      angular_, std::clamp(wanted.angular_radps, -limits_.max_angular_radps, limits_.max_angular_radps), {alpha, kAtOnce, alpha}, dt);
   linear_ = wanted.linear_mps;
   angular_ = wanted.angular_radps;
   last_us_ = now_us;

@@ -53,8 +53,8 @@ class DetectorShell {
   }
 
   ProcessCounters counters() const {
-    const DetectorCounters& c = node_.counters();
-    ProcessCounters out{c.received, c.published, c.dropped, c.rejected, lost_};
+    ProcessCounters out = node_.counters();
+    out.lost = lost_;
     // Refused planes were never handed to the node: counted here.
     out.received += unauthenticated_;
     out.rejected += unauthenticated_;

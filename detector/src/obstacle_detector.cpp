@@ -32,17 +32,18 @@ PlaneLayout planeLayout(int words) { return {static_cast<std::size_t>(words) + 2
 int GridGeometry::numX() const { return static_cast<int>(std::lround((x_max_m - x_min_m) / cell_size_m)); }
 int GridGeometry::numY() const { return static_cast<int>(std::lround((y_max_m - y_min_m) / cell_size_m)); }
 
+GridLayout GridGeometry::layout() const { return {cell_size_m, x_min_m, y_min_m, numX(), numY()}; }
+
 std::optional<int> GridGeometry::cellIndex(double x, double y) const {
-  const double fx = std::floor((x - x_min_m) / cell_size_m);
-  const double fy = std::floor((y - y_min_m) / cell_size_m);
-  if (!(fx >= 0.0 && fx < numX() && fy >= 0.0 && fy < numY())) return std::nullopt;
-  return static_cast<int>(fx) * numY() + static_cast<int>(fy);
+  const GridLayout cells = layout();
+  const auto at = cells.cellAt(x, y);
+  if (!at) return std::nullopt;
+  return static_cast<int>(cells.index(at->ix, at->iy));
 }
 
 Eigen::Vector2d GridGeometry::cellCentre(int index) const {
-  const int ix = index / numY();
-  const int iy = index % numY();
-  return {x_min_m + (ix + 0.5) * cell_size_m, y_min_m + (iy + 0.5) * cell_size_m};
+  const GridLayout cells = layout();
+  return {cells.centreX(index / cells.num_y), cells.centreY(index % cells.num_y)};
 }
 
 CalibrationMask CalibrationMask::none(int width, int height) {

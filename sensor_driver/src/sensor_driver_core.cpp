@@ -8,14 +8,8 @@ SensorDriverConfig loadSensorDriverConfig(ConfigReader r) {
   SensorDriverConfig c;
   c.device_index = r.getIntInRange("device_index", c.device_index, 0, 15);
   c.device_serial = r.get<std::string>("device_serial", "");
-  const auto format = r.get<std::string>("format", "raw_11bit");
-  if (format == "raw_11bit") c.publish_format = DepthFormat::kRaw11Bit;
-  else if (format == "millimetres") c.publish_format = DepthFormat::kMillimetres;
-  else r.fail("format", "must be raw_11bit or millimetres, got '" + format + "'");
-  const auto compression = r.get<std::string>("compression", "none");
-  if (compression == "none") c.compress = false;
-  else if (compression == "zstd") c.compress = true;
-  else r.fail("compression", "must be none or zstd, got '" + compression + "'");
+  c.publish_format = r.getChoice("format", DepthFormat::kRaw11Bit, depthFormatNames());
+  c.compress = r.getChoice<bool>("compression", false, {{"none", false}, {"zstd", true}});
   {
     ConfigReader k = r.child("intrinsics");
     c.intrinsics.fx = k.getInRange("fx", c.intrinsics.fx, 100.0, 2000.0);

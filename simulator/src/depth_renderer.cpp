@@ -9,7 +9,7 @@
 #include <immintrin.h>
 #endif
 
-#include "poleguard/detector/ground_plane.hpp"
+#include "poleguard/common/ground_plane.hpp"
 
 namespace poleguard {
 

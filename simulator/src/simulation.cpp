@@ -4,7 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "poleguard/detector/ground_plane.hpp"
+#include "poleguard/common/ground_plane.hpp"
+#include "poleguard/common/speed_change.hpp"
 
 namespace poleguard {
 
@@ -46,12 +47,6 @@ Footprint footprintOf(const RobotParams& robot, const RobotState& s) {
 
 bool overlapsHeight(double z_min, double z_max, double robot_height) { return z_min < robot_height && z_max > 0.0; }
 
-double approach(double from, double to, double up, double down, double dt) {
-  // Speeding up (away from zero) is limited by `up`, slowing down by `down`.
-  const bool speeding_up = std::abs(to) > std::abs(from) && (from == 0.0 || (from > 0) == (to > 0));
-  const double step = (speeding_up ? up : down) * dt;
-  return from + std::clamp(to - from, -step, step);
-}
 
 }  // namespace
 
@@ -289,9 +284,10 @@ void Simulation::advance(double commanded_linear, double commanded_angular, doub
   bool blocked_any = false;
   for (int i = 0; i < steps; ++i) {
     RobotState next = truth_.robot;
-    next.linear_mps = approach(next.linear_mps, want_v, robot_.linear_accel_mps2, robot_.linear_decel_mps2, dt);
+    next.linear_mps =
+        speedToward(next.linear_mps, want_v, bodyRates(robot_.linear_accel_mps2, robot_.linear_decel_mps2), dt);
     next.angular_radps =
-        approach(next.angular_radps, want_w, robot_.angular_accel_radps2, robot_.angular_accel_radps2, dt);
+        speedToward(next.angular_radps, want_w, bodyRates(robot_.angular_accel_radps2, robot_.angular_accel_radps2), dt);
     const double mid = next.theta + next.angular_radps * dt / 2;
     next.x += next.linear_mps * std::cos(mid) * dt;
     next.y += next.linear_mps * std::sin(mid) * dt;

@@ -31,10 +31,8 @@ SimulatorConfig loadSimulatorConfig(ConfigReader r) {
     const auto k = sensor.get<std::vector<double>>("intrinsics", {s.intrinsics.fx, s.intrinsics.fy, s.intrinsics.cx, s.intrinsics.cy});
     if (k.size() != 4 || !(k[0] > 0 && k[1] > 0)) sensor.fail("intrinsics", "needs [fx, fy, cx, cy] with fx, fy > 0");
     s.intrinsics = {k[0], k[1], k[2], k[3]};
-    const std::string format = sensor.get<std::string>("format", "raw_11bit");
-    if (format == "raw_11bit") s.encoding = DepthEncoding::kinectRaw();
-    else if (format == "millimetres") s.encoding = DepthEncoding::millimetres();
-    else sensor.fail("format", "must be raw_11bit or millimetres, not '" + format + "'");
+    const DepthFormat format = sensor.getChoice("format", DepthFormat::kRaw11Bit, depthFormatNames());
+    s.encoding = format == DepthFormat::kRaw11Bit ? DepthEncoding::kinectRaw() : DepthEncoding::millimetres();
     s.min_range_m = sensor.getInRange("min_range_m", s.min_range_m, 0.0, 5.0);
     s.max_range_m = sensor.getInRange("max_range_m", s.max_range_m, 0.5, 30.0);
     if (s.max_range_m <= s.min_range_m) sensor.fail("max_range_m", "must exceed min_range_m");

@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace poleguard {
@@ -34,6 +35,10 @@ class ConfigReader {
   // Like get(), then checks lo <= value <= hi.
   double getInRange(const std::string& key, double fallback, double lo, double hi);
   int getIntInRange(const std::string& key, int fallback, int lo, int hi);
+  // The value whose name is at `key` (`fallback` when absent); a name not among `choices` fails,
+  // listing them ("must be raw_11bit or millimetres, got 'metres'").
+  template <typename E>
+  E getChoice(const std::string& key, E fallback, const std::vector<std::pair<std::string, E>>& choices);
   bool has(const std::string& key) const;
   // The keys of this mapping, in file order (for maps keyed by name, such as robots by subclass).
   std::vector<std::string> keys() const;
@@ -73,6 +78,21 @@ T ConfigReader::get(const std::string& key, const T& fallback) {
       if (!std::isfinite(value[i])) fail(key, "must hold finite numbers; element " + std::to_string(i) + " is " + std::to_string(value[i]));
   }
   return value;
+}
+
+template <typename E>
+E ConfigReader::getChoice(const std::string& key, E fallback, const std::vector<std::pair<std::string, E>>& choices) {
+  if (!has(key)) {
+    used_.insert(key);
+    return fallback;
+  }
+  const auto name = get<std::string>(key, "");
+  std::string names;
+  for (std::size_t i = 0; i < choices.size(); ++i) {
+    if (choices[i].first == name) return choices[i].second;
+    names += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i].first;
+  }
+  fail(key, "must be " + names + ", got '" + name + "'");
 }
 
 }  // namespace poleguard

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace poleguard {
@@ -43,6 +44,13 @@ struct DepthEncoding {
     return inverse_depth > 0.0 ? 1.0 / inverse_depth : 0.0;
   }
 };
+
+// The names of the formats in configuration files and logs.
+inline const std::vector<std::pair<std::string, DepthFormat>>& depthFormatNames() {
+  static const std::vector<std::pair<std::string, DepthFormat>> names = {{"raw_11bit", DepthFormat::kRaw11Bit},
+                                                                          {"millimetres", DepthFormat::kMillimetres}};
+  return names;
+}
 
 inline std::string toString(DepthFormat format) {
   switch (format) {

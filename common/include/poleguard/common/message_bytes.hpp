@@ -43,9 +43,15 @@ inline bool stringLengthFits(const void* data, int size, int offset, int* next) 
   return true;
 }
 
+template <typename>
+inline constexpr bool kNoLengthCheck = false;
+
+// Every message type has its own check in message_checks.hpp; a type without one does not compile
+// (a check that said yes to anything would let a new type's strings and arrays through unchecked).
 template <typename Message>
 bool plausibleLengths(const void*, int) {
-  return true;
+  static_assert(kNoLengthCheck<Message>, "no plausibleLengths for this message type: add one to message_checks.hpp");
+  return false;
 }
 
 // False, never an exception, when `size` bytes at `data` are not a valid Message.

@@ -1,15 +1,19 @@
 #pragma once
-// plausibleLengths() for the message types with large arrays (see message_bytes.hpp). Include
-// this, not message_bytes.hpp alone, where those types are decoded.
+// plausibleLengths() for every message type (see message_bytes.hpp): the lengths of arrays and
+// strings checked against the bytes at hand, and fixed-size types checked to be exactly their size.
+// Include this, not message_bytes.hpp alone, where messages are decoded.
 #include <cstdint>
 
 #include "poleguard/auth_tag_t.hpp"
+#include "poleguard/base_state_t.hpp"
+#include "poleguard/depth_validity_t.hpp"
 #include "poleguard/common/message_bytes.hpp"
 #include "poleguard/depth_image_t.hpp"
 #include "poleguard/ground_plane_t.hpp"
 #include "poleguard/local_map_t.hpp"
 #include "poleguard/obstacle_grid_t.hpp"
 #include "poleguard/process_status_t.hpp"
+#include "poleguard/sim_truth_t.hpp"
 #include "poleguard/velocity_command_t.hpp"
 
 namespace poleguard {
@@ -20,6 +24,25 @@ int encodedSizeWithEmptyArray(std::int32_t T::*length) {
   T empty{};
   empty.*length = 0;
   return empty.getEncodedSize();
+}
+
+// A type with no strings or arrays: exactly its encoded size.
+template <class T>
+bool hasFixedSize(int size) {
+  static const int fixed = T{}.getEncodedSize();
+  return size == fixed;
+}
+template <>
+inline bool plausibleLengths<base_state_t>(const void*, int size) {
+  return hasFixedSize<base_state_t>(size);
+}
+template <>
+inline bool plausibleLengths<depth_validity_t>(const void*, int size) {
+  return hasFixedSize<depth_validity_t>(size);
+}
+template <>
+inline bool plausibleLengths<sim_truth_t>(const void*, int size) {
+  return hasFixedSize<sim_truth_t>(size);
 }
 
 // depth_image_t ends with data_size then data[data_size].

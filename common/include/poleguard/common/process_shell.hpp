@@ -8,15 +8,9 @@
 #include <memory>
 #include <string>
 
-namespace poleguard {
+#include "poleguard/common/process_counters.hpp"
 
-struct ProcessCounters {
-  std::int64_t received = 0;
-  std::int64_t published = 0;
-  std::int64_t dropped = 0;
-  std::int64_t rejected = 0;
-  std::int64_t lost = 0;  // known lost in transit (gaps in authenticated senders' seq)
-};
+namespace poleguard {
 
 // Wall-clock time in microseconds since the epoch (shells only; cores take time as an argument).
 std::int64_t wallClockMicros();

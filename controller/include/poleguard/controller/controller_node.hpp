@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "poleguard/common/process_counters.hpp"
 #include "poleguard/controller/controller.hpp"
 #include "poleguard/controller/controller_config.hpp"
 #include "poleguard/depth_validity_t.hpp"
@@ -15,9 +16,7 @@
 
 namespace poleguard {
 
-struct ControllerCounters {
-  std::int64_t received = 0, published = 0, dropped = 0, rejected = 0;
-};
+using ControllerCounters = ProcessCounters;
 
 // Inputs of one kind arrive in the order of their frames: one older than the newest (utime going
 // back) is dropped, unless the newest came over a second ago (a restarted sensor, a log replayed).

@@ -6,18 +6,14 @@
 #include <vector>
 
 #include "poleguard/common/grid_cell_flags.hpp"
+#include "poleguard/common/grid_layout.hpp"
 #include "poleguard/controller/near_memory.hpp"
 
 namespace poleguard {
 
 // The grid as the controller needs it (OBSTACLE_GRID's fields; cells hold CellFlag bits).
-struct GridView {
-  double cell_size_m = 0.125;
-  double x_min_m = 0.0;
-  double y_min_m = -2.5;
-  int num_x = 0;
-  int num_y = 0;
-  std::vector<std::uint8_t> cells;  // flags, index ix * num_y + iy
+struct GridView : GridLayout {
+  std::vector<std::uint8_t> cells;  // flags (grid_cell_flags.hpp), at index(ix, iy)
   std::int64_t utime = 0;           // source frame
   std::int64_t seq = 0;
 };

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "poleguard/common/process_counters.hpp"
 #include "poleguard/depth_image_t.hpp"
 #include "poleguard/depth_validity_t.hpp"
 #include "poleguard/detector/detector_config.hpp"
@@ -18,12 +19,11 @@ struct DetectorOutputs {
   depth_validity_t validity;
 };
 
-struct DetectorCounters {
-  std::int64_t received = 0;   // DEPTH and GROUND_PLANE messages
-  std::int64_t published = 0;  // output messages (two per processed frame)
-  std::int64_t dropped = 0;    // well-formed but unusable now: no plane yet, a frozen sensor, utime going back
-  std::int64_t rejected = 0;   // malformed: undecodable, wrong size, unknown format, implausible plane
-  std::int64_t frozen = 0;     // of the dropped: frames whose pixels repeat the previous frame's
+// received: DEPTH and GROUND_PLANE messages; published: output messages (two per processed frame);
+// dropped: well-formed but unusable now (no plane yet, a frozen sensor, utime going back); rejected:
+// malformed (undecodable, wrong size, unknown format, implausible plane).
+struct DetectorCounters : ProcessCounters {
+  std::int64_t frozen = 0;  // of the dropped: frames whose pixels repeat the previous frame's
 };
 
 class DetectorNode {

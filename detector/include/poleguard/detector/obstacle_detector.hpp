@@ -6,8 +6,9 @@
 
 #include "poleguard/common/depth_image.hpp"
 #include "poleguard/common/grid_cell_flags.hpp"
+#include "poleguard/common/grid_layout.hpp"
 #include "poleguard/common/vector_path.hpp"
-#include "poleguard/detector/ground_plane.hpp"
+#include "poleguard/common/ground_plane.hpp"
 
 namespace poleguard {
 
@@ -32,6 +33,7 @@ struct GridGeometry {
   int numX() const;
   int numY() const;
   int numCells() const { return numX() * numY(); }
+  GridLayout layout() const;  // the cells as OBSTACLE_GRID carries them
   std::optional<int> cellIndex(double x, double y) const;
   // Centre of a cell, ground frame.
   Eigen::Vector2d cellCentre(int index) const;

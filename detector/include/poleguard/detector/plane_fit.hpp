@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "poleguard/detector/ground_plane.hpp"
+#include "poleguard/common/ground_plane.hpp"
 
 namespace poleguard {
 

@@ -1,4 +1,4 @@
-#include "poleguard/detector/ground_plane.hpp"
+#include "poleguard/common/ground_plane.hpp"
 
 #include <algorithm>
 #include <cmath>
