@@ -32,6 +32,12 @@ add_library(poleguard::process_shell ALIAS poleguard_process_shell)
 target_include_directories(poleguard_process_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(poleguard_process_shell PUBLIC PkgConfig::LCM poleguard::lcmtypes PRIVATE spdlog::spdlog)
 
+# Reading lcm-logger files (tools and the tests' checks).
+add_library(poleguard_lcm_log src/lcm_log.cpp)
+add_library(poleguard::lcm_log ALIAS poleguard_lcm_log)
+target_include_directories(poleguard_lcm_log PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(poleguard_lcm_log PUBLIC PkgConfig::LCM poleguard::lcmtypes)
+
 # DEPTH message <-> DepthImage.
 add_library(poleguard_depth_message src/depth_message.cpp)
 add_library(poleguard::depth_message ALIAS poleguard_depth_message)

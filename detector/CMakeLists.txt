@@ -27,7 +27,7 @@ add_library(poleguard_detector_node
   src/detector_replay.cpp)
 add_library(poleguard::detector_node ALIAS poleguard_detector_node)
 target_link_libraries(poleguard_detector_node
-  PUBLIC poleguard::detector_io poleguard::lcmtypes poleguard::depth_message PkgConfig::LCM)
+  PUBLIC poleguard::detector_io poleguard::lcmtypes poleguard::depth_message PkgConfig::LCM PRIVATE poleguard::lcm_log)
 
 add_executable(poleguard_detector src/detector_main.cpp)
 target_link_libraries(poleguard_detector PRIVATE poleguard::detector_node poleguard::process_shell CLI11::CLI11 spdlog::spdlog)

@@ -22,7 +22,7 @@ add_executable(poleguard_unit_tests
   test_logplayer.cpp
   test_viewer.cpp)
 target_link_libraries(poleguard_unit_tests PRIVATE
-  poleguard::detector_node poleguard::simulator_io poleguard::common poleguard::base_driver_config poleguard::controller_node poleguard::sensor_driver_core poleguard::logplayer_core poleguard::viewer_core poleguard::launch_core poleguard::command_intake poleguard::process_shell GTest::gtest_main)
+  poleguard::detector_node poleguard::simulator_io poleguard::common poleguard::base_driver_config poleguard::controller_node poleguard::sensor_driver_core poleguard::logplayer_core poleguard::viewer_core poleguard::launch_core poleguard::command_intake poleguard::process_shell poleguard::lcm_log GTest::gtest_main)
 target_compile_definitions(poleguard_unit_tests PRIVATE
   POLEGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   POLEGUARD_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
@@ -42,10 +42,10 @@ add_test(NAME system.calibrate_then_detect_on_private_bus
 set_tests_properties(system.calibrate_then_detect_on_private_bus PROPERTIES TIMEOUT 120)
 
 add_executable(poleguard_check_detector_log check_detector_log.cpp)
-target_link_libraries(poleguard_check_detector_log PRIVATE poleguard::detector_node)
+target_link_libraries(poleguard_check_detector_log PRIVATE poleguard::lcm_log poleguard::detector_node)
 
 add_executable(poleguard_check_controller_log check_controller_log.cpp)
-target_link_libraries(poleguard_check_controller_log PRIVATE poleguard::lcmtypes poleguard::common PkgConfig::LCM)
+target_link_libraries(poleguard_check_controller_log PRIVATE poleguard::lcm_log poleguard::lcmtypes poleguard::common PkgConfig::LCM)
 
 add_test(NAME system.controller_on_private_bus
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/controller_system_test.sh
@@ -54,7 +54,7 @@ add_test(NAME system.controller_on_private_bus
 set_tests_properties(system.controller_on_private_bus PROPERTIES TIMEOUT 120)
 
 add_executable(poleguard_check_base_log check_base_log.cpp)
-target_link_libraries(poleguard_check_base_log PRIVATE poleguard::lcmtypes poleguard::common PkgConfig::LCM)
+target_link_libraries(poleguard_check_base_log PRIVATE poleguard::lcm_log poleguard::lcmtypes poleguard::common PkgConfig::LCM)
 
 add_test(NAME system.base_driver_with_emulated_pioneer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/base_driver_system_test.sh
@@ -68,7 +68,7 @@ set_tests_properties(fuzz.p2os_and_messages PROPERTIES TIMEOUT 1200
   ENVIRONMENT "POLEGUARD_FUZZ_BUILD_DIR=${CMAKE_BINARY_DIR}/fuzz-clang")
 
 add_executable(poleguard_check_depth_log check_depth_log.cpp)
-target_link_libraries(poleguard_check_depth_log PRIVATE poleguard::depth_message poleguard::common PkgConfig::LCM)
+target_link_libraries(poleguard_check_depth_log PRIVATE poleguard::lcm_log poleguard::depth_message poleguard::common PkgConfig::LCM)
 
 add_test(NAME system.sensor_driver_under_fakenect
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/sensor_driver_system_test.sh
@@ -139,7 +139,7 @@ add_test(NAME system.simulator_through_base_driver_over_p2os
 set_tests_properties(system.simulator_through_base_driver_over_p2os PROPERTIES TIMEOUT 120)
 
 add_executable(poleguard_check_replay_timing check_replay_timing.cpp)
-target_link_libraries(poleguard_check_replay_timing PRIVATE PkgConfig::LCM)
+target_link_libraries(poleguard_check_replay_timing PRIVATE poleguard::lcm_log PkgConfig::LCM)
 add_test(NAME system.logplayer_on_private_bus
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/logplayer_system_test.sh
           $<TARGET_FILE:poleguard_logplayer> $<TARGET_FILE:poleguard_check_replay_timing> $<TARGET_FILE:poleguard_detector>
@@ -154,16 +154,16 @@ set_tests_properties(system.two_hosts_over_a_veth_pair PROPERTIES TIMEOUT 120)
 add_test(NAME system.launch_restarts_and_stops_the_stack COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/launch_system_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(system.launch_restarts_and_stops_the_stack PROPERTIES TIMEOUT 120)
 add_executable(poleguard_check_fault_stop check_fault_stop.cpp)
-target_link_libraries(poleguard_check_fault_stop PRIVATE poleguard::lcmtypes poleguard::common PkgConfig::LCM)
+target_link_libraries(poleguard_check_fault_stop PRIVATE poleguard::lcm_log poleguard::lcmtypes poleguard::common PkgConfig::LCM)
 add_test(NAME system.killed_processes_stop_the_robot_and_restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/kill_test.sh ${CMAKE_BINARY_DIR})
 add_test(NAME system.killed_sensor_source_stops_the_robot_and_restarts
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/kill_sensor_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(system.killed_processes_stop_the_robot_and_restart system.killed_sensor_source_stops_the_robot_and_restarts
   PROPERTIES TIMEOUT 120)
 add_executable(poleguard_check_motion_after check_motion_after.cpp)
-target_link_libraries(poleguard_check_motion_after PRIVATE poleguard::lcmtypes poleguard::common PkgConfig::LCM)
+target_link_libraries(poleguard_check_motion_after PRIVATE poleguard::lcm_log poleguard::lcmtypes poleguard::common PkgConfig::LCM)
 add_executable(poleguard_check_status check_status.cpp)
-target_link_libraries(poleguard_check_status PRIVATE poleguard::lcmtypes poleguard::common PkgConfig::LCM)
+target_link_libraries(poleguard_check_status PRIVATE poleguard::lcm_log poleguard::lcmtypes poleguard::common PkgConfig::LCM)
 # 0.4 x top speed x 30 s, as the scenario suite asks.
 add_test(NAME scenario.bad_input.open_room.normal
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/bad_input_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}/worlds/open_room.yaml normal 2.4)

@@ -1,16 +1,16 @@
 // Checks a bus recording of base_driver: BASE_STATE was published about every 100 ms while the link
 // was open, and the last one's odometry matches the emulated robot's own pose within 2 cm.
 //   check_base_log RECORDED.lcmlog X_M Y_M
-#include <lcm/lcm-cpp.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "poleguard/base_state_t.hpp"
 #include "poleguard/common/channels.hpp"
+#include "poleguard/common/lcm_log.hpp"
+#include "poleguard/common/tool_main.hpp"
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   using namespace poleguard;
   const bool link_went_down = argc == 5 && std::string(argv[4]) == "--link-went-down";
   if (argc != 4 && !link_went_down) {
@@ -18,24 +18,20 @@ int main(int argc, char** argv) {
     return 2;
   }
   const double x = std::stod(argv[2]), y = std::stod(argv[3]);
-  lcm::LogFile log(argv[1], "r");
   int states = 0, connected = 0, down = 0, utime_back = 0, utime_after_publish = 0;
   base_state_t last{};
   std::int64_t last_utime = 0;
-  while (const lcm::LogEvent* e = log.readNextEvent()) {
-    if (e->channel != channels::kBaseState) continue;
-    base_state_t s;
-    if (s.decode(e->data, 0, e->datalen) < 0) continue;
+  forEachLogMessage<base_state_t>(argv[1], channels::kBaseState, [&](const base_state_t& s, std::int64_t timestamp) {
     ++states;
     connected += s.link_state == base_state_t::LINK_CONNECTED;
     // Before the first session opens, BASE_STATE says it is connecting; count what comes after.
     down += connected > 0 &&
             (s.link_state == base_state_t::LINK_DISCONNECTED || s.link_state == base_state_t::LINK_CONNECTING);
     utime_back += s.utime < last_utime;
-    utime_after_publish += s.utime > e->timestamp;  // the status packet was read before it was published
+    utime_after_publish += s.utime > timestamp;  // the status packet was read before it was published
     last_utime = s.utime;
     last = s;
-  }
+  });
   int passed = 0, failed = 0;
   auto check = [&](bool ok, const std::string& what) {
     (ok ? passed : failed)++;
@@ -58,3 +54,5 @@ int main(int argc, char** argv) {
   std::printf("%d passed, %d failed\n", passed, failed);
   return failed == 0 ? 0 : 1;
 }
+
+int main(int argc, char** argv) { return poleguard::mainReportingErrors(argc, argv, run); }

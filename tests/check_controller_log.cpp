@@ -2,18 +2,18 @@
 // a command for every frame, each carrying its frame's utime; zero "stale" commands within 300 ms of
 // the last input; a STOP when it was told to stop; and its PROCESS_STATUS. With --stale-only (the
 // log played as recorded, its frames long captured): no command but zero ones.
-#include <lcm/lcm-cpp.hpp>
-
 #include <cstdio>
 #include <set>
 #include <string>
 
 #include "poleguard/common/channels.hpp"
+#include "poleguard/common/lcm_log.hpp"
+#include "poleguard/common/tool_main.hpp"
 #include "poleguard/obstacle_grid_t.hpp"
 #include "poleguard/process_status_t.hpp"
 #include "poleguard/velocity_command_t.hpp"
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   using namespace poleguard;
   const bool stale_only = argc == 3 && std::string(argv[2]) == "--stale-only";
   if (argc != 2 && !stale_only) {
@@ -25,20 +25,19 @@ int main(int argc, char** argv) {
     (ok ? passed : failed)++;
     std::printf("%s: %s\n", ok ? "ok" : "FAILED", what.c_str());
   };
-  lcm::LogFile log(argv[1], "r");
   std::set<std::int64_t> frame_utimes, commanded_utimes;
   std::int64_t last_input_us = 0, first_stale_after_input_us = -1;
   int law_commands = 0, stops = 0, statuses = 0, stale = 0, moving = 0;
   bool nan = false;
-  while (const lcm::LogEvent* e = log.readNextEvent()) {
-    if (e->channel == channels::kObstacleGrid) {
+  forEachLogEvent(argv[1], [&](const lcm::LogEvent& e) {
+    if (e.channel == channels::kObstacleGrid) {
       obstacle_grid_t g;
-      if (g.decode(e->data, 0, e->datalen) >= 0) frame_utimes.insert(g.utime);
-      last_input_us = e->timestamp;
+      if (decodeMessage(g, e.data, e.datalen)) frame_utimes.insert(g.utime);
+      last_input_us = e.timestamp;
       first_stale_after_input_us = -1;
-    } else if (e->channel == channels::kVelocityCommand) {
+    } else if (e.channel == channels::kVelocityCommand) {
       velocity_command_t c;
-      if (c.decode(e->data, 0, e->datalen) < 0) continue;
+      if (!decodeMessage(c, e.data, e.datalen)) return;
       nan |= !(c.linear_mps == c.linear_mps) || !(c.angular_radps == c.angular_radps);
       stale += c.reason == velocity_command_t::REASON_STALE;
       moving += c.linear_mps != 0.0f || c.angular_radps != 0.0f;
@@ -47,15 +46,15 @@ int main(int argc, char** argv) {
         commanded_utimes.insert(c.utime);
       } else if (c.reason == velocity_command_t::REASON_STALE && last_input_us > 0 && first_stale_after_input_us < 0 &&
                  c.linear_mps == 0.0f && c.angular_radps == 0.0f) {
-        first_stale_after_input_us = e->timestamp;
+        first_stale_after_input_us = e.timestamp;
       } else if (c.reason == velocity_command_t::REASON_STOP && c.linear_mps == 0.0f) {
         ++stops;
       }
-    } else if (e->channel == channels::kProcessStatus) {
+    } else if (e.channel == channels::kProcessStatus) {
       process_status_t s;
-      if (s.decode(e->data, 0, e->datalen) >= 0 && s.name == "controller") ++statuses;
+      if (decodeMessage(s, e.data, e.datalen) && s.name == "controller") ++statuses;
     }
-  }
+  });
   check(!frame_utimes.empty(), std::to_string(frame_utimes.size()) + " frames played");
   if (stale_only) {
     check(law_commands == 0 && moving == 0 && stale > 0,
@@ -74,3 +73,5 @@ int main(int argc, char** argv) {
   std::printf("%d passed, %d failed\n", passed, failed);
   return failed == 0 ? 0 : 1;
 }
+
+int main(int argc, char** argv) { return poleguard::mainReportingErrors(argc, argv, run); }

@@ -3,8 +3,6 @@
 //   check_depth_log RECORDED.lcmlog SOURCE.lcmlog raw_11bit N              a dump made from a log's DEPTH
 // N DEPTH messages, sequence 0..N-1, each holding the frame's samples (raw) or their conversion to
 // millimetres by the Kinect v1 formula; and the driver's PROCESS_STATUS.
-#include <lcm/lcm-cpp.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -13,10 +11,11 @@
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/depth_file.hpp"
 #include "poleguard/common/depth_message.hpp"
-#include "poleguard/common/message_checks.hpp"
+#include "poleguard/common/lcm_log.hpp"
+#include "poleguard/common/tool_main.hpp"
 #include "poleguard/process_status_t.hpp"
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   using namespace poleguard;
   if (argc != 5 && !(argc == 6 && std::string(argv[5]) == "--no-status")) {
     std::fprintf(stderr, "usage: %s RECORDED.lcmlog (FRAME.pgm | SOURCE.lcmlog) FORMAT N [--no-status]\n", argv[0]);
@@ -29,13 +28,10 @@ int main(int argc, char** argv) {
   const std::string source = argv[2];
   std::vector<DepthImage> expected_frames;
   if (source.size() > 7 && source.substr(source.size() - 7) == ".lcmlog") {
-    lcm::LogFile in(source, "r");
-    while (const lcm::LogEvent* e = in.readNextEvent()) {
-      depth_image_t msg;
+    forEachLogMessage<depth_image_t>(source, channels::kDepth, [&](const depth_image_t& msg, std::int64_t) {
       DepthImage f;
-      if (e->channel == channels::kDepth && decodeMessage(msg, e->data, e->datalen) && depthFromMessage(msg, f).empty())
-        expected_frames.push_back(std::move(f));
-    }
+      if (depthFromMessage(msg, f).empty()) expected_frames.push_back(std::move(f));
+    });
   }
   const DepthImage expected = expected_frames.empty() ? readDepthFile(argv[2], spec, CameraIntrinsics::kinectV1())
                                                       : DepthImage{};
@@ -46,19 +42,18 @@ int main(int argc, char** argv) {
     (ok ? passed : failed)++;
     if (!ok) std::printf("FAILED: %s\n", what.c_str());
   };
-  lcm::LogFile log(argv[1], "r");
-  while (const lcm::LogEvent* e = log.readNextEvent()) {
-    if (e->channel == channels::kProcessStatus) {
+  forEachLogEvent(argv[1], [&](const lcm::LogEvent& e) {
+    if (e.channel == channels::kProcessStatus) {
       process_status_t s;
-      statuses += decodeMessage(s, e->data, e->datalen) && s.name == "sensor_driver";
-      continue;
+      statuses += decodeMessage(s, e.data, e.datalen) && s.name == "sensor_driver";
+      return;
     }
-    if (e->channel != channels::kDepth) continue;
+    if (e.channel != channels::kDepth) return;
     depth_image_t msg;
     DepthImage frame;
-    if (!decodeMessage(msg, e->data, e->datalen) || !depthFromMessage(msg, frame).empty()) {
+    if (!decodeMessage(msg, e.data, e.datalen) || !depthFromMessage(msg, frame).empty()) {
       check(false, "DEPTH message " + std::to_string(frames) + " decodes");
-      continue;
+      return;
     }
     check(frame.seq == frames, "frame " + std::to_string(frames) + " has seq " + std::to_string(frame.seq));
     check(frame.width == 640 && frame.height == 480, "640x480");
@@ -77,9 +72,11 @@ int main(int argc, char** argv) {
             "frame " + std::to_string(frames) + " is the dump's raw frame");
     }
     ++frames;
-  }
+  });
   check(frames == wanted, std::to_string(frames) + " DEPTH frames of " + std::to_string(wanted));
   if (want_status) check(statuses >= 1, "PROCESS_STATUS from the sensor driver");
   std::printf("%d DEPTH frames checked (%s): %d passed, %d failed\n", frames, argv[3], passed, failed);
   return failed == 0 ? 0 : 1;
 }
+
+int main(int argc, char** argv) { return poleguard::mainReportingErrors(argc, argv, run); }

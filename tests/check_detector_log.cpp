@@ -3,16 +3,16 @@
 //   check_detector_log RECORDED --frames N                   an output for each of N frames arrived
 // and in both cases the detector's last PROCESS_STATUS says "stopped" and counted the fixture's two
 // malformed frames as rejected.
-#include <lcm/lcm-cpp.hpp>
-
 #include <cstdio>
 #include <map>
 
 #include "poleguard/common/channels.hpp"
+#include "poleguard/common/lcm_log.hpp"
+#include "poleguard/common/tool_main.hpp"
 #include "poleguard/detector/detector_replay.hpp"
 #include "poleguard/process_status_t.hpp"
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   using namespace poleguard;
   if (argc != 4 || (std::string(argv[2]) != "--expected" && std::string(argv[2]) != "--frames")) {
     std::fprintf(stderr, "usage: %s RECORDED.lcmlog (--expected EXPECTED.lcmlog | --frames N)\n", argv[0]);
@@ -43,17 +43,13 @@ int main(int argc, char** argv) {
     check(got.validity.utime == want.validity.utime && got.validity.num_invalid == want.validity.num_invalid,
           "validity of frame " + std::to_string(want.validity.seq) + " differs");
   }
-  lcm::LogFile log(argv[1], "r");
   process_status_t last;
   bool seen = false;
-  while (const lcm::LogEvent* e = log.readNextEvent()) {
-    if (e->channel != channels::kProcessStatus) continue;
-    process_status_t s;
-    if (s.decode(e->data, 0, e->datalen) >= 0 && s.name == "detector") {
-      last = s;
-      seen = true;
-    }
-  }
+  forEachLogMessage<process_status_t>(argv[1], channels::kProcessStatus, [&](const process_status_t& s, std::int64_t) {
+    if (s.name != "detector") return;
+    last = s;
+    seen = true;
+  });
   check(seen, "no PROCESS_STATUS from the detector");
   if (seen) {
     std::printf("detector status: %s, received %lld, published %lld, dropped %lld, rejected %lld\n", last.state.c_str(),
@@ -66,3 +62,5 @@ int main(int argc, char** argv) {
   std::printf("%d passed, %d failed\n", passed, failed);
   return failed == 0 ? 0 : 1;
 }
+
+int main(int argc, char** argv) { return poleguard::mainReportingErrors(argc, argv, run); }

@@ -7,8 +7,6 @@
 // POLEGUARD_TIMING_SLACK (default 1) multiplies ALLOWED_S and ZERO_WITHIN_S: the sanitized pass sets
 // it, its processes running several times slower and stalling on a shared machine; the plain pass
 // checks the bounds as given.
-#include <lcm/lcm-cpp.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -16,7 +14,8 @@
 #include <cstdio>
 #include <string>
 
-#include "poleguard/common/message_checks.hpp"
+#include "poleguard/common/lcm_log.hpp"
+#include "poleguard/common/tool_main.hpp"
 #include "poleguard/sim_truth_t.hpp"
 #include "poleguard/velocity_command_t.hpp"
 
@@ -26,7 +25,7 @@ std::string after(std::int64_t at, std::int64_t kill) {
 }
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   if (argc != 5 && argc != 6) {
     std::fprintf(stderr, "usage: %s LOG KILL_UTIME ALLOWED_S WITHIN_S [ZERO_WITHIN_S]\n", argv[0]);
     return 2;
@@ -39,21 +38,19 @@ int main(int argc, char** argv) {
   if (slack != 1.0) std::printf("time bounds times %.1f (POLEGUARD_TIMING_SLACK)\n", slack);
   const double allowed = slack * std::stod(argv[3]), within = std::stod(argv[4]);
   const double zero_within = argc == 6 ? slack * std::stod(argv[5]) : -1.0;
-  lcm::LogFile log(argv[1], "r");
-  if (!log.good()) return std::fprintf(stderr, "%s: cannot open the LCM log\n", argv[1]), 2;
   // The truth in time order; the zero command's arrival.
   std::vector<std::pair<std::int64_t, double>> frames;  // utime, |v|
   std::int64_t zero = -1;
-  for (const lcm::LogEvent* e = log.readNextEvent(); e; e = log.readNextEvent()) {
-    if (e->channel == "VELOCITY_COMMAND" && zero < 0 && e->timestamp > kill) {
+  poleguard::forEachLogEvent(argv[1], [&](const lcm::LogEvent& e) {
+    if (e.channel == "VELOCITY_COMMAND" && zero < 0 && e.timestamp > kill) {
       poleguard::velocity_command_t c{};
-      if (poleguard::decodeMessage(c, e->data, e->datalen) && c.linear_mps == 0.0 && c.angular_radps == 0.0)
-        zero = e->timestamp;
+      if (poleguard::decodeMessage(c, e.data, e.datalen) && c.linear_mps == 0.0 && c.angular_radps == 0.0)
+        zero = e.timestamp;
     }
-    if (e->channel != "SIM_TRUTH") continue;
+    if (e.channel != "SIM_TRUTH") return;
     poleguard::sim_truth_t t{};
-    if (poleguard::decodeMessage(t, e->data, e->datalen)) frames.emplace_back(t.utime, std::abs(t.linear_mps));
-  }
+    if (poleguard::decodeMessage(t, e.data, e.datalen)) frames.emplace_back(t.utime, std::abs(t.linear_mps));
+  });
   std::sort(frames.begin(), frames.end());
   // Before the fault: the speed at it, and whether it was steady over the 0.3 s before (a robot
   // already slowing would pass for one that braked).
@@ -111,3 +108,5 @@ int main(int argc, char** argv) {
   if (again < 0) return std::printf("FAILED: not moving again within %.1f s\n", within), 1;
   return 0;
 }
+
+int main(int argc, char** argv) { return poleguard::mainReportingErrors(argc, argv, run); }

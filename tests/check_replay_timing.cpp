@@ -2,24 +2,24 @@
 // messages of CHANNEL must go out at the log's times divided by SPEED. With
 // SPEED 0 it only counts RECORDED_CHANNEL's messages.
 //   poleguard_check_replay_timing ORIGINAL RECORDED CHANNEL RECORDED_CHANNEL SPEED EXPECTED_COUNT|any
-#include <lcm/lcm-cpp.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "poleguard/common/lcm_log.hpp"
+#include "poleguard/common/tool_main.hpp"
+
 static std::vector<std::int64_t> stamps(const char* path, const std::string& channel) {
-  lcm::LogFile log(path, "r");
   std::vector<std::int64_t> out;
-  if (!log.good()) return out;
-  for (const lcm::LogEvent* e = log.readNextEvent(); e; e = log.readNextEvent())
-    if (e->channel == channel) out.push_back(e->timestamp);
+  poleguard::forEachLogEvent(path, [&](const lcm::LogEvent& e) {
+    if (e.channel == channel) out.push_back(e.timestamp);
+  });
   return out;
 }
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   if (argc != 7) {
     std::fprintf(stderr, "usage: %s ORIGINAL RECORDED CHANNEL RECORDED_CHANNEL SPEED EXPECTED_COUNT\n", argv[0]);
     return 2;
@@ -78,3 +78,5 @@ int main(int argc, char** argv) {
   }
   return 0;
 }
+
+int main(int argc, char** argv) { return poleguard::mainReportingErrors(argc, argv, run); }

@@ -3,15 +3,14 @@
 // A CHECK is "TERM[+TERM...] OP N" as one argument, TERM being NAME.FIELD (FIELD: received,
 // published, dropped, rejected, lost) and OP one of == >= <= > <; or a bare NAME, short for
 // "NAME.rejected > 0" (the fault tests with bad input).
-#include <lcm/lcm-cpp.hpp>
-
 #include <cstdio>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "poleguard/common/message_checks.hpp"
+#include "poleguard/common/lcm_log.hpp"
+#include "poleguard/common/tool_main.hpp"
 #include "poleguard/process_status_t.hpp"
 
 namespace {
@@ -27,19 +26,14 @@ long long field(const poleguard::process_status_t& s, const std::string& name) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr, "usage: %s LOG CHECK...   (CHECK: 'NAME.FIELD[+NAME.FIELD] OP N' or NAME)\n", argv[0]);
     return 2;
   }
-  lcm::LogFile log(argv[1], "r");
-  if (!log.good()) return std::fprintf(stderr, "%s: cannot open the LCM log\n", argv[1]), 2;
   std::map<std::string, poleguard::process_status_t> last;
-  for (const lcm::LogEvent* e = log.readNextEvent(); e; e = log.readNextEvent()) {
-    if (e->channel != "PROCESS_STATUS") continue;
-    poleguard::process_status_t s{};
-    if (poleguard::decodeMessage(s, e->data, e->datalen)) last[s.name] = s;
-  }
+  poleguard::forEachLogMessage<poleguard::process_status_t>(
+      argv[1], "PROCESS_STATUS", [&](const poleguard::process_status_t& s, std::int64_t) { last[s.name] = s; });
   int failures = 0;
   try {
     for (int i = 2; i < argc; ++i) {
@@ -74,3 +68,5 @@ int main(int argc, char** argv) {
   }
   return failures == 0 ? 0 : 1;
 }
+
+int main(int argc, char** argv) { return poleguard::mainReportingErrors(argc, argv, run); }

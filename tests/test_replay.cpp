@@ -5,6 +5,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "poleguard/common/channels.hpp"
+#include "poleguard/common/lcm_log.hpp"
 #include "poleguard/controller/controller_node.hpp"
 #include "poleguard/detector/detector_replay.hpp"
 #include "poleguard/simulator/fixture_scene.hpp"
@@ -79,13 +80,10 @@ namespace poleguard {
 namespace {
 
 std::vector<velocity_command_t> readCommands(const std::string& path) {
-  lcm::LogFile log(path, "r");
-  EXPECT_TRUE(log.good()) << path;
   std::vector<velocity_command_t> commands;
-  while (const lcm::LogEvent* e = log.readNextEvent()) {
-    velocity_command_t c;
-    if (e->channel == channels::kVelocityCommand && c.decode(e->data, 0, e->datalen) >= 0) commands.push_back(c);
-  }
+  const auto undecodable = forEachLogMessage<velocity_command_t>(
+      path, channels::kVelocityCommand, [&](const velocity_command_t& c, std::int64_t) { commands.push_back(c); });
+  EXPECT_EQ(undecodable, 0) << path;
   return commands;
 }
 

@@ -13,7 +13,7 @@
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/depth_file.hpp"
 #include "poleguard/common/depth_message.hpp"
-#include "poleguard/common/message_checks.hpp"
+#include "poleguard/common/lcm_log.hpp"
 #include "poleguard/common/message_bytes.hpp"
 
 namespace {
@@ -36,18 +36,14 @@ DepthImage toRaw(const DepthImage& frame, const DepthEncoding& raw_encoding) {
 }
 
 int toDump(const std::string& log_path, const std::string& dir) {
-  lcm::LogFile log(log_path, "r");
-  if (!log.good()) throw std::runtime_error(log_path + ": cannot open the LCM log");
   std::filesystem::create_directories(dir);
   std::ofstream index(dir + "/INDEX.txt");
   int written = 0, skipped = 0;
-  while (const lcm::LogEvent* e = log.readNextEvent()) {
-    if (e->channel != channels::kDepth) continue;
-    depth_image_t msg;
+  skipped += forEachLogMessage<depth_image_t>(log_path, channels::kDepth, [&](const depth_image_t& msg, std::int64_t) {
     DepthImage frame;
-    if (!decodeMessage(msg, e->data, e->datalen) || !depthFromMessage(msg, frame).empty()) {
+    if (!depthFromMessage(msg, frame).empty()) {
       ++skipped;
-      continue;
+      return;
     }
     const DepthImage raw = toRaw(frame, DepthEncoding::kinectRaw());
     char name[96];
@@ -55,7 +51,7 @@ int toDump(const std::string& log_path, const std::string& dir) {
     writeFakenectDepth(dir + "/" + name, raw);
     index << name << "\n";
     ++written;
-  }
+  });
   std::printf("%d frames written to %s, %d unusable DEPTH messages skipped\n", written, dir.c_str(), skipped);
   return written > 0 ? 0 : 1;
 }

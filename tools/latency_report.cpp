@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "poleguard/common/message_checks.hpp"
+#include "poleguard/common/lcm_log.hpp"
 #include "poleguard/velocity_command_t.hpp"
 
 int main(int argc, char** argv) {
@@ -20,17 +20,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   constexpr double kTargetP99Ms = 8.0;
-  lcm::LogFile log(argv[1], "r");
-  if (!log.good()) {
-    std::fprintf(stderr, "cannot read %s\n", argv[1]);
-    return 2;
-  }
   std::vector<double> ms;
-  for (const lcm::LogEvent* e = log.readNextEvent(); e; e = log.readNextEvent()) {
-    if (e->channel != "VELOCITY_COMMAND") continue;
-    poleguard::velocity_command_t c{};
-    if (!poleguard::decodeMessage(c, e->data, e->datalen) || c.utime <= 0) continue;
-    ms.push_back((e->timestamp - c.utime) / 1000.0);
+  try {
+    poleguard::forEachLogMessage<poleguard::velocity_command_t>(
+        argv[1], "VELOCITY_COMMAND", [&](const poleguard::velocity_command_t& c, std::int64_t timestamp) {
+          if (c.utime > 0) ms.push_back((timestamp - c.utime) / 1000.0);
+        });
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
   }
   if (ms.empty()) {
     std::printf("no VELOCITY_COMMAND with a source frame in %s\n", argv[1]);
