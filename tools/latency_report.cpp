@@ -3,17 +3,16 @@
 // the simulator in real time sets as it publishes the frame). Prints count, median, p99 and worst;
 // with --check exits 1 when the p99 misses its target of 8 ms.
 //   poleguard_latency_report LOG [--check]
-#include <lcm/lcm-cpp.hpp>
-
 #include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "poleguard/common/lcm_log.hpp"
+#include "poleguard/common/tool_main.hpp"
 #include "poleguard/velocity_command_t.hpp"
 
-int main(int argc, char** argv) {
+static int run(int argc, char** argv) {
   const bool check = argc == 3 && std::string(argv[2]) == "--check";
   if (argc != 2 && !check) {
     std::fprintf(stderr, "usage: %s LOG [--check]\n", argv[0]);
@@ -21,15 +20,10 @@ int main(int argc, char** argv) {
   }
   constexpr double kTargetP99Ms = 8.0;
   std::vector<double> ms;
-  try {
-    poleguard::forEachLogMessage<poleguard::velocity_command_t>(
-        argv[1], "VELOCITY_COMMAND", [&](const poleguard::velocity_command_t& c, std::int64_t timestamp) {
-          if (c.utime > 0) ms.push_back((timestamp - c.utime) / 1000.0);
-        });
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  }
+  poleguard::forEachLogMessage<poleguard::velocity_command_t>(
+      argv[1], "VELOCITY_COMMAND", [&](const poleguard::velocity_command_t& c, std::int64_t timestamp) {
+        if (c.utime > 0) ms.push_back((timestamp - c.utime) / 1000.0);
+      });
   if (ms.empty()) {
     std::printf("no VELOCITY_COMMAND with a source frame in %s\n", argv[1]);
     return 1;
@@ -40,3 +34,5 @@ int main(int argc, char** argv) {
               at(0.5), at(0.99), ms.back(), kTargetP99Ms, at(0.99) <= kTargetP99Ms ? "met" : "MISSED");
   return check && at(0.99) > kTargetP99Ms ? 1 : 0;
 }
+
+int main(int argc, char** argv) { return poleguard::mainReportingErrors(argc, argv, run); }

@@ -4,7 +4,6 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <cstdint>
-#include <exception>
 #include <functional>
 #include <string>
 

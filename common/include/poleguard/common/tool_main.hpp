@@ -1,5 +1,5 @@
 #pragma once
-// The main of a small command-line tool (the tests' checks): what an exception says goes to stderr
+// The main of a small command-line tool (the tests' checks, the latency report): what an exception says goes to stderr
 // and the tool exits 2 (bad input), as a usage error does; 0 and 1 stay the tool's own verdict.
 #include <cstdio>
 #include <exception>
