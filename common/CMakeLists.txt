@@ -26,8 +26,8 @@ target_link_libraries(poleguard_common
   PUBLIC yaml-cpp poleguard::core_types
   PRIVATE zstd::libzstd_shared OpenCV::imgcodecs OpenCV::core)
 
-# Process-shell helpers: LCM, signals, status.
-add_library(poleguard_process_shell src/process_shell.cpp)
+# Process-shell helpers: the buses (LCM live, a log in replay), running a node, signals, status.
+add_library(poleguard_process_shell src/process_shell.cpp src/lcm_bus.cpp)
 add_library(poleguard::process_shell ALIAS poleguard_process_shell)
 target_include_directories(poleguard_process_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(poleguard_process_shell PUBLIC PkgConfig::LCM poleguard::lcmtypes PRIVATE spdlog::spdlog)

@@ -22,5 +22,10 @@ add_library(poleguard_controller_node
 add_library(poleguard::controller_node ALIAS poleguard_controller_node)
 target_link_libraries(poleguard_controller_node PUBLIC poleguard::controller_core poleguard::common poleguard::message_auth poleguard::lcmtypes)
 
+# The controller as a node on a bus (live LCM or a log).
+add_library(poleguard_controller_process src/controller_process.cpp)
+add_library(poleguard::controller_process ALIAS poleguard_controller_process)
+target_link_libraries(poleguard_controller_process PUBLIC poleguard::controller_node poleguard::process_shell)
+
 add_executable(poleguard_controller src/controller_main.cpp)
-target_link_libraries(poleguard_controller PRIVATE poleguard::controller_node poleguard::process_shell CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(poleguard_controller PRIVATE poleguard::controller_process CLI11::CLI11 spdlog::spdlog)

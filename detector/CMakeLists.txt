@@ -24,13 +24,18 @@ target_link_libraries(poleguard_detector_io
 add_library(poleguard_detector_node
   src/detector_messages.cpp
   src/detector_node.cpp
-  src/detector_replay.cpp)
+  src/detector_log.cpp)
 add_library(poleguard::detector_node ALIAS poleguard_detector_node)
 target_link_libraries(poleguard_detector_node
   PUBLIC poleguard::detector_io poleguard::lcmtypes poleguard::depth_message PkgConfig::LCM PRIVATE poleguard::lcm_log)
 
+# The detector as a node on a bus (live LCM or a log).
+add_library(poleguard_detector_process src/detector_process.cpp)
+add_library(poleguard::detector_process ALIAS poleguard_detector_process)
+target_link_libraries(poleguard_detector_process PUBLIC poleguard::detector_node poleguard::process_shell PRIVATE spdlog::spdlog)
+
 add_executable(poleguard_detector src/detector_main.cpp)
-target_link_libraries(poleguard_detector PRIVATE poleguard::detector_node poleguard::process_shell CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(poleguard_detector PRIVATE poleguard::detector_process CLI11::CLI11 spdlog::spdlog)
 
 add_executable(poleguard_calibrate src/calibrate_main.cpp)
 target_link_libraries(poleguard_calibrate PRIVATE poleguard::detector_node poleguard::process_shell CLI11::CLI11 spdlog::spdlog)

@@ -3,6 +3,7 @@ include(GoogleTest)
 add_executable(poleguard_unit_tests
   test_architecture.cpp
   test_base_link.cpp
+  test_bus.cpp
   test_config.cpp
   test_control_law.cpp
   test_controller_chain.cpp
@@ -22,7 +23,7 @@ add_executable(poleguard_unit_tests
   test_logplayer.cpp
   test_viewer.cpp)
 target_link_libraries(poleguard_unit_tests PRIVATE
-  poleguard::detector_node poleguard::simulator_io poleguard::common poleguard::base_driver_config poleguard::controller_node poleguard::sensor_driver_core poleguard::logplayer_core poleguard::viewer_core poleguard::launch_core poleguard::command_intake poleguard::process_shell poleguard::lcm_log GTest::gtest_main)
+  poleguard::detector_process poleguard::controller_process poleguard::detector_node poleguard::simulator_io poleguard::common poleguard::base_driver_config poleguard::controller_node poleguard::sensor_driver_core poleguard::logplayer_core poleguard::viewer_core poleguard::launch_core poleguard::command_intake poleguard::process_shell poleguard::lcm_log GTest::gtest_main)
 target_compile_definitions(poleguard_unit_tests PRIVATE
   POLEGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   POLEGUARD_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")

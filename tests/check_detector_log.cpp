@@ -9,7 +9,7 @@
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/lcm_log.hpp"
 #include "poleguard/common/tool_main.hpp"
-#include "poleguard/detector/detector_replay.hpp"
+#include "poleguard/detector/detector_log.hpp"
 #include "poleguard/process_status_t.hpp"
 
 static int run(int argc, char** argv) {

@@ -1,24 +1,53 @@
-// The replay fixture (tools/make_detector_fixture.cpp) through the detector by the same code path as
-// live, against the recorded expected outputs; and what those outputs say about the scene.
+// The replay fixture (tools/make_detector_fixture.cpp) through the detector and controller processes,
+// each run on a log as its bus (the code the live processes run on LCM), against the recorded
+// expected outputs; and what those outputs say about the scene.
 #include <gtest/gtest.h>
 
-#include <lcm/lcm-cpp.hpp>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iterator>
 
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/lcm_log.hpp"
-#include "poleguard/controller/controller_node.hpp"
-#include "poleguard/detector/detector_replay.hpp"
+#include "poleguard/common/process_shell.hpp"
+#include "poleguard/controller/controller_process.hpp"
+#include "poleguard/detector/detector_process.hpp"
+#include "poleguard/detector/detector_log.hpp"
 #include "poleguard/simulator/fixture_scene.hpp"
 
 namespace poleguard {
 namespace {
 
-const std::string kInput = std::string(POLEGUARD_FIXTURE_DIR) + "/" + kFixtureInputLog;
-const std::string kExpected = std::string(POLEGUARD_FIXTURE_DIR) + "/" + kFixtureExpectedLog;
+const std::string kFixtures = POLEGUARD_FIXTURE_DIR;
+const std::string kInput = kFixtures + "/" + kFixtureInputLog;
+const std::string kExpected = kFixtures + "/" + kFixtureExpectedLog;
 
+std::string scratchLog(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("poleguard_replay_" + std::to_string(::getpid()) + "_" + name))
+      .string();
+}
+
+struct ReplayResult {
+  std::vector<DetectorOutputs> outputs;
+  std::vector<std::string> problems;
+};
+
+// The detector given the fixture's plane file, as detector_system_test.sh runs it.
 ReplayResult replayFixture() {
-  DetectorNode node(loadDetectorConfig(ConfigReader::fromString("{}")), std::nullopt);
-  return replayDetectorLog(kInput, node);
+  DetectorConfig config = loadDetectorConfig(ConfigReader::fromString("{}"));
+  config.plane_file = kFixtures + "/" + kFixturePlaneFile;
+  ReplayResult result;
+  DetectorProcess detector(config, [&](const std::string& problem) { result.problems.push_back(problem); });
+  const std::string out = scratchLog("detector.lcmlog");
+  {
+    LogBus bus(kInput, {out, {}, 0});
+    EXPECT_EQ(runProcess("detector", detector, bus), 0);
+  }  // the bus closes its output log
+  result.outputs = readDetectorOutputs(out);
+  std::filesystem::remove(out);
+  return result;
 }
 
 TEST(DetectorReplay, OutputsMatchTheRecordedExpectedOutputs) {
@@ -89,16 +118,30 @@ std::vector<velocity_command_t> readCommands(const std::string& path) {
 
 // The fixture through detector and controller, by the live code paths, against the recorded commands.
 TEST(ControllerReplay, CommandsMatchTheRecordedExpectedCommands) {
-  DetectorNode detector(loadDetectorConfig(ConfigReader::fromString("{}")), std::nullopt);
-  const ReplayResult detected = replayDetectorLog(kInput, detector);
-  std::vector<std::pair<obstacle_grid_t, depth_validity_t>> frames;
-  for (const auto& out : detected.outputs) frames.emplace_back(out.grid, out.validity);
-  ControllerNode controller(loadControllerConfig(ConfigReader::fromString("{}")));
-  const auto commands = controlFrames(frames, controller, kFixtureControllerLatencyUs);
-  const auto expected = readCommands(std::string(POLEGUARD_FIXTURE_DIR) + "/" + kFixtureExpectedCommandsLog);
+  const std::string detected = scratchLog("detected.lcmlog"), controlled = scratchLog("controlled.lcmlog");
+  DetectorConfig detector_config = loadDetectorConfig(ConfigReader::fromString("{}"));
+  detector_config.plane_file = kFixtures + "/" + kFixturePlaneFile;
+  {
+    DetectorProcess detector(detector_config, [](const std::string&) {});
+    LogBus bus(kInput, {detected, {}, 0});
+    runProcess("detector", detector, bus);
+  }
+  {
+    ControllerProcess controller(loadControllerConfig(ConfigReader::fromString("{}")),
+                                 auth::Signer(auth::Key{}, "controller", kFixtureStartUtime));
+    LogBus bus(detected, {controlled, {}, kFixtureControllerLatencyUs});
+    runProcess("controller", controller, bus);
+  }
+  const auto commands = readCommands(controlled);
+  std::vector<obstacle_grid_t> grids;
+  forEachLogMessage<obstacle_grid_t>(detected, channels::kObstacleGrid,
+                                     [&](const obstacle_grid_t& g, std::int64_t) { grids.push_back(g); });
+  std::filesystem::remove(detected);
+  std::filesystem::remove(controlled);
+  const auto expected = readCommands(kFixtures + "/" + kFixtureExpectedCommandsLog);
   // Before the first frame's validity arrives the inputs are incomplete: a stale stop; then one
-  // command per frame.
-  ASSERT_EQ(commands.size(), static_cast<std::size_t>(kFixtureFrames) + 1);
+  // command per frame; at the log's end, as at a stop signal, the controller leaves a stop.
+  ASSERT_EQ(commands.size(), static_cast<std::size_t>(kFixtureFrames) + 2);
   ASSERT_EQ(expected.size(), commands.size());
   EXPECT_EQ(commands.front().reason, velocity_command_t::REASON_STALE);
   EXPECT_EQ(commands.front().linear_mps, 0.0f);
@@ -109,10 +152,15 @@ TEST(ControllerReplay, CommandsMatchTheRecordedExpectedCommands) {
     EXPECT_EQ(commands[i].reason, expected[i].reason);
     EXPECT_FLOAT_EQ(commands[i].linear_mps, expected[i].linear_mps);
     EXPECT_FLOAT_EQ(commands[i].angular_radps, expected[i].angular_radps);
-    if (i > 0) {
-      EXPECT_EQ(commands[i].utime, frames[i - 1].first.utime);  // its source frame's capture time
+    // Signed (all-zero key, as the fixture tool signs), and every signed byte the same.
+    EXPECT_TRUE(std::equal(std::begin(commands[i].auth.mac), std::end(commands[i].auth.mac), std::begin(expected[i].auth.mac)));
+    if (i > 0 && i <= grids.size()) {
+      EXPECT_EQ(commands[i].utime, grids[i - 1].utime);  // its source frame's capture time
     }
   }
+  EXPECT_EQ(commands.back().reason, velocity_command_t::REASON_STOP);
+  EXPECT_EQ(commands.back().reason_text, "controller stopping");
+  EXPECT_EQ(commands.back().linear_mps, 0.0f);
   // The box starts 1.5 m ahead and the robot drives 3 cm a frame: it cruises, then the box enters the
   // 1 m control box and it slows down and turns left, away from the box's centre, which is right of
   // the robot's axis (y -0.3 to 0.1).
@@ -132,8 +180,9 @@ TEST(ControllerReplay, CommandsMatchTheRecordedExpectedCommands) {
     }
   EXPECT_GT(avoiding, 3);
   EXPECT_GE(turning_left, 2);
-  EXPECT_EQ(commands.back().reason, velocity_command_t::REASON_AVOID);
-  EXPECT_LT(commands.back().linear_mps, 0.2f);
+  const auto& last_of_frames = commands[commands.size() - 2];
+  EXPECT_EQ(last_of_frames.reason, velocity_command_t::REASON_AVOID);
+  EXPECT_LT(last_of_frames.linear_mps, 0.2f);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 add_executable(poleguard_make_detector_fixture make_detector_fixture.cpp)
-target_link_libraries(poleguard_make_detector_fixture PRIVATE poleguard::detector_node poleguard::controller_node
+target_link_libraries(poleguard_make_detector_fixture PRIVATE poleguard::detector_process poleguard::controller_process
   poleguard::simulator_core CLI11::CLI11)
 
 add_executable(poleguard_detector_demo detector_demo.cpp)

@@ -1,7 +1,8 @@
 // Writes the detector's replay fixture: a short drive through a synthetic scene rendered as Kinect raw
 // 11-bit frames (zstd-compressed), with GROUND_PLANE first and two malformed DEPTH messages among the
-// frames, as an lcm-logger file; then the detector's outputs for it, as a second log, to be committed
-// as the expected outputs. Rerun it (and review the change) only when the detector's behaviour is meant
+// frames, as an lcm-logger file; then the detector process's outputs for it and the controller
+// process's commands for those (signed with an all-zero key), run on the logs as buses, as two more logs
+// to be committed as the expected outputs. Rerun it (and review the change) only when the detector's behaviour is meant
 // to change:  poleguard_make_detector_fixture --output-dir tests/fixtures
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
@@ -13,9 +14,10 @@
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/depth_message.hpp"
 #include "poleguard/common/message_bytes.hpp"
-#include "poleguard/controller/controller_node.hpp"
+#include "poleguard/common/process_shell.hpp"
+#include "poleguard/controller/controller_process.hpp"
 #include "poleguard/detector/detector_messages.hpp"
-#include "poleguard/detector/detector_replay.hpp"
+#include "poleguard/detector/detector_process.hpp"
 #include "poleguard/detector/plane_file.hpp"
 #include "poleguard/simulator/fixture_scene.hpp"
 #include "poleguard/simulator/depth_renderer.hpp"
@@ -86,29 +88,30 @@ int main(int argc, char** argv) {
       }
     }
   }
-  DetectorNode node(loadDetectorConfig(ConfigReader::fromString("{}")), std::nullopt);
-  const ReplayResult result = replayDetectorLog(input_path, node);
+  // The detector process on the input log, given the plane file, as detector_system_test.sh runs it;
+  // the controller process on what it published, each message 10 ms after it was captured.
+  DetectorConfig detector_config = loadDetectorConfig(ConfigReader::fromString("{}"));
+  detector_config.plane_file = output_dir + "/" + kFixturePlaneFile;
+  std::vector<std::string> problems;
+  std::int64_t messages = 0, commands = 0;
   {
-    lcm::LogFile log(expected_path, "w");
-    for (const auto& out : result.outputs) {
-      writeEvent(log, out.grid.utime, channels::kObstacleGrid, out.grid);
-      writeEvent(log, out.validity.utime, channels::kDepthValidity, out.validity);
-    }
-  }
-  // The controller on the detector's outputs, each 10 ms after its frame was captured.
-  std::vector<std::pair<obstacle_grid_t, depth_validity_t>> frames;
-  for (const auto& out : result.outputs) frames.emplace_back(out.grid, out.validity);
-  ControllerNode controller(loadControllerConfig(ConfigReader::fromString("{}")));
-  const auto commands = controlFrames(frames, controller, kFixtureControllerLatencyUs);
+    DetectorProcess detector(detector_config, [&](const std::string& problem) { problems.push_back(problem); });
+    LogBus bus(input_path, {expected_path, {channels::kObstacleGrid, channels::kDepthValidity}, 0});
+    runProcess("detector", detector, bus);
+    messages = bus.recorded();
+  }  // the bus closes its output log
   const std::string commands_path = output_dir + "/" + kFixtureExpectedCommandsLog;
   {
-    lcm::LogFile log(commands_path, "w");
-    for (const auto& command : commands) writeEvent(log, command.utime, channels::kVelocityCommand, command);
+    ControllerProcess controller(loadControllerConfig(ConfigReader::fromString("{}")),
+                                 auth::Signer(auth::Key{}, "controller", kFixtureStartUtime));
+    LogBus bus(expected_path, {commands_path, {channels::kVelocityCommand}, kFixtureControllerLatencyUs});
+    runProcess("controller", controller, bus);
+    commands = bus.recorded();
   }
-  std::printf("wrote %s (%ju bytes), %s (%zu frames, %zu problems reported) and %s (%zu commands)\n",
+  std::printf("wrote %s (%ju bytes), %s (%jd messages, %zu problems reported) and %s (%jd commands)\n",
               input_path.c_str(), static_cast<std::uintmax_t>(std::filesystem::file_size(input_path)),
-              expected_path.c_str(), result.outputs.size(), result.problems.size(), commands_path.c_str(),
-              commands.size());
-  for (const auto& p : result.problems) std::printf("  %s\n", p.c_str());
+              expected_path.c_str(), static_cast<std::intmax_t>(messages), problems.size(),
+              commands_path.c_str(), static_cast<std::intmax_t>(commands));
+  for (const auto& p : problems) std::printf("  %s\n", p.c_str());
   return 0;
 }

@@ -131,7 +131,8 @@ int main(int argc, char** argv) {
     intake_params.max_skew_s = config.auth.window.max_skew_s;
     intake_params.window = config.auth.window;
 
-    auto lcm = openLcm(lcm_url);
+    LcmBus bus(lcm_url);
+    lcm::LCM* lcm = &bus.lcm();
     ProcessCounters counters;
     BaseLink link(params);
     CommandIntake intake(key, intake_params);
@@ -139,7 +140,7 @@ int main(int argc, char** argv) {
     // Room for seconds of commands: after a stall every queued one is seen (and dropped as stale),
     // none discarded uncounted by LCM's queue (its default holds 30).
     lcm->subscribe(channels::kVelocityCommand, &CommandInput::onCommand, &input)->setQueueCapacity(5000);
-    StatusReporter status(*lcm, "base_driver");
+    StatusReporter status(bus, "base_driver");
     installStopSignalHandlers();
 
     int fd = -1;

@@ -4,7 +4,7 @@
 
 #include <chrono>
 #include <csignal>
-#include <cstdlib>
+#include <exception>
 #include <stdexcept>
 
 #include <spdlog/spdlog.h>
@@ -44,17 +44,6 @@ void warnLimited(WarningLimiter& limiter, const std::string& what) {
   spdlog::warn("{}", what);
 }
 
-std::unique_ptr<lcm::LCM> openLcm(const std::string& url) {
-  auto lcm = std::make_unique<lcm::LCM>(url);
-  if (!lcm->good()) {
-    const char* env = std::getenv("LCM_DEFAULT_URL");
-    const std::string shown = !url.empty() ? url : (env ? std::string(env) + " (LCM_DEFAULT_URL)" : "LCM's default URL");
-    throw std::runtime_error("cannot start LCM on " + shown +
-                             "; is there a network interface with multicast (see README, 'private bus')?");
-  }
-  return lcm;
-}
-
 void keepFreedMemoryForFrames() {
   // Frames come from the heap, not from mmap, and the heap is not trimmed: a steady stream of
   // frames then costs no page faults (they were a fifth of the simulator's time in lockstep).
@@ -78,8 +67,8 @@ void installStopSignalHandlers() {
 
 bool stopRequested() { return g_stop_requested != 0; }
 
-StatusReporter::StatusReporter(lcm::LCM& lcm, std::string process_name, std::int64_t period_us)
-    : lcm_(lcm), name_(std::move(process_name)), period_us_(period_us) {}
+StatusReporter::StatusReporter(Bus& bus, std::string process_name, std::int64_t period_us)
+    : bus_(bus), name_(std::move(process_name)), period_us_(period_us) {}
 
 bool StatusReporter::update(std::int64_t now_us, const std::string& state, const ProcessCounters& counters,
                             bool force) {
@@ -94,8 +83,31 @@ bool StatusReporter::update(std::int64_t now_us, const std::string& state, const
   status.dropped = counters.dropped;
   status.rejected = counters.rejected;
   status.lost = counters.lost;
-  lcm_.publish(channels::kProcessStatus, &status);
+  bus_.publish(channels::kProcessStatus, status);
   return true;
+}
+
+int runProcess(const std::string& name, ProcessNode& node, Bus& bus, double status_period_s) {
+  installStopSignalHandlers();
+  node.attach(bus);
+  StatusReporter status(bus, name, static_cast<std::int64_t>(status_period_s * 1e6));
+  while (!stopRequested()) {
+    if (bus.deliver(node.tickPeriodMs()) == Bus::Delivery::ended) break;
+    node.tick(bus.now());
+    status.update(bus.now(), node.state(bus.now()), node.counters());
+  }
+  node.finish(bus.now());
+  status.update(bus.now(), "stopped", node.counters(), true);
+  return 0;
+}
+
+int exitCodeOf(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
 }
 
 bool LogRateLimiter::allow(std::int64_t now_us, std::int64_t* suppressed) {

@@ -105,22 +105,6 @@ std::optional<local_map_t> ControllerNode::localMapDue(std::int64_t wall_us) {
   return localMapToMessage(map, controller_.pose(), controller_.mappedFrame().first, controller_.mappedFrame().second);
 }
 
-std::vector<velocity_command_t> controlFrames(const std::vector<std::pair<obstacle_grid_t, depth_validity_t>>& frames,
-                                              ControllerNode& node, std::int64_t latency_us) {
-  std::vector<velocity_command_t> commands;
-  for (const auto& [grid, validity] : frames) {
-    const std::int64_t now = grid.utime + latency_us;
-    std::string problem;
-    const auto grid_bytes = encodeMessage(grid);
-    const auto validity_bytes = encodeMessage(validity);
-    node.onGrid(grid_bytes.data(), static_cast<int>(grid_bytes.size()), now, &problem);
-    if (auto c = node.poll(now)) commands.push_back(std::move(*c));
-    node.onValidity(validity_bytes.data(), static_cast<int>(validity_bytes.size()), now, &problem);
-    if (auto c = node.poll(now)) commands.push_back(std::move(*c));
-  }
-  return commands;
-}
-
 std::string ControllerNode::state(std::int64_t now_us) const {
   return controller_.staleness(now_us) ? "stale_input" : "running";
 }

@@ -133,8 +133,9 @@ int main(int argc, char** argv) {
                                                     : loadSensorDriverConfig(ConfigReader::fromFile(config_path));
     if (!lcm_url.empty()) config.lcm_url = lcm_url;
     keepFreedMemoryForFrames();
-    auto lcm = openLcm(config.lcm_url);
-    StatusReporter status(*lcm, "sensor_driver");
+    LcmBus bus(config.lcm_url);
+    lcm::LCM* lcm = &bus.lcm();
+    StatusReporter status(bus, "sensor_driver");
     KinectDriver driver(*lcm, config);
     installStopSignalHandlers();
     const std::string device_name = config.device_serial.empty() ? "at index " + std::to_string(config.device_index)

@@ -234,13 +234,14 @@ int main(int argc, char** argv) {
     LatestCommand command(key, intake_params);
 
     keepFreedMemoryForFrames();
-    auto lcm = openLcm(config.lcm_url);
+    LcmBus bus(config.lcm_url);
+    lcm::LCM* lcm = &bus.lcm();
     // DEPTH on a bus of its own, when set: only the detector takes its 614 KB frames.
     std::unique_ptr<lcm::LCM> depth_bus;
     if (!config.depth_lcm_url.empty()) depth_bus = openLcm(config.depth_lcm_url);
     lcm::LCM& depth_lcm = depth_bus ? *depth_bus : *lcm;
     if (p2os_tcp.empty()) lcm->subscribe(channels::kVelocityCommand, &LatestCommand::onCommand, &command);
-    StatusReporter status(*lcm, "simulator", static_cast<std::int64_t>(config.status_period_s * 1e6));
+    StatusReporter status(bus, "simulator", static_cast<std::int64_t>(config.status_period_s * 1e6));
     installStopSignalHandlers();
     ProcessCounters& counters = command.counters;
     auto report = [&](const std::string& state, bool force = false) { status.update(wallClockMicros(), state, counters, force); };

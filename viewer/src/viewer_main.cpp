@@ -172,7 +172,8 @@ int main(int argc, char** argv) {
     viewer.inputs().box_y_min_m = box[2];
     viewer.inputs().box_y_max_m = box[3];
     keepFreedMemoryForFrames();
-    auto lcm = openLcm(lcm_url);
+    LcmBus bus(lcm_url);
+    lcm::LCM* lcm = &bus.lcm();
     lcm->subscribe(channels::kDepth, &Viewer::onDepth, &viewer);
     lcm->subscribe(channels::kGroundPlane, &Viewer::onPlane, &viewer);
     lcm->subscribe(channels::kObstacleGrid, &Viewer::onGrid, &viewer);
@@ -180,7 +181,7 @@ int main(int argc, char** argv) {
     lcm->subscribe(channels::kVelocityCommand, &Viewer::onCommand, &viewer);
     lcm->subscribe(channels::kLocalMap, &Viewer::onLocalMap, &viewer);
     installStopSignalHandlers();
-    StatusReporter status(*lcm, "viewer");
+    StatusReporter status(bus, "viewer");
     ProcessCounters counters;
     spdlog::info("viewer: {}{}", window ? "a window" : "no window", snapshot_dir.empty() ? "" : ", snapshots in " + snapshot_dir);
     const std::int64_t start = steadyClockMicros();

@@ -1,14 +1,15 @@
 #pragma once
-// Helpers every process shell shares: opening LCM, stop signals, the 1 Hz PROCESS_STATUS report and
-// rate-limited logging. Cores never include this.
-#include <lcm/lcm-cpp.hpp>
-
+// Helpers every process shell shares: running a node on a bus, stop signals, the 1 Hz PROCESS_STATUS
+// report and rate-limited logging. Cores never include this.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
 
+#include "poleguard/common/lcm_bus.hpp"
 #include "poleguard/common/process_counters.hpp"
+#include "poleguard/common/process_node.hpp"
 
 namespace poleguard {
 
@@ -16,10 +17,6 @@ namespace poleguard {
 std::int64_t wallClockMicros();
 // Monotonic time in microseconds, for timeouts and rates in shells.
 std::int64_t steadyClockMicros();
-
-// Opens LCM at `url` (empty: LCM_DEFAULT_URL, else LCM's default). Throws std::runtime_error if LCM
-// cannot start, naming the URL.
-std::unique_ptr<lcm::LCM> openLcm(const std::string& url);
 
 // For processes that pass depth frames (614 KB each): glibc keeps freed memory instead of giving it
 // back, so that a frame's buffers are not mapped in afresh (page faults) every frame.
@@ -33,16 +30,25 @@ bool stopRequested();
 // Publishes PROCESS_STATUS at most once per period.
 class StatusReporter {
  public:
-  StatusReporter(lcm::LCM& lcm, std::string process_name, std::int64_t period_us = 1'000'000);
+  StatusReporter(Bus& bus, std::string process_name, std::int64_t period_us = 1'000'000);
   // Publishes if a period has passed since the last report (or `force`). Returns true if it published.
   bool update(std::int64_t now_us, const std::string& state, const ProcessCounters& counters, bool force = false);
 
  private:
-  lcm::LCM& lcm_;
+  Bus& bus_;
   std::string name_;
   std::int64_t period_us_;
   std::int64_t last_us_ = 0;
 };
+
+// Runs `node` on `bus` until a stop signal or the bus's end (a log's last event): attaches it, delivers
+// and ticks, reports PROCESS_STATUS as `name` every `status_period_s` of the bus's clock, and at the
+// end lets it finish and reports "stopped". Returns 0; what the node or the bus throws goes through.
+int runProcess(const std::string& name, ProcessNode& node, Bus& bus, double status_period_s = 1.0);
+
+// A main's body: what it throws is logged as an error and the process exits 2 (a bad config, a bus
+// that cannot start), as a usage error does.
+int exitCodeOf(const std::function<int()>& body);
 
 // Lets through at most `burst` messages per `period_us`, and says how many it held back.
 class LogRateLimiter {

@@ -67,9 +67,4 @@ class ControllerNode {
   InputOrder grid_order_, validity_order_, base_order_;
 };
 
-// Replay: each frame's grid and validity reach the node `latency_us` after the frame's capture time,
-// through the same calls as live; returns the commands it publishes.
-std::vector<velocity_command_t> controlFrames(const std::vector<std::pair<obstacle_grid_t, depth_validity_t>>& frames,
-                                              ControllerNode& node, std::int64_t latency_us);
-
 }  // namespace poleguard

@@ -1,26 +1,11 @@
-#include "poleguard/detector/detector_replay.hpp"
+#include "poleguard/detector/detector_log.hpp"
 
-#include <cstring>
 #include <stdexcept>
 
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/lcm_log.hpp"
 
 namespace poleguard {
-
-ReplayResult replayDetectorLog(const std::string& log_path, DetectorNode& node) {
-  ReplayResult result;
-  forEachLogEvent(log_path, [&](const lcm::LogEvent& event) {
-    std::string problem;
-    if (event.channel == channels::kDepth) {
-      if (auto out = node.onDepth(event.data, event.datalen, event.timestamp, &problem)) result.outputs.push_back(std::move(*out));
-      else result.problems.push_back(problem);
-    } else if (event.channel == channels::kGroundPlane) {
-      if (!node.onGroundPlane(event.data, event.datalen, &problem)) result.problems.push_back(problem);
-    }
-  });
-  return result;
-}
 
 std::vector<DetectorOutputs> readDetectorOutputs(const std::string& log_path) {
   std::vector<obstacle_grid_t> grids;
