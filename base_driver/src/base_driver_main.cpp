@@ -78,7 +78,7 @@ class CommandInput {
 };
 
 base_state_t toMessage(const BaseReport& r, std::int64_t utime) {
-  base_state_t msg;
+  base_state_t msg{};
   msg.utime = utime;
   msg.x_m = r.x_m;
   msg.y_m = r.y_m;

@@ -48,7 +48,7 @@ std::string depthFromMessage(const depth_image_t& msg, DepthImage& frame) {
 }
 
 depth_image_t depthToMessage(const DepthImage& frame, std::int8_t compression) {
-  depth_image_t msg;
+  depth_image_t msg{};
   depthToMessage(frame, compression, msg);
   return msg;
 }

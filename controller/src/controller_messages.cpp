@@ -40,7 +40,7 @@ std::string validityFromMessage(const depth_validity_t& msg, ValidityView& valid
 }
 
 velocity_command_t commandToMessage(const VelocityCommand& c) {
-  velocity_command_t msg;
+  velocity_command_t msg{};
   msg.utime = c.utime;
   msg.seq = c.seq;
   msg.linear_mps = static_cast<float>(c.linear_mps);
@@ -72,7 +72,7 @@ local_map_t localMapToMessage(const LocalMap& map, const Pose2& robot, std::int6
   static_assert(int(MapCell::kUnknown) == local_map_t::CELL_UNKNOWN && int(MapCell::kFree) == local_map_t::CELL_FREE &&
                 int(MapCell::kDriven) == local_map_t::CELL_DRIVEN && int(MapCell::kObstacle) == local_map_t::CELL_OBSTACLE &&
                 int(MapCell::kPole) == local_map_t::CELL_POLE);
-  local_map_t msg;
+  local_map_t msg{};
   msg.utime = utime;
   msg.seq = seq;
   msg.resolution_m = static_cast<float>(map.params().resolution_m);

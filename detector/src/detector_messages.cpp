@@ -5,7 +5,7 @@
 namespace poleguard {
 
 obstacle_grid_t gridToMessage(const FrameDetection& d, std::int64_t utime, std::int64_t seq, int min_obstacle_points) {
-  obstacle_grid_t msg;
+  obstacle_grid_t msg{};
   msg.utime = utime;
   msg.seq = seq;
   msg.cell_size_m = static_cast<float>(d.grid.cell_size_m);
@@ -30,7 +30,7 @@ obstacle_grid_t gridToMessage(const FrameDetection& d, std::int64_t utime, std::
 }
 
 depth_validity_t validityToMessage(const FrameDetection& d, std::int64_t utime, std::int64_t seq) {
-  depth_validity_t msg;
+  depth_validity_t msg{};
   msg.utime = utime;
   msg.seq = seq;
   msg.invalid_ratio = static_cast<float>(d.invalidRatio());
@@ -41,7 +41,7 @@ depth_validity_t validityToMessage(const FrameDetection& d, std::int64_t utime, 
 }
 
 ground_plane_t planeToMessage(const Calibration& c) {
-  ground_plane_t msg;
+  ground_plane_t msg{};
   msg.utime = c.utime;
   for (int i = 0; i < 3; ++i) msg.normal[i] = static_cast<float>(c.plane.normal[i]);
   msg.offset_m = static_cast<float>(c.plane.offset);
