@@ -24,7 +24,8 @@ add_library(poleguard_base_driver_config src/base_driver_config.cpp)
 add_library(poleguard::base_driver_config ALIAS poleguard_base_driver_config)
 target_link_libraries(poleguard_base_driver_config PUBLIC poleguard::p2os poleguard::common poleguard::message_auth)
 
-add_executable(poleguard_base_driver src/base_driver_main.cpp)
+# The process: the link to the robot as a node on the bus.
+add_executable(poleguard_base_driver src/base_driver_main.cpp src/base_driver_process.cpp)
 target_link_libraries(poleguard_base_driver PRIVATE poleguard::base_driver_config poleguard::p2os_transport
   poleguard::command_intake poleguard::process_shell CLI11::CLI11 spdlog::spdlog)
 

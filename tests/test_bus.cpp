@@ -101,6 +101,49 @@ TEST(LogBus, AMissingLogIsAnErrorNamingIt) {
   }
 }
 
+// LCM's in-process provider (memq://): no network.
+TEST(LcmBus, OneMessageADeliveryUnlessItDrainsTheQueue) {
+  for (const bool drain : {false, true}) {
+    SCOPED_TRACE(drain);
+    LcmBus bus("memq://", {}, drain);
+    int seen = 0;
+    bus.subscribe("A", [&](const void*, int size) { seen += size == 1; });
+    const std::uint8_t byte = 7;
+    for (int i = 0; i < 3; ++i) bus.publishBytes("A", &byte, 1);
+    EXPECT_EQ(bus.deliver(100), Bus::Delivery::delivered);
+    EXPECT_EQ(seen, drain ? 3 : 1);
+  }
+}
+
+TEST(LcmBus, AWatchedDescriptorWakesTheDeliveryUntilUnwatched) {
+  LcmBus bus("memq://");
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  int woken = 0;
+  bus.watch(fds[0], [&] {
+    char c;
+    EXPECT_EQ(::read(fds[0], &c, 1), 1);
+    ++woken;
+  });
+  EXPECT_EQ(bus.deliver(10), Bus::Delivery::timed_out);
+  ASSERT_EQ(::write(fds[1], "x", 1), 1);
+  EXPECT_EQ(bus.deliver(1000), Bus::Delivery::delivered);
+  EXPECT_EQ(woken, 1);
+  bus.unwatch(fds[0]);
+  ASSERT_EQ(::write(fds[1], "x", 1), 1);
+  EXPECT_EQ(bus.deliver(10), Bus::Delivery::timed_out);
+  EXPECT_EQ(woken, 1);
+  ::close(fds[0]);
+  ::close(fds[1]);
+}
+
+TEST(LogBus, HasNoDevicesToWatch) {
+  ScratchDir dir;
+  writeLog(dir.file("in.lcmlog"), {{kT0, "A"}});
+  LogBus bus(dir.file("in.lcmlog"), {});
+  EXPECT_THROW(bus.watch(0, [] {}), std::logic_error);
+}
+
 // A node that counts what runProcess hands it.
 class CountingNode : public ProcessNode {
  public:

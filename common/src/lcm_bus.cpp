@@ -30,7 +30,8 @@ struct LcmBus::Subscription {
   }
 };
 
-LcmBus::LcmBus(const std::string& url, const std::map<std::string, std::string>& routes) : main_(openLcm(url)) {
+LcmBus::LcmBus(const std::string& url, const std::map<std::string, std::string>& routes, bool drain_queues)
+    : drain_queues_(drain_queues), main_(openLcm(url)) {
   for (const auto& [channel, route_url] : routes)
     if (!route_url.empty()) routed_[channel] = openLcm(route_url);
 }
@@ -47,10 +48,16 @@ void LcmBus::publishBytes(const std::string& channel, const void* data, int size
     throw std::runtime_error("LCM could not publish on " + channel);
 }
 
-void LcmBus::subscribe(const std::string& channel, Handler handler) {
+void LcmBus::subscribe(const std::string& channel, Handler handler, int queue_capacity) {
   subscriptions_.push_back(std::make_unique<Subscription>(Subscription{std::move(handler)}));
-  lcmFor(channel).subscribe(channel, &Subscription::onMessage, subscriptions_.back().get());
+  lcm::Subscription* subscription =
+      lcmFor(channel).subscribe(channel, &Subscription::onMessage, subscriptions_.back().get());
+  if (queue_capacity > 0) subscription->setQueueCapacity(queue_capacity);
 }
+
+void LcmBus::watch(int fd, std::function<void()> on_ready) { watched_[fd] = std::move(on_ready); }
+
+void LcmBus::unwatch(int fd) { watched_.erase(fd); }
 
 Bus::Delivery LcmBus::deliver(int timeout_ms) {
   std::vector<pollfd> fds{{main_->getFileno(), POLLIN, 0}};
@@ -59,12 +66,26 @@ Bus::Delivery LcmBus::deliver(int timeout_ms) {
     fds.push_back({lcm->getFileno(), POLLIN, 0});
     owners.push_back(lcm.get());
   }
+  for (const auto& [fd, on_ready] : watched_) fds.push_back({fd, POLLIN, 0});
   const int ready = ::poll(fds.data(), fds.size(), timeout_ms);
   if (ready < 0 && errno != EINTR) throw std::runtime_error(std::string("LCM receive failed: ") + std::strerror(errno));
   if (ready <= 0) return Delivery::timed_out;
-  for (std::size_t i = 0; i < fds.size(); ++i)
-    if ((fds[i].revents & POLLIN) && owners[i]->handleTimeout(0) < 0)
-      throw std::runtime_error("LCM receive failed");
+  for (std::size_t i = 0; i < owners.size(); ++i) {
+    if (!(fds[i].revents & POLLIN)) continue;
+    for (int handled = 0; handled < (drain_queues_ ? 10'000 : 1); ++handled) {
+      const int status = owners[i]->handleTimeout(0);
+      if (status < 0) throw std::runtime_error("LCM receive failed");
+      if (status == 0) break;
+    }
+  }
+  for (std::size_t i = owners.size(); i < fds.size(); ++i) {
+    if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+    // A callback may unwatch (a link dropped): only what is still watched is called.
+    const auto it = watched_.find(fds[i].fd);
+    if (it == watched_.end()) continue;
+    const std::function<void()> on_ready = it->second;
+    on_ready();
+  }
   return Delivery::delivered;
 }
 
@@ -101,7 +122,11 @@ void LogBus::publishBytes(const std::string& channel, const void* data, int size
   ++recorded_;
 }
 
-void LogBus::subscribe(const std::string& channel, Handler handler) { handlers_.emplace(channel, std::move(handler)); }
+void LogBus::subscribe(const std::string& channel, Handler handler, int) { handlers_.emplace(channel, std::move(handler)); }
+
+void LogBus::watch(int, std::function<void()>) {
+  throw std::logic_error("a log bus has no devices to wait on: this node runs live only");
+}
 
 Bus::Delivery LogBus::deliver(int timeout_ms) {
   const std::int64_t timeout_us = std::int64_t{timeout_ms} * 1000;

@@ -20,14 +20,21 @@ std::unique_ptr<lcm::LCM> openLcm(const std::string& url);
 // LCM at `url` (empty: LCM_DEFAULT_URL, else LCM's default). A channel in `routes` goes over an LCM
 // of its own at the URL given there (the detector's DEPTH on depth_lcm_url: its 614 KB frames reach
 // only the processes that want them). Throws std::runtime_error naming a URL where LCM cannot start.
+// A delivery hands over one message of each LCM that has one, so that a node ticks after every
+// message, whatever arrived together: runs in lockstep come out the same every time. With
+// `drain_queues`, it hands over every message queued (at most 10000 of each LCM), for a node that
+// wants only the newest of what arrived together (the base driver's commands).
 class LcmBus : public Bus {
  public:
-  explicit LcmBus(const std::string& url, const std::map<std::string, std::string>& routes = {});
+  explicit LcmBus(const std::string& url, const std::map<std::string, std::string>& routes = {},
+                  bool drain_queues = false);
   ~LcmBus() override;
   void publishBytes(const std::string& channel, const void* data, int size) override;
-  void subscribe(const std::string& channel, Handler handler) override;
+  void subscribe(const std::string& channel, Handler handler, int queue_capacity = 0) override;
   // A signal that interrupts the wait is a timeout, not a failure.
   Delivery deliver(int timeout_ms) override;
+  void watch(int fd, std::function<void()> on_ready) override;
+  void unwatch(int fd) override;
   std::int64_t now() const override;
   // The main LCM, for shells that still talk to it directly.
   lcm::LCM& lcm() { return *main_; }
@@ -35,9 +42,11 @@ class LcmBus : public Bus {
  private:
   struct Subscription;
   lcm::LCM& lcmFor(const std::string& channel);
+  bool drain_queues_;
   std::unique_ptr<lcm::LCM> main_;
   std::map<std::string, std::unique_ptr<lcm::LCM>> routed_;  // by channel
   std::vector<std::unique_ptr<Subscription>> subscriptions_;
+  std::map<int, std::function<void()>> watched_;
 };
 
 // An lcm-logger file as the bus, on a clock of its own that starts at the first event's time: an
@@ -58,8 +67,11 @@ class LogBus : public Bus {
   LogBus(const std::string& input_path, const Options& options);
   ~LogBus() override;
   void publishBytes(const std::string& channel, const void* data, int size) override;
-  void subscribe(const std::string& channel, Handler handler) override;
+  // A log has no queue: `queue_capacity` is not used.
+  void subscribe(const std::string& channel, Handler handler, int queue_capacity = 0) override;
   Delivery deliver(int timeout_ms) override;
+  void watch(int fd, std::function<void()> on_ready) override;
+  void unwatch(int) override {}
   std::int64_t now() const override { return now_us_; }
   std::int64_t recorded() const { return recorded_; }
 
