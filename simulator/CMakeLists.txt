@@ -13,7 +13,8 @@ add_library(poleguard_simulator_io src/world_file.cpp src/world_builder.cpp src/
 add_library(poleguard::simulator_io ALIAS poleguard_simulator_io)
 target_link_libraries(poleguard_simulator_io PUBLIC poleguard::simulator_core poleguard::common poleguard::message_auth)
 
-add_executable(poleguard_simulator src/simulator_main.cpp)
+# The process: the simulation as a node on the bus, in lockstep or real time.
+add_executable(poleguard_simulator src/simulator_main.cpp src/simulator_process.cpp)
 target_link_libraries(poleguard_simulator PRIVATE poleguard::simulator_io poleguard::detector_io poleguard::depth_message
   poleguard::p2os poleguard::p2os_transport poleguard::command_intake
   poleguard::lcmtypes poleguard::process_shell CLI11::CLI11 spdlog::spdlog OpenCV::imgcodecs)

@@ -142,14 +142,14 @@ TEST(Architecture, TheCoresIncludeNoLcmAndOnlyWhatTheyMay) {
 }
 
 // The check sees what it claims: the process shell's helpers open LCM, and the simulator's node
-// (its main) includes the detector's calibration; taken as cores, both break the rules.
+// (simulator_process.cpp) includes the detector's calibration; taken as cores, both break the rules.
 TEST(Architecture, TheCheckFindsAnLcmIncludeAndAForbiddenModule) {
   const auto libraries = librarySources();
   ASSERT_EQ(libraries.count("poleguard_process_shell"), 1u);
   const auto lcm = breaches(libraries.at("poleguard_process_shell"), noLcm);
   ASSERT_FALSE(lcm.empty());
   EXPECT_NE(joined(lcm).find("lcm/lcm-cpp.hpp: LCM in a core"), std::string::npos) << joined(lcm);
-  const auto detector = breaches({"simulator/src/simulator_main.cpp"}, noLcmNor({"detector"}));
+  const auto detector = breaches({"simulator/src/simulator_process.cpp"}, noLcmNor({"detector"}));
   EXPECT_NE(joined(detector).find("poleguard/detector/calibration.hpp: detector/ is not this core's"), std::string::npos)
       << joined(detector);
 }

@@ -91,14 +91,14 @@ int runProcess(const std::string& name, ProcessNode& node, Bus& bus, double stat
   installStopSignalHandlers();
   node.attach(bus);
   StatusReporter status(bus, name, static_cast<std::int64_t>(status_period_s * 1e6));
-  while (!stopRequested()) {
+  while (!stopRequested() && !node.done()) {
     if (bus.deliver(node.tickPeriodMs()) == Bus::Delivery::ended) break;
     node.tick(bus.now());
     status.update(bus.now(), node.state(bus.now()), node.counters());
   }
   node.finish(bus.now());
   status.update(bus.now(), "stopped", node.counters(), true);
-  return 0;
+  return node.exitCode();
 }
 
 int exitCodeOf(const std::function<int()>& body) {

@@ -23,6 +23,10 @@ class ProcessNode {
   virtual ProcessCounters counters() const = 0;
   // Its last words on the bus as the process stops (the controller's stop), and what it logs.
   virtual void finish(std::int64_t now_us) { (void)now_us; }
+  // A node that ends of itself (the simulator after its duration) says so; and what the process
+  // then exits with.
+  virtual bool done() const { return false; }
+  virtual int exitCode() const { return 0; }
 };
 
 }  // namespace poleguard

@@ -41,9 +41,10 @@ class StatusReporter {
   std::int64_t last_us_ = 0;
 };
 
-// Runs `node` on `bus` until a stop signal or the bus's end (a log's last event): attaches it, delivers
-// and ticks, reports PROCESS_STATUS as `name` every `status_period_s` of the bus's clock, and at the
-// end lets it finish and reports "stopped". Returns 0; what the node or the bus throws goes through.
+// Runs `node` on `bus` until a stop signal, the bus's end (a log's last event) or the node is done:
+// attaches it, then delivers and ticks, reports PROCESS_STATUS as `name` every
+// `status_period_s` of the bus's clock, and at the end lets it finish and reports "stopped". Returns
+// the node's exit code; what the node or the bus throws goes through.
 int runProcess(const std::string& name, ProcessNode& node, Bus& bus, double status_period_s = 1.0);
 
 // A main's body: what it throws is logged as an error and the process exits 2 (a bad config, a bus
