@@ -1,6 +1,9 @@
 # The detector core: Eigen and the standard library only.
 add_library(poleguard_detector_core
   src/calibration.cpp
+  src/calibration_mask.cpp
+  src/detect_literal.cpp
+  src/grid_cells.cpp
   src/obstacle_detector.cpp
   src/plane_fit.cpp)
 add_library(poleguard::detector_core ALIAS poleguard_detector_core)
