@@ -15,9 +15,9 @@ target_link_libraries(poleguard_keygen PRIVATE poleguard::message_auth CLI11::CL
 add_executable(poleguard_fakenect_dump fakenect_dump.cpp)
 target_link_libraries(poleguard_fakenect_dump PRIVATE poleguard::lcm_log poleguard::depth_message poleguard::common PkgConfig::LCM CLI11::CLI11)
 
-add_executable(poleguard_scenario_report scenario_report.cpp)
+add_executable(poleguard_scenario_report scenario_report.cpp run_summary.cpp run_pictures.cpp)
 target_link_libraries(poleguard_scenario_report PRIVATE poleguard::simulator_io poleguard::simulator_pictures poleguard::detector_io poleguard::lcmtypes
-  poleguard::common PkgConfig::LCM CLI11::CLI11 OpenCV::imgproc OpenCV::imgcodecs OpenCV::core)
+  poleguard::common poleguard::lcm_log PkgConfig::LCM CLI11::CLI11 OpenCV::imgproc OpenCV::imgcodecs OpenCV::core)
 
 add_executable(poleguard_latency_report latency_report.cpp)
 target_link_libraries(poleguard_latency_report PRIVATE poleguard::lcm_log poleguard::lcmtypes poleguard::common PkgConfig::LCM)
