@@ -40,5 +40,5 @@ target_link_libraries(poleguard_detector_process PUBLIC poleguard::detector_node
 add_executable(poleguard_detector src/detector_main.cpp)
 target_link_libraries(poleguard_detector PRIVATE poleguard::detector_process CLI11::CLI11 spdlog::spdlog)
 
-add_executable(poleguard_calibrate src/calibrate_main.cpp)
+add_executable(poleguard_calibrate src/calibrate_main.cpp src/calibrate_run.cpp)
 target_link_libraries(poleguard_calibrate PRIVATE poleguard::detector_node poleguard::process_shell CLI11::CLI11 spdlog::spdlog)
