@@ -84,7 +84,7 @@ inline void classifyRow(const FramePass& p, int v, RowPlanes planes, RowTotals& 
   // would otherwise make the compiler reload each parameter for every group.
   const auto r = p.rows[v];
   const int width = p.width, words = p.words;
-  using Term = ObstacleDetector::ColumnTerm;
+  using Term = FramePass::ColumnTerm;
   const float* height_du_u = p.column_terms[Term::kHeightDu];
   const float* forward_du_u = p.column_terms[Term::kForwardDu];
   const float* left_du_u = p.column_terms[Term::kLeftDu];

@@ -204,6 +204,8 @@ struct RowTotals {
 
 // What the passes over a frame need, in plain pointers and floats.
 struct FramePass {
+  using ColumnTerm = ObstacleDetector::ColumnTerm;
+  static constexpr int kNumColumnTerms = ObstacleDetector::kNumColumnTerms;
   int width, height, words;  // words: 64-bit words a row of bits
   const std::uint16_t* samples;
   bool raw;
@@ -213,7 +215,7 @@ struct FramePass {
   const ObstacleDetector::RawRowThresholds* raw_rows;  // raw: per row
   float millimetre_limit[3];                          // millimetres: 1000 (theta - d) per threshold
   const ObstacleDetector::RowCoefficients* rows;
-  const float* column_terms[ObstacleDetector::kNumColumnTerms];  // see ObstacleDetector::ColumnTerm
+  const float* column_terms[kNumColumnTerms];  // see ObstacleDetector::ColumnTerm
   const std::uint64_t* mask_bits;     // calibration mask, 1 = masked, `words` a row
   const std::uint64_t* live_bits;     // `words`: 1 for u < width
   // Floor runs (ObstacleDetector::prepare): per run its key; per word of a row, the bits where runs

@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "poleguard/common/lcm_log.hpp"
 #include "poleguard/common/process_shell.hpp"
 
 namespace poleguard {
@@ -28,10 +29,8 @@ void writeUtime(std::vector<std::uint8_t>& data, std::int64_t utime) {
 }
 
 std::vector<LoggedEvent> readIndex(const std::string& path) {
-  lcm::LogFile log(path, "r");
-  if (!log.good()) throw std::runtime_error("cannot read the log " + path);
   std::vector<LoggedEvent> events;
-  for (const lcm::LogEvent* e = log.readNextEvent(); e; e = log.readNextEvent()) events.push_back({e->timestamp, e->channel});
+  forEachLogEvent(path, [&](const lcm::LogEvent& e) { events.push_back({e.timestamp, e.channel}); });
   return events;
 }
 

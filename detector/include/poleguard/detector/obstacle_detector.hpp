@@ -115,6 +115,10 @@ struct FrameDetection {
 // One byte of CellFlag bits per cell (common/grid_cell_flags.hpp).
 std::vector<std::uint8_t> cellFlags(const FrameDetection& detection, int min_obstacle_points);
 
+namespace detector_kernels {
+struct FramePass;  // obstacle_detector.cpp: what the per-pixel passes read of the tables below
+}
+
 // The per-frame detector (paper section IV). Per-row constants are precomputed so that each pixel
 // costs a handful of multiply-adds; pixels are accumulated per (cell, class) in runs, since
 // neighbouring pixels mostly fall into the same cell.
@@ -140,7 +144,8 @@ class ObstacleDetector {
 
   static constexpr int kMaxLanes = 16;
 
- public:
+ private:
+  friend struct detector_kernels::FramePass;
   // Along a row, a . ray is linear in u: a row's value at u = 0 plus a column's term, the same in
   // every row (see prepare).
   struct RowCoefficients {
@@ -157,7 +162,6 @@ class ObstacleDetector {
     float a[3];
   };
 
- private:
   void prepare(const DepthImage& frame);
   void prepareEncoding(const DepthEncoding& encoding);
   void fillColumnTerm(ColumnTerm term, float coefficient);
