@@ -4,7 +4,6 @@
 
 #include <unistd.h>
 
-#include <filesystem>
 
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/lcm_bus.hpp"
@@ -13,17 +12,10 @@
 #include "poleguard/controller/controller_process.hpp"
 #include "poleguard/process_status_t.hpp"
 #include "poleguard/simulator/fixture_scene.hpp"
+#include "scratch_dir.hpp"
 
 namespace poleguard {
 namespace {
-namespace fs = std::filesystem;
-
-struct ScratchDir {
-  fs::path path = fs::temp_directory_path() / ("poleguard_bus_" + std::to_string(::getpid()));
-  ScratchDir() { fs::create_directories(path); }
-  ~ScratchDir() { fs::remove_all(path); }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
 
 void writeLog(const std::string& path, const std::vector<std::pair<std::int64_t, std::string>>& events) {
   lcm::LogFile log(path, "w");
@@ -42,11 +34,11 @@ void writeLog(const std::string& path, const std::vector<std::pair<std::int64_t,
 constexpr std::int64_t kT0 = 1'000'000'000;
 
 TEST(LogBus, DeliversSubscribedEventsInOrderOnTheLogsClockPlusTheDelay) {
-  ScratchDir dir;
+  ScratchDir dir("bus");
   writeLog(dir.file("in.lcmlog"), {{kT0, "A"}, {kT0 + 10, "B"}, {kT0 + 20, "A"}, {kT0 + 30, "C"}});
   LogBus bus(dir.file("in.lcmlog"), {"", {}, 5});
   std::vector<std::pair<std::string, std::int64_t>> seen;
-  bus.subscribe("A", [&](const void*, int size) { seen.emplace_back("A", bus.now() + 0 * size); });
+  bus.subscribe("A", [&](const void*, int) { seen.emplace_back("A", bus.now()); });
   bus.subscribe("C", [&](const void*, int) { seen.emplace_back("C", bus.now()); });
   while (bus.deliver(100) == Bus::Delivery::delivered) {
   }
@@ -57,7 +49,7 @@ TEST(LogBus, DeliversSubscribedEventsInOrderOnTheLogsClockPlusTheDelay) {
 }
 
 TEST(LogBus, AGapInTheLogIsTimeoutsAsALiveWaitWouldBe) {
-  ScratchDir dir;
+  ScratchDir dir("bus");
   writeLog(dir.file("in.lcmlog"), {{kT0, "A"}, {kT0 + 250'000, "A"}});
   LogBus bus(dir.file("in.lcmlog"), {"", {}, 0});
   bus.subscribe("A", [](const void*, int) {});
@@ -73,7 +65,7 @@ TEST(LogBus, AGapInTheLogIsTimeoutsAsALiveWaitWouldBe) {
 }
 
 TEST(LogBus, RecordsWhatIsPublishedStampedWithItsClockOnTheChosenChannels) {
-  ScratchDir dir;
+  ScratchDir dir("bus");
   writeLog(dir.file("in.lcmlog"), {{kT0, "A"}, {kT0 + 40, "A"}});
   {
     LogBus bus(dir.file("in.lcmlog"), {dir.file("out.lcmlog"), {"KEPT"}, 7});
@@ -138,7 +130,7 @@ TEST(LcmBus, AWatchedDescriptorWakesTheDeliveryUntilUnwatched) {
 }
 
 TEST(LogBus, HasNoDevicesToWatch) {
-  ScratchDir dir;
+  ScratchDir dir("bus");
   writeLog(dir.file("in.lcmlog"), {{kT0, "A"}});
   LogBus bus(dir.file("in.lcmlog"), {});
   EXPECT_THROW(bus.watch(0, [] {}), std::logic_error);
@@ -161,7 +153,7 @@ class CountingNode : public ProcessNode {
 };
 
 TEST(RunProcess, OnALogTicksAfterEachDeliveryAndTimeoutThenFinishesAtItsEnd) {
-  ScratchDir dir;
+  ScratchDir dir("bus");
   writeLog(dir.file("in.lcmlog"), {{kT0, "A"}, {kT0 + 50'000, "A"}, {kT0 + 1'250'000, "A"}});
   CountingNode node;
   {
@@ -192,7 +184,7 @@ TEST(RunProcess, OnALogTicksAfterEachDeliveryAndTimeoutThenFinishesAtItsEnd) {
 // The detector's recorded outputs for the first ten frames, then a second with nothing: the
 // controller on the log stops on stale input every stale_check_period_s of the gap, as it would live.
 TEST(ControllerProcess, OnALogStopsOnStaleInputThroughAGapAsLive) {
-  ScratchDir dir;
+  ScratchDir dir("bus");
   const std::string expected = std::string(POLEGUARD_FIXTURE_DIR) + "/" + kFixtureExpectedLog;
   std::int64_t last = 0;
   {

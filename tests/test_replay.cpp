@@ -3,10 +3,7 @@
 // expected outputs; and what those outputs say about the scene.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <filesystem>
 #include <iterator>
 
 #include "poleguard/common/channels.hpp"
@@ -16,6 +13,7 @@
 #include "poleguard/detector/detector_process.hpp"
 #include "poleguard/detector/detector_log.hpp"
 #include "poleguard/simulator/fixture_scene.hpp"
+#include "scratch_dir.hpp"
 
 namespace poleguard {
 namespace {
@@ -23,11 +21,6 @@ namespace {
 const std::string kFixtures = POLEGUARD_FIXTURE_DIR;
 const std::string kInput = kFixtures + "/" + kFixtureInputLog;
 const std::string kExpected = kFixtures + "/" + kFixtureExpectedLog;
-
-std::string scratchLog(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("poleguard_replay_" + std::to_string(::getpid()) + "_" + name))
-      .string();
-}
 
 struct ReplayResult {
   std::vector<DetectorOutputs> outputs;
@@ -40,13 +33,13 @@ ReplayResult replayFixture() {
   config.plane_file = kFixtures + "/" + kFixturePlaneFile;
   ReplayResult result;
   DetectorProcess detector(config, [&](const std::string& problem) { result.problems.push_back(problem); });
-  const std::string out = scratchLog("detector.lcmlog");
+  const ScratchDir dir("replay");
+  const std::string out = dir.file("detector.lcmlog");
   {
     LogBus bus(kInput, {out, {}, 0});
     EXPECT_EQ(runProcess("detector", detector, bus), 0);
   }  // the bus closes its output log
   result.outputs = readDetectorOutputs(out);
-  std::filesystem::remove(out);
   return result;
 }
 
@@ -118,7 +111,8 @@ std::vector<velocity_command_t> readCommands(const std::string& path) {
 
 // The fixture through detector and controller, by the live code paths, against the recorded commands.
 TEST(ControllerReplay, CommandsMatchTheRecordedExpectedCommands) {
-  const std::string detected = scratchLog("detected.lcmlog"), controlled = scratchLog("controlled.lcmlog");
+  const ScratchDir dir("replay");
+  const std::string detected = dir.file("detected.lcmlog"), controlled = dir.file("controlled.lcmlog");
   DetectorConfig detector_config = loadDetectorConfig(ConfigReader::fromString("{}"));
   detector_config.plane_file = kFixtures + "/" + kFixturePlaneFile;
   {
@@ -136,8 +130,6 @@ TEST(ControllerReplay, CommandsMatchTheRecordedExpectedCommands) {
   std::vector<obstacle_grid_t> grids;
   forEachLogMessage<obstacle_grid_t>(detected, channels::kObstacleGrid,
                                      [&](const obstacle_grid_t& g, std::int64_t) { grids.push_back(g); });
-  std::filesystem::remove(detected);
-  std::filesystem::remove(controlled);
   const auto expected = readCommands(kFixtures + "/" + kFixtureExpectedCommandsLog);
   // Before the first frame's validity arrives the inputs are incomplete: a stale stop; then one
   // command per frame; at the log's end, as at a stop signal, the controller leaves a stop.

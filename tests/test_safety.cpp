@@ -19,6 +19,7 @@
 #include "poleguard/launch/launch_config.hpp"
 #include "poleguard/simulator/depth_renderer.hpp"
 #include "poleguard/simulator/fixture_scene.hpp"
+#include "scratch_dir.hpp"
 #include "poleguard/simulator/world_file.hpp"
 
 namespace poleguard {
@@ -43,14 +44,8 @@ velocity_command_t command(double linear, double angular, std::int64_t utime) {
   return c;
 }
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("poleguard_safety_" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() { fs::remove_all(path); }
-};
-
 TEST(KeyFile, WrittenOwnerOnlyAndRefusedWhenOthersCanReadIt) {
-  TempDir dir;
+  ScratchDir dir("safety");
   const std::string path = (dir.path / "bus.key").string();
   const auth::Key key = auth::generateKey();
   auth::writeKeyFile(path, key, false);

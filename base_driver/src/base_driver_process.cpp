@@ -16,14 +16,6 @@ namespace poleguard {
 namespace {
 using namespace poleguard::p2os;
 
-CommandIntakeParams intakeParams(const BaseDriverConfig& config) {
-  CommandIntakeParams params;
-  params.max_age_s = config.link.command_timeout_s;
-  params.max_skew_s = config.auth.window.max_skew_s;
-  params.window = config.auth.window;
-  return params;
-}
-
 base_state_t toMessage(const BaseReport& r, std::int64_t utime) {
   base_state_t msg{};
   msg.utime = utime;
@@ -70,7 +62,7 @@ BaseDriverProcess::BaseDriverProcess(const BaseDriverConfig& config, Endpoint en
     : endpoint_(std::move(endpoint)),
       state_period_us_(static_cast<std::int64_t>(config.state_period_s * 1e6)),
       link_(config.link),
-      intake_(auth::readKeyFile(config.auth.resolvedKeyPath()), intakeParams(config)),
+      intake_(auth::readKeyFile(config.auth.resolvedKeyPath()), intakeParamsFor(config.link.command_timeout_s, config.auth)),
       warnings_(std::make_unique<WarningLimiter>()) {}
 
 BaseDriverProcess::~BaseDriverProcess() {

@@ -34,6 +34,8 @@ LcmBus::LcmBus(const std::string& url, const std::map<std::string, std::string>&
     : drain_queues_(drain_queues), main_(openLcm(url)) {
   for (const auto& [channel, route_url] : routes)
     if (!route_url.empty()) routed_[channel] = openLcm(route_url);
+  lcms_.push_back(main_.get());
+  for (auto& [channel, lcm] : routed_) lcms_.push_back(lcm.get());
 }
 
 LcmBus::~LcmBus() = default;
@@ -60,25 +62,23 @@ void LcmBus::watch(int fd, std::function<void()> on_ready) { watched_[fd] = std:
 void LcmBus::unwatch(int fd) { watched_.erase(fd); }
 
 Bus::Delivery LcmBus::deliver(int timeout_ms) {
-  std::vector<pollfd> fds{{main_->getFileno(), POLLIN, 0}};
-  std::vector<lcm::LCM*> owners{main_.get()};
-  for (auto& [channel, lcm] : routed_) {
-    fds.push_back({lcm->getFileno(), POLLIN, 0});
-    owners.push_back(lcm.get());
-  }
+  // Reused from delivery to delivery: no allocation once it has held them all.
+  std::vector<pollfd>& fds = poll_fds_;
+  fds.clear();
+  for (lcm::LCM* lcm : lcms_) fds.push_back({lcm->getFileno(), POLLIN, 0});
   for (const auto& [fd, on_ready] : watched_) fds.push_back({fd, POLLIN, 0});
   const int ready = ::poll(fds.data(), fds.size(), timeout_ms);
   if (ready < 0 && errno != EINTR) throw std::runtime_error(std::string("LCM receive failed: ") + std::strerror(errno));
   if (ready <= 0) return Delivery::timed_out;
-  for (std::size_t i = 0; i < owners.size(); ++i) {
+  for (std::size_t i = 0; i < lcms_.size(); ++i) {
     if (!(fds[i].revents & POLLIN)) continue;
     for (int handled = 0; handled < (drain_queues_ ? 10'000 : 1); ++handled) {
-      const int status = owners[i]->handleTimeout(0);
+      const int status = lcms_[i]->handleTimeout(0);
       if (status < 0) throw std::runtime_error("LCM receive failed");
       if (status == 0) break;
     }
   }
-  for (std::size_t i = owners.size(); i < fds.size(); ++i) {
+  for (std::size_t i = lcms_.size(); i < fds.size(); ++i) {
     if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
     // A callback may unwatch (a link dropped): only what is still watched is called.
     const auto it = watched_.find(fds[i].fd);

@@ -17,7 +17,9 @@
 namespace poleguard {
 namespace {
 
-std::vector<DepthImage> captureFrames(Bus& bus, int wanted, double timeout_s, std::int64_t* rejected) {
+// On a bus of its own, gone when the capture ends: nothing is delivered to the handler after.
+std::vector<DepthImage> captureFrames(const std::string& lcm_url, int wanted, double timeout_s, std::int64_t* rejected) {
+  LcmBus bus(lcm_url);
   std::vector<DepthImage> frames;
   bus.subscribe(channels::kDepth, [&](const void* data, int size) {
     depth_image_t msg;
@@ -31,7 +33,7 @@ std::vector<DepthImage> captureFrames(Bus& bus, int wanted, double timeout_s, st
       spdlog::warn("frame rejected: {}", error);
       return;
     }
-    if (static_cast<int>(frames.size()) < wanted) frames.push_back(std::move(frame));
+    frames.push_back(std::move(frame));
   });
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   installStopSignalHandlers();
@@ -58,16 +60,14 @@ int calibrateAndWrite(const CalibrateConfig& config, const CalibrationRequest& r
   std::optional<auth::Signer> signer;  // read before any capture: a missing key fails at once
   if (request.publish) signer.emplace(auth::readKeyFile(config.auth.resolvedKeyPath()), "calibrate", wallClockMicros());
   std::vector<DepthImage> frames;
-  std::unique_ptr<LcmBus> bus;
   if (!request.files.empty()) {
     const DepthFileSpec spec = parseFileFormat(request.file_format, request.units_per_metre);
     const auto& k = request.intrinsics;
     for (const auto& f : request.files) frames.push_back(readDepthFile(f, spec, {k[0], k[1], k[2], k[3]}));
   } else {
-    bus = std::make_unique<LcmBus>(config.lcm_url);
     std::int64_t rejected = 0;
     spdlog::info("capturing {} frames from {} (timeout {} s)", config.frames, channels::kDepth, config.timeout_s);
-    frames = captureFrames(*bus, config.frames, config.timeout_s, &rejected);
+    frames = captureFrames(config.lcm_url, config.frames, config.timeout_s, &rejected);
     if (frames.empty()) {
       spdlog::error("no usable DEPTH frame within {} s ({} rejected): is the sensor driver running?",
                     config.timeout_s, rejected);
@@ -89,10 +89,9 @@ int calibrateAndWrite(const CalibrateConfig& config, const CalibrationRequest& r
   writePlaneFile(request.output, result.calibration);
   spdlog::info("wrote {}", request.output);
   if (signer) {
-    if (!bus) bus = std::make_unique<LcmBus>(config.lcm_url);
     ground_plane_t msg = planeToMessage(result.calibration);
     signer->sign(msg, wallClockMicros());
-    bus->publish(channels::kGroundPlane, msg);
+    LcmBus(config.lcm_url).publish(channels::kGroundPlane, msg);
     spdlog::info("published the plane on {}, signed", channels::kGroundPlane);
   }
   return 0;

@@ -140,14 +140,6 @@ void writeSnapshot(const std::string& dir, const DepthImage& frame) {
   cv::imwrite((std::filesystem::path(dir) / name).string(), samples);
 }
 
-CommandIntakeParams intakeParams(const SimulatorConfig& config) {
-  CommandIntakeParams params;
-  params.max_age_s = config.command_timeout_s;
-  params.max_skew_s = config.auth.window.max_skew_s;
-  params.window = config.auth.window;
-  return params;
-}
-
 const SimulatorRun& checked(const SimulatorRun& run) {
   const char* why = " needs --mode realtime (lockstep waits for commands to its frames)";
   if (run.lockstep && run.no_depth) throw std::invalid_argument(std::string("--no-depth") + why);
@@ -194,7 +186,7 @@ SimulatorProcess::SimulatorProcess(const World& world, const SimulatorConfig& co
   // The simulated base takes VELOCITY_COMMAND only when no base_driver is in the loop, and then only
   // signed with the bus key: without it the simulator does not start.
   const auth::Key key = run_.p2os_tcp.empty() ? auth::readKeyFile(config.auth.resolvedKeyPath()) : auth::Key{};
-  command_ = std::make_unique<Command>(key, intakeParams(config));
+  command_ = std::make_unique<Command>(key, intakeParamsFor(config.command_timeout_s, config.auth));
   if (!run_.snapshot_dir.empty()) std::filesystem::create_directories(run_.snapshot_dir);
   if (!run_.p2os_tcp.empty()) {
     p2os::EmulatorParams params;

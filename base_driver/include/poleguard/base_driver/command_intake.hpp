@@ -18,6 +18,15 @@ struct CommandIntakeParams {
   double max_skew_s = 0.1;  // a utime this far in the future is still taken as now (two hosts' clocks)
   auth::Window window;      // for the MAC's sent_utime
 };
+// A base's intake (base_driver's, the simulator's when it is the base): commands older than the
+// base's command timeout are never acted on; the skew and the MAC window are the bus's.
+inline CommandIntakeParams intakeParamsFor(double command_timeout_s, const auth::Settings& auth) {
+  CommandIntakeParams params;
+  params.max_age_s = command_timeout_s;
+  params.max_skew_s = auth.window.max_skew_s;
+  params.window = auth.window;
+  return params;
+}
 
 struct AcceptedCommand {
   double linear_mps = 0.0, angular_radps = 0.0;

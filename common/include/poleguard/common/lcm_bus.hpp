@@ -1,6 +1,7 @@
 #pragma once
 // The two buses (bus.hpp): LCM live, an lcm-logger file in replay. Shell side: includes LCM.
 #include <lcm/lcm-cpp.hpp>
+#include <poll.h>
 
 #include <cstdint>
 #include <map>
@@ -45,6 +46,8 @@ class LcmBus : public Bus {
   bool drain_queues_;
   std::unique_ptr<lcm::LCM> main_;
   std::map<std::string, std::unique_ptr<lcm::LCM>> routed_;  // by channel
+  std::vector<lcm::LCM*> lcms_;  // the main one, then the routed ones: the first poll descriptors
+  std::vector<pollfd> poll_fds_;
   std::vector<std::unique_ptr<Subscription>> subscriptions_;
   std::map<int, std::function<void()>> watched_;
 };
