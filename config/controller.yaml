@@ -15,6 +15,7 @@ box:                           # the box looked at, ground frame (x forward, y l
 angular_gain_per_s: 6.0        # c2: |w| = c2 * |angle of the occupied cells' centroid|, away from it
 stop_distance_m: 0.3           # v = c1 (d - this): at rest this far from the nearest cell (0: the paper's v = c1 d)
 turn_side_look_m: 1.5          # a turn goes away from the occupied cells this far around (0: the box's, the paper)
+turn_side_open: true           # with the map: a turn starts toward the side whose free floor reaches clearly farther, else as above
 blind_invalid_ratio: 0.4       # tau_v: above it, stop and turn in place
 blind_stop_s: 0.3
 blind_turn_radps: 1.0

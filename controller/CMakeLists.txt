@@ -9,6 +9,7 @@ add_library(poleguard_controller_core
   src/rate_limiter.cpp
   src/local_map.cpp
   src/motion_check.cpp
+  src/open_side.cpp
   src/near_memory.cpp)
 add_library(poleguard::controller_core ALIAS poleguard_controller_core)
 target_include_directories(poleguard_controller_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "poleguard/controller/controller.hpp"
+#include "poleguard/controller/paper_law.hpp"
 
 namespace poleguard {
 namespace {
@@ -138,6 +139,22 @@ TEST(ControlLaw, ATurnDoesNotGoIntoAWallBesideTheBox) {
   EXPECT_LT(Step{by_box}(g).angular_radps, 0.0);
   Controller looking_around(unlimited());
   EXPECT_GT(Step{looking_around}(g).angular_radps, 0.0);
+}
+
+// Something ahead a little to the right: away from it is left, unless the controller says which
+// side is open (the map's free floor, openSide); the side is given for the turn that starts, and one
+// under way keeps its direction.
+TEST(ControlLaw, ATurnStartsTowardThePreferredSide) {
+  GridView g = emptyGrid(1);
+  occupy(g, 0.6, -0.1);
+  const ValidityView clear = validity(g, 0.1);
+  PaperLaw by_centroid(unlimited());
+  EXPECT_GT(by_centroid.wish(g, clear, g.utime, 0.0).angular_radps, 0.0);
+  PaperLaw told(unlimited());
+  told.preferTurnSide(-1);
+  EXPECT_LT(told.wish(g, clear, g.utime, 0.0).angular_radps, 0.0);
+  told.preferTurnSide(+1);
+  EXPECT_LT(told.wish(g, clear, g.utime + kFrame, 0.0).angular_radps, 0.0);  // under way: kept
 }
 
 TEST(ControlLaw, TheTurningBitHoldsItsDirectionUntilTheBoxIsClear) {

@@ -6,6 +6,7 @@
 #include "poleguard/controller/controller.hpp"
 #include "poleguard/controller/local_map.hpp"
 #include "poleguard/controller/motion_check.hpp"
+#include "poleguard/controller/open_side.hpp"
 
 namespace poleguard {
 namespace {
@@ -436,6 +437,40 @@ TEST(MotionCheck, TheOtherWaysCostPutsBackingOffBeforeTurningAgainstTheWish) {
   const auto c = candidatesNear(0.16, -1.5, 0.8, 5.6, 0.1, dear);
   EXPECT_GT(firstWhere(c, otherWay), firstWhere(c, backing));
   EXPECT_LT(firstWhere(c, otherWay), static_cast<std::ptrdiff_t>(c.size()));  // still tried, last
+}
+
+// --- OpenSide ---
+
+// The whole grid seen as floor from the origin, with a wall across it at grid row 16 (sensor x
+// [2.0, 2.125), odometry x from 2.22): straight ahead the free run ends there, sampled every 2.5 cm.
+// Behind, only the footprint (driven, to 0.25 m) is known: the run ends at its edge.
+TEST(OpenSide, AFreeRunEndsAtTheFirstOccupiedOrUnknownCell) {
+  LocalMap map(bare(), Footprint{});
+  GridView g = gridOf(kFloor);
+  for (int iy = 0; iy < 40; ++iy) g.cells[g.index(16, iy)] = kObstacle;
+  map.update(g, {}, false);
+  EXPECT_NEAR(freeRunM(map, {}, 0.0, 3.0), 2.22, 0.026);
+  EXPECT_NEAR(freeRunM(map, {}, M_PI, 3.0), 0.25, 0.026);
+  EXPECT_DOUBLE_EQ(freeRunM(map, {}, 0.0, 1.0), 1.0);  // no farther than asked
+}
+
+// A wall along the robot's right, grid column 15 (y [-0.625, -0.5)), the floor seen everywhere
+// else ahead: the rays to the right end at it (the 15 degree one after 0.5 / sin 15 = 1.9 m), those
+// to the left run on for 3 m or leave the seen floor later, so a turn should go left; mirrored, right;
+// with a wall each side, neither side is clearly more open.
+TEST(OpenSide, TheSideWhoseFloorReachesFartherIsOpen) {
+  auto mapWithWallsAt = [](std::initializer_list<int> columns) {
+    LocalMap map(bare(), Footprint{});
+    GridView g = gridOf(kFloor);
+    for (int iy : columns)
+      for (int ix = 0; ix < 40; ++ix) g.cells[g.index(ix, iy)] = kObstacle;
+    map.update(g, {}, false);
+    return map;
+  };
+  EXPECT_NEAR(freeRunM(mapWithWallsAt({15}), {}, -0.26, 3.0), 0.5 / std::sin(0.26), 0.03);
+  EXPECT_EQ(openSide(mapWithWallsAt({15}), {}), +1);
+  EXPECT_EQ(openSide(mapWithWallsAt({24}), {}), -1);  // y [0.5, 0.625)
+  EXPECT_EQ(openSide(mapWithWallsAt({15, 24}), {}), 0);
 }
 
 }  // namespace

@@ -129,6 +129,8 @@ VelocityCommand Controller::commandFor(const GridView& grid, const ValidityView&
   // With the map the law looks at what it remembers too: an obstacle now nearer than the camera's
   // floor is still ahead (the check alone crept at it and backed off, again and again).
   const GridView seen = params_.guard_sweep && params_.use_local_map && params_.law_sees_map ? rememberedForLaw(grid) : grid;
+  const bool map_guided = params_.guard_sweep && params_.use_local_map && params_.turn_side_open;
+  law_.preferTurnSide(map_guided ? openSide(map_, pose_, params_.open_side) : 0);
   VelocityCommand wanted =
       law_.wish(seen, validity, now_us, std::abs(limiter_.angular()) * since_s, limiter_.linear() * since_s);
   if (wanted.reason == CommandReason::kBlindStop) {

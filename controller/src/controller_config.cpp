@@ -50,6 +50,7 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
   p.angular_gain_per_s = r.getInRange("angular_gain_per_s", p.angular_gain_per_s, 0.0, 50.0);
   p.min_avoid_angular_radps = r.getInRange("min_avoid_angular_radps", p.min_avoid_angular_radps, 0.0, 10.0);
   p.turn_side_look_m = r.getInRange("turn_side_look_m", p.turn_side_look_m, 0.0, 10.0);
+  p.turn_side_open = r.get<bool>("turn_side_open", p.turn_side_open);
   p.stop_distance_m = r.getInRange("stop_distance_m", p.stop_distance_m, 0.0, 5.0);
   p.linear_accel_mps2 = r.getInRange("linear_accel_mps2", p.linear_accel_mps2, 0.01, 20.0);
   p.angular_accel_radps2 = r.getInRange("angular_accel_radps2", p.angular_accel_radps2, 0.01, 100.0);

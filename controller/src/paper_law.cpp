@@ -86,7 +86,7 @@ VelocityCommand PaperLaw::wish(const GridView& grid, const ValidityView& validit
       wanted.reason = CommandReason::kBlindStop;
       return wanted;
     }
-    if (turn_direction_ == 0) turn_direction_ = turnSideAway(grid, params_, std::nullopt);
+    if (turn_direction_ == 0) turn_direction_ = startingTurnSide(grid, std::nullopt);
     if (!blind_turn_begun_ && backsOffWhenBlind(params_)) {
       // Back off first, so that the turn's corners clear what fills the view; by the commands, and
       // at most twice as long as that takes (the guard may refuse the backing: it then turns).
@@ -121,7 +121,7 @@ VelocityCommand PaperLaw::wish(const GridView& grid, const ValidityView& validit
     return wanted;
   }
   // Turn away from the centroid; once turning, keep the direction until the box is clear.
-  if (turn_direction_ == 0) turn_direction_ = turnSideAway(grid, params_, box);
+  if (turn_direction_ == 0) turn_direction_ = startingTurnSide(grid, box);
   mode_ = LawMode::kAvoid;
   wanted.reason = CommandReason::kAvoid;
   wanted.linear_mps =

@@ -5,6 +5,7 @@
 #include "poleguard/controller/local_map.hpp"
 #include "poleguard/controller/motion_check.hpp"
 #include "poleguard/controller/near_memory.hpp"
+#include "poleguard/controller/open_side.hpp"
 
 namespace poleguard {
 
@@ -36,6 +37,10 @@ struct ControllerParams {
   // ahead and to each side (the box included), so that the robot does not turn into a wall it drives
   // along; 0: away from the box's centroid only (the paper).
   double turn_side_look_m = 1.5;
+  // With the map: a turn starts toward the side whose free floor reaches clearly farther (openSide),
+  // and only where neither does, away from the centroid as above. false: the centroid alone.
+  bool turn_side_open = true;
+  OpenSideParams open_side;
   double linear_accel_mps2 = 0.6;    // rate limits on the command
   double angular_accel_radps2 = 6.0;
   double blind_invalid_ratio = 0.4;  // tau_v

@@ -43,11 +43,18 @@ class PaperLaw {
   // 0 none, +1 left, -1 right: kept until the box is clear; the guard may turn it the other way.
   int turnDirection() const { return turn_direction_; }
   void setTurnDirection(int direction) { turn_direction_ = direction; }
+  // For the next wish: the side a turn that starts then goes (+1 left, -1 right; 0: away from the
+  // occupied cells, turnSideAway). The controller gives the map's open side here.
+  void preferTurnSide(int side) { preferred_side_ = side; }
 
  private:
   ControllerParams params_;
   LawMode mode_ = LawMode::kCruise;
   int turn_direction_ = 0;
+  int preferred_side_ = 0;
+  int startingTurnSide(const GridView& grid, const std::optional<BoxOccupancy>& box) const {
+    return preferred_side_ != 0 ? preferred_side_ : turnSideAway(grid, params_, box);
+  }
   std::optional<std::int64_t> blind_since_us_;  // when the ratio first went above tau_v
   bool blind_turn_begun_ = false;
   double blind_turned_rad_ = 0.0;  // since the blind turn began
