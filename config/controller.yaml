@@ -16,6 +16,12 @@ angular_gain_per_s: 6.0        # c2: |w| = c2 * |angle of the occupied cells' ce
 stop_distance_m: 0.3           # v = c1 (d - this): at rest this far from the nearest cell (0: the paper's v = c1 d)
 turn_side_look_m: 1.5          # a turn goes away from the occupied cells this far around (0: the box's, the paper)
 turn_side_open: true           # with the map: a turn starts toward the side whose free floor reaches clearly farther, else as above
+open_side:                     # rays from the robot's centre over free and driven floor, ending at anything else
+  max_ray_m: 3.0
+  first_ray_rad: 0.26          # fanned from 15 deg off the heading...
+  last_ray_rad: 1.57           # ...to 90 deg, each side
+  rays: 6
+  prefer_share: 0.25           # one side is open when its rays reach this share farther in all
 blind_invalid_ratio: 0.4       # tau_v: above it, stop and turn in place
 blind_stop_s: 0.3
 blind_turn_radps: 1.0

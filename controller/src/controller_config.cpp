@@ -51,6 +51,16 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
   p.min_avoid_angular_radps = r.getInRange("min_avoid_angular_radps", p.min_avoid_angular_radps, 0.0, 10.0);
   p.turn_side_look_m = r.getInRange("turn_side_look_m", p.turn_side_look_m, 0.0, 10.0);
   p.turn_side_open = r.get<bool>("turn_side_open", p.turn_side_open);
+  {
+    ConfigReader o = r.child("open_side");
+    auto& q = p.open_side;
+    q.max_ray_m = o.getInRange("max_ray_m", q.max_ray_m, 0.1, 10.0);
+    q.first_ray_rad = o.getInRange("first_ray_rad", q.first_ray_rad, 0.0, M_PI);
+    q.last_ray_rad = o.getInRange("last_ray_rad", q.last_ray_rad, q.first_ray_rad, M_PI);
+    q.rays = o.getIntInRange("rays", q.rays, 1, 64);
+    q.prefer_share = o.getInRange("prefer_share", q.prefer_share, 0.0, 10.0);
+    o.finish();
+  }
   p.stop_distance_m = r.getInRange("stop_distance_m", p.stop_distance_m, 0.0, 5.0);
   p.linear_accel_mps2 = r.getInRange("linear_accel_mps2", p.linear_accel_mps2, 0.01, 20.0);
   p.angular_accel_radps2 = r.getInRange("angular_accel_radps2", p.angular_accel_radps2, 0.01, 100.0);
