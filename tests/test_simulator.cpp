@@ -1,7 +1,9 @@
 // The simulator's sensor model, robot and worlds.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <filesystem>
 
@@ -276,6 +278,34 @@ TEST(Simulation, AContactNamesASpecularCylinderOrAPerson) {
   for (int i = 0; i < 90; ++i) walk.advance(0.5, 0.0, 1.0 / 30);
   ASSERT_EQ(walk.truth().collisions_total, 1);
   EXPECT_EQ(walk.truth().contact.describe(), "person 0");
+  // Where they met, in the robot's frame, and the motion that met them: the leg dead ahead just past
+  // the front, where the robot stopped, at the 0.5 m/s it was driving; the person likewise, with what
+  // they were doing (standing, no path: the walking phase).
+  auto place = [](const std::string& text, const char* head) {
+    double ahead = 0, left = 0, v = 0, w = 0;
+    const std::string format = std::string(head) + " %lf m ahead, %lf m left; the robot at %lf m/s, %lf rad/s";
+    EXPECT_EQ(std::sscanf(text.c_str(), format.c_str(), &ahead, &left, &v, &w), 4) << text;
+    return std::array<double, 4>{ahead, left, v, w};
+  };
+  const auto leg = place(sim.truth().contact_place, "cylinder 0 (specular), centre");
+  EXPECT_NEAR(leg[0], 2.0 - sim.truth().robot.x, 0.02);
+  EXPECT_NEAR(leg[1], 0.0, 0.005);
+  EXPECT_NEAR(leg[2], 0.5, 0.005);
+  EXPECT_NEAR(leg[3], 0.0, 0.005);
+  const auto person = place(walk.truth().contact_place, "person 0, walking, centre");
+  EXPECT_NEAR(person[0], 2.0 - walk.truth().robot.x, 0.02);
+  EXPECT_NEAR(person[2], 0.5, 0.005);
+  // Heading north with someone 0.3 m to the east of its line: met at the front right corner, their
+  // centre to the robot's right (negative left).
+  World north = worldFromYaml("name: test\nroom: {min: [-2, -3], max: [4, 3]}\nrobot_start: [1, -2, 90]\n");
+  standing.start = {1.3, 0.0};
+  north.people.push_back(standing);
+  Simulation turned(north, RobotParams{}, noiseless(), 1);
+  for (int i = 0; i < 120; ++i) turned.advance(0.5, 0.0, 1.0 / 30);
+  ASSERT_EQ(turned.truth().collisions_total, 1) << turned.truth().robot.x << " " << turned.truth().robot.y << " " << turned.truth().robot.theta;
+  const auto beside = place(turned.truth().contact_place, "person 0, walking, centre");
+  EXPECT_NEAR(beside[0], 0.0 - turned.truth().robot.y, 0.02);
+  EXPECT_NEAR(beside[1], -0.3, 0.005);
 }
 
 TEST(Simulation, TheRobotPassesUnderAHighBridgeAndNotUnderALowOne) {

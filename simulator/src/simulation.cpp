@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "poleguard/common/ground_plane.hpp"
@@ -136,6 +137,43 @@ void Simulation::renderFrame(std::int64_t utime, std::int64_t seq, DepthImage& f
 GroundPlane Simulation::floorPlane() const { return floorInCameraFrame(cameraPose()); }
 
 bool Simulation::bodyCollides(const RobotState& state) const { return bodyClearance(state) <= 0.0; }
+
+std::string Simulation::describePlace(const ObstacleRef& contact, const RobotState& r) const {
+  const auto index = static_cast<std::size_t>(contact.index);
+  Eigen::Vector2d place(r.x, r.y);
+  std::string doing;
+  const char* which = "centre";
+  switch (contact.kind) {
+    case ObstacleKind::kBox: {
+      const Box& b = world_.boxes[index];
+      place = Eigen::Vector2d(r.x, r.y).cwiseMax(b.min_corner.head<2>()).cwiseMin(b.max_corner.head<2>());
+      which = "nearest point";
+      break;
+    }
+    case ObstacleKind::kCylinder: place = world_.cylinders[index].centre; break;
+    case ObstacleKind::kPerson:
+    case ObstacleKind::kMover: {
+      place = people_[index].position;
+      using Phase = PersonState::Phase;
+      switch (people_[index].phase) {
+        case Phase::kWalking: doing = ", walking"; break;
+        case Phase::kWaiting: doing = ", waiting"; break;
+        case Phase::kStepping: doing = ", stepping in"; break;
+        case Phase::kDwelling: doing = ", standing where they stepped"; break;
+        case Phase::kReturning: doing = ", stepping back"; break;
+      }
+      break;
+    }
+    case ObstacleKind::kNone: break;
+  }
+  const Eigen::Vector2d d = place - Eigen::Vector2d(r.x, r.y);
+  const double ahead = std::cos(r.theta) * d.x() + std::sin(r.theta) * d.y();
+  const double left = -std::sin(r.theta) * d.x() + std::cos(r.theta) * d.y();
+  char text[160];
+  std::snprintf(text, sizeof text, "%s%s, %s %.2f m ahead, %.2f m left; the robot at %.2f m/s, %.2f rad/s",
+                contact.describe().c_str(), doing.c_str(), which, ahead, left, r.linear_mps, r.angular_radps);
+  return text;
+}
 
 const char* toString(ObstacleKind kind) {
   switch (kind) {
@@ -300,6 +338,7 @@ void Simulation::advance(double commanded_linear, double commanded_angular, doub
       if (!contact_) {
         ++truth_.collisions_total;
         truth_.contact = touched;
+        truth_.contact_place = describePlace(touched, next);
       }
       blocked_any = true;
       truth_.robot.linear_mps = truth_.robot.angular_radps = 0.0;

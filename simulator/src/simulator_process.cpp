@@ -277,7 +277,10 @@ void SimulatorProcess::publishFrame() {
 }
 
 void SimulatorProcess::endFrame(double linear, double angular) {
+  const int collisions_before = sim_.truth().collisions_total;
   sim_.advance(linear, angular, period_s_);
+  if (sim_.truth().collisions_total != collisions_before)
+    spdlog::warn("collision {} at {:.3f} s: {}", sim_.truth().collisions_total, sim_.timeS(), sim_.truth().contact_place);
   ++seq_;
   state_ = run_.lockstep ? "lockstep" : "realtime";
   phase_ = Phase::kFrameDue;

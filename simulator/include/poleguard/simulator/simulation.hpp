@@ -96,6 +96,10 @@ struct SimulationTruth {
   bool in_collision = false;     // the robot pushed into an obstacle during the last step
   int collisions_total = 0;      // entries into contact
   ObstacleRef contact;           // what the latest contact was with (kNone before the first)
+  // Where it was from the robot as they met, what a person was doing, and the robot's motion into it:
+  // "person 3, walking, centre 0.41 m ahead, -0.30 m left; the robot at 0.00 m/s, 1.50 rad/s" (a
+  // box's place is its point nearest the robot's centre); empty before the first.
+  std::string contact_place;
   Odometry odometry;
   double distance_travelled_m = 0.0;
   bool under_passable = false;   // the body is under something higher than it
@@ -142,6 +146,7 @@ class Simulation {
   void movePeople(double dt_s);
   bool personFits(std::size_t index, const Eigen::Vector2d& position) const;
   double distanceToMover(std::size_t index, const RobotState& state, const Eigen::Vector2d& position) const;
+  std::string describePlace(const ObstacleRef& contact, const RobotState& robot) const;
 
   World world_;
   RobotParams robot_;
