@@ -85,6 +85,16 @@ struct Tally {
   }
 };
 
+// The simulator's log line for a run's first contact says where it was ("collision 1 at 5.200 s:
+// person 7, standing where they stepped, centre -0.32 m ahead, ..."): that text, or "" without one.
+std::string firstContactPlace(const std::filesystem::path& simulator_log) {
+  std::ifstream in(simulator_log);
+  const std::string mark = "collision 1 at ";
+  for (std::string line; std::getline(in, line);)
+    if (const auto at = line.find(mark); at != std::string::npos) return line.substr(at + mark.size());
+  return "";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -124,6 +134,8 @@ int main(int argc, char** argv) {
                     r.seed, r.profile.c_str(), r.controller.c_str(), r.collisions, r.collisions > 1 ? "s" : "",
                     r.first_collision_s, r.first_hit.c_str());
       md << head;
+      if (const std::string place = firstContactPlace(dir / run / "run" / "simulator.log"); !place.empty())
+        md << "Where: " << place << "\n\n";
       md << "![top-down](" << (run / "run" / "topdown.png").string() << ") ";
       if (fs::exists(dir / run / "last_2s" / "strip.png"))
         md << "![the last 2 s: depth with the detector's classes, and the grid](" << (run / "last_2s" / "strip.png").string()

@@ -51,6 +51,9 @@ collisions=$(awk -F, 'NR > 1 && $6 > 0' "$work/straight/summary.csv" | wc -l)
 listed=$(grep -c "^### " "$work/straight/report.md" || true)
 [ "$collisions" -ge 1 ] || fail "no run collided, so the report's listing of collisions went unchecked"
 [ "$listed" -eq "$collisions" ] || fail "report.md lists $listed collisions, summary.csv has $collisions runs with one"
+# Each with where it was, from the simulator's log: what was met, its place from the robot, the motion.
+placed=$(grep -c "^Where: .* m ahead, .* m left; the robot at .* m/s, .* rad/s$" "$work/straight/report.md" || true)
+[ "$placed" -eq "$collisions" ] || fail "report.md places $placed of its $collisions collisions"
 grep -o 'runs/[^)]*\.png' "$work/straight/report.md" | while read -r picture; do
   [ -s "$work/straight/$picture" ] || fail "report.md shows $picture, which is not there"
 done
