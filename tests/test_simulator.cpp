@@ -302,7 +302,8 @@ TEST(Simulation, AContactNamesASpecularCylinderOrAPerson) {
   north.people.push_back(standing);
   Simulation turned(north, RobotParams{}, noiseless(), 1);
   for (int i = 0; i < 120; ++i) turned.advance(0.5, 0.0, 1.0 / 30);
-  ASSERT_EQ(turned.truth().collisions_total, 1) << turned.truth().robot.x << " " << turned.truth().robot.y << " " << turned.truth().robot.theta;
+  ASSERT_EQ(turned.truth().collisions_total, 1)
+      << "the robot ended at " << turned.truth().robot.x << ", " << turned.truth().robot.y;
   const auto beside = place(turned.truth().contact_place, "person 0, walking, centre");
   EXPECT_NEAR(beside[0], 0.0 - turned.truth().robot.y, 0.02);
   EXPECT_NEAR(beside[1], -0.3, 0.005);

@@ -86,12 +86,17 @@ struct Tally {
 };
 
 // The simulator's log line for a run's first contact says where it was ("collision 1 at 5.200 s:
-// person 7, standing where they stepped, centre -0.32 m ahead, ..."): that text, or "" without one.
+// person 7, standing where they stepped, centre -0.32 m ahead, ..."): the text after the time (the
+// heading above it gives the time), or "" without one.
 std::string firstContactPlace(const std::filesystem::path& simulator_log) {
   std::ifstream in(simulator_log);
   const std::string mark = "collision 1 at ";
-  for (std::string line; std::getline(in, line);)
-    if (const auto at = line.find(mark); at != std::string::npos) return line.substr(at + mark.size());
+  for (std::string line; std::getline(in, line);) {
+    const auto at = line.find(mark);
+    if (at == std::string::npos) continue;
+    const auto text = line.find(": ", at + mark.size());
+    return text == std::string::npos ? "" : line.substr(text + 2);
+  }
   return "";
 }
 

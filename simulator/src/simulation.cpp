@@ -166,12 +166,10 @@ std::string Simulation::describePlace(const ObstacleRef& contact, const RobotSta
     }
     case ObstacleKind::kNone: break;
   }
-  const Eigen::Vector2d d = place - Eigen::Vector2d(r.x, r.y);
-  const double ahead = std::cos(r.theta) * d.x() + std::sin(r.theta) * d.y();
-  const double left = -std::sin(r.theta) * d.x() + std::cos(r.theta) * d.y();
+  const Eigen::Vector2d local = footprintOf(robot_, r).toLocal(place);  // ahead, left
   char text[160];
   std::snprintf(text, sizeof text, "%s%s, %s %.2f m ahead, %.2f m left; the robot at %.2f m/s, %.2f rad/s",
-                contact.describe().c_str(), doing.c_str(), which, ahead, left, r.linear_mps, r.angular_radps);
+                contact.describe().c_str(), doing.c_str(), which, local.x(), local.y(), r.linear_mps, r.angular_radps);
   return text;
 }
 
