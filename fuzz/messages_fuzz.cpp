@@ -6,9 +6,11 @@
 //   2 DEPTH_VALIDITY   a fresh ControllerNode's onValidity, then poll
 //   3 VELOCITY_COMMAND a fresh CommandIntake (decode, MAC, freshness)
 //   4 GROUND_PLANE     decode, MAC check, a fresh DetectorNode's onGroundPlane (planeFromMessage, plausibility)
-//   5 BASE_STATE, 6 SIM_TRUTH, 7 PROCESS_STATUS: decode
+//   5 BASE_STATE       a fresh ControllerNode's onBaseState (odometry and sonar checks), then poll
+//   6 SIM_TRUTH, 7 PROCESS_STATUS: decode
 //   8 DEPTH of a small frame through a fresh, calibrated DetectorNode (the core's passes)
-//   9 a sequence for the controller: [1 byte kind (grid or validity), 2 bytes length, payload]...
+//   9 a sequence for the controller: [1 byte kind (modulo 3: grid, validity, base state), 2 bytes
+//     length, payload]... (sonar readings are heard into the map at the next command)
 //  10 a sequence for the command intake: [2 bytes length, payload]..., each 10 ms after the last
 // Seeds: fuzz/corpus/messages_fuzz (poleguard_make_fuzz_seeds), signed with fuzzKey().
 #include <cstddef>
@@ -104,7 +106,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       node.onGroundPlane(payload, n, &problem);
       break;
     }
-    case Kind::kBaseState: decodeOnly<base_state_t>(payload, n); break;
+    case Kind::kBaseState: {
+      ControllerNode node(controllerConfig());
+      node.onBaseState(payload, n, now, &problem);
+      node.poll(now);
+      break;
+    }
     case Kind::kSimTruth: decodeOnly<sim_truth_t>(payload, n); break;
     case Kind::kProcessStatus: decodeOnly<process_status_t>(payload, n); break;
     case Kind::kSmallFrame: {
@@ -121,8 +128,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::int64_t t = now;
       forEachPiece(payload, size - 1, 1, [&](std::uint8_t piece_kind, const std::uint8_t* p, int len) {
         t += 16'667;
-        if (piece_kind % 2 == 0) node.onGrid(p, len, t, &problem);
-        else node.onValidity(p, len, t, &problem);
+        if (piece_kind % 3 == 0) node.onGrid(p, len, t, &problem);
+        else if (piece_kind % 3 == 1) node.onValidity(p, len, t, &problem);
+        else node.onBaseState(p, len, t, &problem);
         node.poll(t);
       });
       break;

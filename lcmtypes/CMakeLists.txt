@@ -11,6 +11,7 @@ poleguard_add_lcmtypes(poleguard_lcmtypes
     obstacle_grid_t.lcm
     process_status_t.lcm
     sim_truth_t.lcm
+    sonar_reading_t.lcm
     velocity_command_t.lcm)
 add_library(poleguard::lcmtypes ALIAS poleguard_lcmtypes)
 # lcm-gen 1.3.1's C++ decodes doubles and floats by writing them through int64_t* and int32_t*

@@ -1,5 +1,5 @@
 # The simulator's core: Eigen and the standard library only.
-add_library(poleguard_simulator_core src/depth_renderer.cpp src/row_workers.cpp src/simulation.cpp)
+add_library(poleguard_simulator_core src/depth_renderer.cpp src/row_workers.cpp src/simulation.cpp src/sonar_model.cpp)
 add_library(poleguard::simulator_core ALIAS poleguard_simulator_core)
 target_include_directories(poleguard_simulator_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)

@@ -113,6 +113,36 @@ TEST(BaseLink, DrivingFor2sGivesOdometryThatMatchesTheRobotWithin2cm) {
   EXPECT_NEAR(link.report().y_m, robot.yMetres(), 0.02);
 }
 
+TEST(BaseLink, SonarHeardByTheRobotReachesTheReportPlacedOnThePioneersRings) {
+  BaseLink link(BaseLinkParams{});
+  EmulatedPioneer robot;
+  Wire wire{link, robot};
+  wire.connect();
+  wire.run(0.5);
+  ASSERT_EQ(link.state(), LinkState::kOpen);
+  auto untilTheNextSip = [&] {
+    const std::int64_t sips = link.report().sips;
+    while (link.report().sips == sips) wire.run(0.01);
+  };
+  // Two readings, then the next SIP: they come with it (range units of 1 mm), and only with it.
+  robot.hearSonar(7, 0.412);
+  robot.hearSonar(10, 1.5);
+  untilTheNextSip();
+  ASSERT_EQ(link.report().sonar.size(), 2u);
+  const SonarReading& right = link.report().sonar[0];
+  EXPECT_EQ(right.index, 7);
+  EXPECT_NEAR(right.range_m, 0.412, 1e-9);
+  EXPECT_NEAR(right.at.bearing_rad, -M_PI / 2, 1e-9);  // the front ring's right side
+  EXPECT_NEAR(right.at.x_m, 0.147, 1e-9);
+  EXPECT_NEAR(link.report().sonar[1].at.bearing_rad, -150.0 * M_PI / 180.0, 1e-9);  // rear ring, right of the tail
+  untilTheNextSip();
+  EXPECT_TRUE(link.report().sonar.empty());  // the SIP after holds none: nothing fired since
+  // A transducer the P3-AT does not have is left out.
+  robot.hearSonar(40, 1.0);
+  untilTheNextSip();
+  EXPECT_TRUE(link.report().sonar.empty());
+}
+
 TEST(BaseLink, StaleCommandsStopTheRobotWithin250ms) {
   BaseLink link(BaseLinkParams{});
   EmulatedPioneer robot;

@@ -353,6 +353,66 @@ TEST(MotionCheck, UnseenSpaceBesideTheRobotBlocksATurnUnlessAllowed) {
   EXPECT_TRUE(checkSweep(map, {}, 0.0, 0.0, 0.0, 0.0, p).ok());  // standing still touches nothing
 }
 
+// The right side's front transducer (P3-AT number 7: 0.147 m ahead, 0.136 m right, pointing right).
+SonarReading rightSide(double range_m) { return {7, p3atSonarRing()[7], range_m}; }
+
+TEST(LocalMap, AnEchoIsHeardAcrossItsConeAtItsRangeUntilAReadingOrTheFloorSaysOtherwise) {
+  LocalMapParams p = bare();
+  LocalMap map(p, Footprint{});
+  map.update(gridOf(0), {0.0, 0.0, 0.0}, false);
+  const SonarBeam beam;  // 12.5 deg half angle, 0.15 m blanking, 5 m the most
+  // From (0.147, -0.136) pointing -y: an echo at 0.40 m is the arc at y = -0.536 across
+  // x = 0.147 +- 0.40 sin(12.5 deg) = +- 0.087.
+  map.hear({rightSide(0.40)}, beam, {0.0, 0.0, 0.0});
+  EXPECT_TRUE(map.heard(0.147, -0.536));
+  EXPECT_TRUE(map.heard(0.147 + 0.07, -0.536 + 0.01));
+  EXPECT_FALSE(map.heard(0.147 + 0.15, -0.536));  // outside the cone
+  EXPECT_FALSE(map.heard(0.147, -0.40));           // nearer than the echo: nothing there
+  EXPECT_EQ(map.at(0.147, -0.536), MapCell::kUnknown);  // the camera's cells are the camera's
+  // Heard again, nothing within 1.2 m (or no echo at all): what was heard has gone.
+  map.hear({rightSide(beam.max_range_m)}, beam, {0.0, 0.0, 0.0});
+  EXPECT_FALSE(map.heard(0.147, -0.536));
+  // An echo again; then the robot, turned a quarter left and moved, hears it from elsewhere: the
+  // cell stays in the odometry frame, and a reading that does not pass over it leaves it.
+  map.hear({rightSide(0.40)}, beam, {0.0, 0.0, 0.0});
+  map.hear({rightSide(beam.max_range_m)}, beam, {0.0, 0.0, M_PI / 2});  // pointing +x now
+  EXPECT_TRUE(map.heard(0.147, -0.536));
+  // Nearer than the blanking distance a reading says nothing: an echo there is not cleared by it.
+  map.hear({rightSide(0.40)}, beam, {0.0, -0.30, 0.0});  // the arc at y = -0.836
+  EXPECT_TRUE(map.heard(0.147, -0.536));                  // 0.10 m from the transducer: blanked
+  // The camera seeing the cell's floor clears it: the frame's grid (x forward of the sensor, 0.22 m
+  // ahead of the centre) from the robot at (-1, -0.536) facing +x: floor everywhere.
+  map.update(gridOf(kFloor), {-1.0, -0.536, 0.0}, false);
+  EXPECT_FALSE(map.heard(0.147, -0.536));
+  // Sonar off: nothing is heard.
+  p.sonar_use_within_m = 0.0;
+  LocalMap deaf(p, Footprint{});
+  deaf.update(gridOf(0), {0.0, 0.0, 0.0}, false);
+  deaf.hear({rightSide(0.40)}, beam, {0.0, 0.0, 0.0});
+  EXPECT_FALSE(deaf.heard(0.147, -0.536));
+}
+
+TEST(MotionCheck, AnEchoBesideTheRearHalfBlocksTheTurnInPlaceThatSwingsTheCornerIntoIt) {
+  LocalMapParams lp = bare();
+  lp.turning_disc_free = true;  // the turning circle free, the floor ahead seen: only the echo says otherwise
+  LocalMap map(lp, Footprint{});
+  map.update(gridOf(kFloor), {0.0, 0.0, 0.0}, false);
+  // Rear ring number 8 (0.144 m behind the centre, 0.136 m right, pointing right) hears someone
+  // 0.19 m off: at (-0.144, -0.326), 0.026 m outside the outline grown by its 0.05 m margin. Turning
+  // in place left, the outline's right rear corner swings forward and outward into them within
+  // 0.2 rad; turning right, the right side draws away from them.
+  map.hear({{8, p3atSonarRing()[8], 0.19}}, SonarBeam{}, {0.0, 0.0, 0.0});
+  ASSERT_TRUE(map.heard(-0.144, -0.326));
+  MotionCheckParams p;
+  EXPECT_TRUE(checkSweep(map, {}, 0.0, 0.0, 0.0, -1.0, p).ok());
+  const SweepVerdict left = checkSweep(map, {}, 0.0, 0.0, 0.0, 1.0, p);
+  EXPECT_EQ(left.blocker, Blocker::kHeard);
+  EXPECT_LT(left.x, 0.0);
+  EXPECT_LT(left.y, -0.25);
+  // Not even a trapped robot's last resort (unseen space allowed) turns into it.
+  EXPECT_EQ(checkSweep(map, {}, 0.0, 0.0, 0.0, 1.0, p, true).blocker, Blocker::kHeard);
+}
+
 TEST(MotionCheck, CandidatesStartAtTheWishAndEndAtHoldingStill) {
   const auto c = candidatesNear(0.8, 0.5, 0.8, 5.6, 0.1);
   ASSERT_FALSE(c.empty());

@@ -7,6 +7,7 @@
 
 #include "poleguard/common/depth_message.hpp"
 #include "poleguard/common/message_checks.hpp"
+#include "poleguard/common/sonar_message.hpp"
 #include "poleguard/common/real_frames.hpp"
 #include "poleguard/detector/detector_messages.hpp"
 #include "poleguard/detector/detector_node.hpp"
@@ -223,8 +224,49 @@ TEST(MessageDecoding, ClaimedArrayLengthsBeyondTheBytesAreRejectedBeforeAllocati
   EXPECT_FALSE(decodeMessage(map_decoded, map_bytes.data(), static_cast<int>(map_bytes.size())));
 }
 
+// BASE_STATE's sonar readings: each of a fixed size, so the message is exactly its fixed part and
+// sonar_count of them; a count the bytes do not hold is refused before decode allocates it. What the
+// readings say is checked after: a range that is not a distance, a beam that is no beam.
+TEST(MessageDecoding, BaseStateHoldsExactlyItsSonarReadingsAndTheyAreChecked) {
+  base_state_t state{};
+  state.sonar = sonarMessages({{7, p3atSonarRing()[7], 0.41}, {9, p3atSonarRing()[9], 5.0}});
+  state.sonar_count = 2;
+  state.sonar_half_angle_rad = 0.2f;
+  state.sonar_min_range_m = 0.15f;
+  state.sonar_max_range_m = 5.0f;
+  auto bytes = encode(state);
+  base_state_t decoded;
+  ASSERT_TRUE(decodeMessage(decoded, bytes.data(), static_cast<int>(bytes.size())));
+  SonarBeam beam;
+  std::vector<SonarReading> readings;
+  EXPECT_EQ(sonarFromMessage(decoded, beam, readings), "");
+  ASSERT_EQ(readings.size(), 2u);
+  EXPECT_EQ(readings[0].index, 7);
+  EXPECT_NEAR(readings[0].range_m, 0.41, 1e-6);
+  EXPECT_NEAR(readings[1].at.bearing_rad, p3atSonarRing()[9].bearing_rad, 1e-6);
+  EXPECT_NEAR(beam.half_angle_rad, 0.2, 1e-6);
+  EXPECT_FALSE(decodeMessage(decoded, bytes.data(), static_cast<int>(bytes.size()) - 1));
+  auto more = bytes;
+  more[more.size() - 2 * 17 - 1] = 3;  // sonar_count's low byte: three readings in the bytes of two
+  EXPECT_FALSE(plausibleLengths<base_state_t>(more.data(), static_cast<int>(more.size())));
+  more[more.size() - 2 * 17 - 4] = 0x80;  // negative
+  EXPECT_FALSE(plausibleLengths<base_state_t>(more.data(), static_cast<int>(more.size())));
+
+  base_state_t bad = decoded;
+  bad.sonar[1].range_m = std::nanf("");
+  EXPECT_NE(sonarFromMessage(bad, beam, readings).find("sonar 9 range"), std::string::npos);
+  bad = decoded;
+  bad.sonar_half_angle_rad = 0.0f;
+  EXPECT_NE(sonarFromMessage(bad, beam, readings).find("sonar_half_angle_rad"), std::string::npos);
+  bad = decoded;
+  bad.sonar[0].x_m = 40.0f;
+  EXPECT_NE(sonarFromMessage(bad, beam, readings).find("sonar 7 sits"), std::string::npos);
+  EXPECT_TRUE(readings.empty());
+}
+
 // A type with no strings or arrays is exactly its encoded size: a byte more or less is not one
-// (LCM's own decode would take the longer one and leave the byte unread).
+// (LCM's own decode would take the longer one and leave the byte unread). BASE_STATE with no sonar
+// readings too.
 TEST(MessageDecoding, FixedSizeTypesAreExactlyTheirSize) {
   base_state_t state{};
   state.x_m = 1.5;

@@ -13,6 +13,7 @@
 #include "poleguard/common/depth_message.hpp"
 #include "poleguard/common/message_auth.hpp"
 #include "poleguard/common/message_checks.hpp"
+#include "poleguard/common/sonar_message.hpp"
 #include "poleguard/controller/controller_node.hpp"
 #include "poleguard/detector/detector_messages.hpp"
 #include "poleguard/detector/detector_node.hpp"
@@ -344,6 +345,60 @@ TEST(ControllerNode, InputsWhoseUtimeGoesBackAreDroppedAndOldFramesStopTheRobot)
   EXPECT_EQ(late->reason, velocity_command_t::REASON_STALE);
   EXPECT_EQ(late->linear_mps, 0.0f);
   EXPECT_NE(late->reason_text.find("captured 300 ms ago"), std::string::npos) << late->reason_text;
+}
+
+// BASE_STATE's sonar through the node: a reading that is not a distance drops the whole message
+// (counted, said why); a good one is heard into the local map, placed by the odometry it came with,
+// and LOCAL_MAP shows it.
+TEST(ControllerNode, SonarInBaseStateIsCheckedThenHeardIntoTheLocalMap) {
+  ControllerNode node(loadControllerConfig(ConfigReader::fromString("{}")));
+  std::string problem;
+  auto base = [&](float range_m, std::int64_t utime) {
+    base_state_t b{};
+    b.utime = utime;
+    b.link_state = base_state_t::LINK_CONNECTED;
+    b.sonar = sonarMessages({{7, p3atSonarRing()[7], range_m}});
+    b.sonar_count = 1;
+    b.sonar_half_angle_rad = static_cast<float>(SonarBeam{}.half_angle_rad);
+    b.sonar_min_range_m = 0.15f;
+    b.sonar_max_range_m = 5.0f;
+    const auto bytes = encodeMessage(b);
+    node.onBaseState(bytes.data(), static_cast<int>(bytes.size()), utime + 1'000, &problem);
+  };
+  base(std::nanf(""), kNow);
+  EXPECT_EQ(node.counters().rejected, 1);
+  EXPECT_NE(problem.find("sonar 7 range"), std::string::npos) << problem;
+  problem.clear();
+  base(0.40f, kNow + 1'000);
+  EXPECT_EQ(node.counters().rejected, 1);
+  EXPECT_EQ(problem, "");
+  obstacle_grid_t g{};
+  g.utime = kNow + 2'000;
+  g.seq = 1;
+  g.cell_size_m = 0.125f;
+  g.y_min_m = -2.5f;
+  g.num_x = g.num_y = 40;
+  g.num_cells = 1600;
+  g.cells.assign(1600, 4);  // floor seen everywhere ahead of the sensor
+  depth_validity_t v{};
+  v.utime = g.utime;
+  v.seq = 1;
+  v.num_pixels = 100;
+  const auto gb = encodeMessage(g), vb = encodeMessage(v);
+  node.onGrid(gb.data(), static_cast<int>(gb.size()), g.utime + 3'000, &problem);
+  node.onValidity(vb.data(), static_cast<int>(vb.size()), g.utime + 3'000, &problem);
+  ASSERT_TRUE(node.poll(g.utime + 3'000));
+  const auto map = node.localMapDue(g.utime + 3'000);
+  ASSERT_TRUE(map);
+  // The echo 0.40 m right of the front right transducer: (0.147, -0.536) from the centre, at rest at
+  // the odometry origin.
+  auto cellAt = [&](double x, double y) {
+    const int i = static_cast<int>(std::floor((x - map->origin_x_m) / map->resolution_m));
+    const int j = static_cast<int>(std::floor((y - map->origin_y_m) / map->resolution_m));
+    return map->cells[static_cast<std::size_t>(i * map->num_y + j)];
+  };
+  EXPECT_EQ(cellAt(0.147, -0.536), local_map_t::CELL_HEARD);
+  EXPECT_NE(cellAt(0.147, 0.536), local_map_t::CELL_HEARD);
 }
 
 TEST(ControllerNode, GridGeometryNoDetectorCouldMeanIsRejected) {

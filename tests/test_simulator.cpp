@@ -457,5 +457,77 @@ TEST(Worlds, ARandomRoomIsTheSameForTheSameSeedAndKeepsTheStartClear) {
   }
 }
 
+// A transducer at the origin pointing along +x, noiseless.
+SonarModelParams exactSonar() {
+  SonarModelParams p;
+  p.noise_m = 0.0;
+  return p;
+}
+
+TEST(Sonar, ATransducerHearsTheNearestSurfaceInItsConeAtItsHeightGlassIncluded) {
+  const SonarModelParams p = exactSonar();
+  Scene scene;
+  scene.cylinders.push_back({{1.0, 0.0}, 0.25, 0.0, 1.7, false});  // a person 0.75 m off
+  EXPECT_NEAR(sonarRange(scene, {0.0, 0.0}, 0.0, p, 0.0), 0.75, 1e-9);
+  // Glass the camera cannot see echoes: a specular pane at 0.5 m is heard before the person.
+  scene.boxes.push_back({{0.5, -1.0, 0.0}, {0.52, 1.0, 1.0}, true});
+  EXPECT_NEAR(sonarRange(scene, {0.0, 0.0}, 0.0, p, 0.0), 0.5, 1e-9);
+  // Off the beam's axis, at the edge of its cone (12.5 deg): a leg 0.4 m off, in front of the pane.
+  scene.cylinders.push_back({{0.4 * std::cos(12.5 * kDegree), 0.4 * std::sin(12.5 * kDegree)}, 0.02, 0.0, 0.7, true});
+  EXPECT_NEAR(sonarRange(scene, {0.0, 0.0}, 0.0, p, 0.0), 0.38, 1e-3);
+  // A table top above the rings is not heard; nothing at all: the most it can hear.
+  Scene table;
+  table.boxes.push_back({{0.5, -1.0, 0.7}, {1.5, 1.0, 0.75}, false});
+  EXPECT_EQ(sonarRange(table, {0.0, 0.0}, 0.0, p, 0.0), p.beam.max_range_m);
+  // The noise draw moves an echo by noise_m per unit.
+  SonarModelParams noisy = p;
+  noisy.noise_m = 0.01;
+  EXPECT_NEAR(sonarRange(scene, {0.0, 0.0}, 0.0, noisy, 2.0), 0.38 + 0.02, 1e-3);
+}
+
+TEST(Sonar, NothingIsHeardInsideTheBlankingDistanceOrOffAWallMetAtAGlance) {
+  const SonarModelParams p = exactSonar();
+  Scene near;
+  near.cylinders.push_back({{0.35, 0.0}, 0.25, 0.0, 1.7, false});  // its surface 0.10 m off: blanked
+  EXPECT_EQ(sonarRange(near, {0.0, 0.0}, 0.0, p, 0.0), p.beam.max_range_m);
+  // A wall along x at y = 1: pointing straight at it, an echo at 1 m; at 80 deg from its normal
+  // (10 deg above the wall's line, the cone 67.5-92.5 deg from the normal) the sound glances off.
+  Scene wall;
+  wall.boxes.push_back({{-5.0, 1.0, 0.0}, {5.0, 1.2, 2.0}, false});
+  EXPECT_NEAR(sonarRange(wall, {0.0, 0.0}, M_PI / 2, p, 0.0), 1.0, 1e-9);
+  EXPECT_EQ(sonarRange(wall, {0.0, 0.0}, 10 * kDegree, p, 0.0), p.beam.max_range_m);
+  // 45 deg from the normal is within the 60 deg the sound comes back from.
+  EXPECT_NEAR(sonarRange(wall, {0.0, 0.0}, M_PI / 4, p, 0.0), 1.0 / std::sin(M_PI / 4 + p.beam.half_angle_rad), 1e-6);
+}
+
+TEST(Simulation, EachRingFiresOneTransducerInTurnAndTheSideOneHearsAPersonBeside) {
+  World w = emptyRoom();
+  Person beside;
+  beside.start = {1.0, -0.75};  // the robot at (1, 0) facing +x: 0.5 m from its right side's centre
+  beside.speed_mps = 0.0;
+  w.people.push_back(beside);
+  Simulation sim(w, RobotParams{}, noiseless(), 1);
+  std::vector<SonarReading> heard;
+  for (int i = 0; i < 9; ++i) {
+    sim.advance(0.0, 0.0, 0.035);  // 0.315 s: eight firings of each ring, at 0, 0.04, ... 0.28 s
+    for (const SonarReading& r : sim.takeSonarReadings()) heard.push_back(r);
+  }
+  ASSERT_EQ(heard.size(), 16u);
+  std::array<int, kP3atSonarCount> times{};
+  for (const SonarReading& r : heard) ++times[static_cast<std::size_t>(r.index)];
+  for (int n : times) EXPECT_EQ(n, 1);
+  EXPECT_TRUE(sim.takeSonarReadings().empty());  // taken once
+  for (const SonarReading& r : heard) {
+    if (r.index == 7 || r.index == 8) {
+      // The right side's two transducers, 0.136 m right of the centre line: the person's side
+      // 0.75 - 0.25 - 0.136 = 0.364 m away (nearer off the axis: their curve comes toward the cone).
+      EXPECT_GT(r.range_m, 0.30) << r.index;
+      EXPECT_LT(r.range_m, 0.42) << r.index;
+    } else if (r.index == 0 || r.index == 15) {
+      EXPECT_NEAR(r.range_m, 3.0 - 0.136, 0.05) << r.index;  // the room's left wall
+    }
+  }
+}
+
 }  // namespace
 }  // namespace poleguard

@@ -73,6 +73,9 @@ Bytes absurd(const std::string& channel, std::mt19937_64& rng) {
     m.linear_mps = use_nan ? nan : 1e30f;
     m.battery_v = -12.0f;
     m.link_state = 99;
+    m.sonar.resize(1);
+    m.sonar[0].range_m = use_nan ? nan : -1.0f;
+    m.sonar_count = 1;
     return encode(m);
   }
   if (channel == channels::kSimTruth) {

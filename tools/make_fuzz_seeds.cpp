@@ -14,6 +14,7 @@
 #include "poleguard/base_driver/base_link.hpp"
 #include "poleguard/base_driver/emulated_pioneer.hpp"
 #include "poleguard/base_state_t.hpp"
+#include "poleguard/common/sonar_message.hpp"
 #include "poleguard/common/depth_message.hpp"
 #include "poleguard/common/message_bytes.hpp"
 #include "poleguard/detector/detector_messages.hpp"
@@ -103,6 +104,15 @@ void messageSeeds(const fs::path& dir) {
   Bytes controller{static_cast<std::uint8_t>(Kind::kControllerSequence)};
   for (int i = 0; i < 4; ++i) {
     const std::int64_t utime = now - 20'000 + i * 33'333;
+    base_state_t base{};  // the base at rest, its right side's sonar hearing something 0.4 m off
+    base.utime = utime - 1'000;
+    base.link_state = base_state_t::LINK_CONNECTED;
+    base.sonar = sonarMessages({{7, p3atSonarRing()[7], 0.4}});
+    base.sonar_count = 1;
+    base.sonar_half_angle_rad = 0.22f;
+    base.sonar_min_range_m = 0.15f;
+    base.sonar_max_range_m = 5.0f;
+    appendPiece(controller, encodeMessage(base), 2);
     appendPiece(controller, encodeMessage(grid(utime, i + 1)), 0);
     appendPiece(controller, encodeMessage(validity(utime, i + 1, i == 3 ? 0.6f : 0.1f)), 1);
   }
@@ -144,6 +154,13 @@ void messageSeeds(const fs::path& dir) {
   state.x_m = 1.5;
   state.link_state = base_state_t::LINK_CONNECTED;
   write(dir, "base_state", withKind(Kind::kBaseState, encodeMessage(state)));
+  // With two sonar readings, so that mutations reach their checks.
+  state.sonar = sonarMessages({{7, p3atSonarRing()[7], 0.4}, {10, p3atSonarRing()[10], 5.0}});
+  state.sonar_count = 2;
+  state.sonar_half_angle_rad = 0.22f;
+  state.sonar_min_range_m = 0.15f;
+  state.sonar_max_range_m = 5.0f;
+  write(dir, "base_state_sonar", withKind(Kind::kBaseState, encodeMessage(state)));
   sim_truth_t truth{};
   truth.utime = now;
   truth.clearance_m = 0.4f;

@@ -11,6 +11,7 @@
 #include "poleguard/base_state_t.hpp"
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/process_shell.hpp"
+#include "poleguard/common/sonar_message.hpp"
 
 namespace poleguard {
 namespace {
@@ -31,6 +32,12 @@ base_state_t toMessage(const BaseReport& r, std::int64_t utime) {
   msg.link_state = r.link == LinkState::kOpen           ? base_state_t::LINK_CONNECTED
                    : r.link == LinkState::kDisconnected ? base_state_t::LINK_DISCONNECTED
                                                         : base_state_t::LINK_CONNECTING;
+  msg.sonar = sonarMessages(r.sonar);
+  msg.sonar_count = static_cast<std::int32_t>(msg.sonar.size());
+  const SonarBeam beam;  // the P3-AT's
+  msg.sonar_half_angle_rad = static_cast<float>(beam.half_angle_rad);
+  msg.sonar_min_range_m = static_cast<float>(beam.min_range_m);
+  msg.sonar_max_range_m = static_cast<float>(beam.max_range_m);
   return msg;
 }
 

@@ -76,6 +76,11 @@ Bytes BaseLink::receive(const std::uint8_t* data, std::size_t size, std::int64_t
       report_.left_stalled = sip->left_stalled;
       report_.right_stalled = sip->right_stalled;
       report_.motors_enabled = sip->motors_enabled;
+      report_.sonar.clear();
+      const double range_conv = robot_ ? robot_->range_conv : RobotParams{}.range_conv;
+      for (const auto& [index, units] : sip->sonar)
+        if (index < kP3atSonarCount)
+          report_.sonar.push_back({index, p3atSonarRing()[index], units * range_conv / 1000.0});
       if (sip_received) *sip_received = true;
       continue;
     }

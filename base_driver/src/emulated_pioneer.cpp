@@ -164,7 +164,14 @@ Bytes EmulatedPioneer::advance(std::int64_t now_us) {
   }
   if (!open_ || now_us < next_sip_us_) return {};
   next_sip_us_ = now_us + static_cast<std::int64_t>(params_.sip_period_s * 1e6);
-  return sip();
+  Bytes out = sip();
+  sonar_.clear();
+  return out;
+}
+
+void EmulatedPioneer::hearSonar(int index, double range_m) {
+  const double units = std::clamp(range_m * 1000.0 / robot_.range_conv, 0.0, 65535.0);
+  sonar_.emplace_back(static_cast<std::uint8_t>(index), static_cast<std::uint16_t>(std::llround(units)));
 }
 
 Bytes EmulatedPioneer::sip() const {
@@ -184,6 +191,7 @@ Bytes EmulatedPioneer::sip() const {
   s.left_stalled = s.right_stalled = stalled_;
   s.motors_enabled = motors_enabled_;
   s.rot_vel_decidegps = static_cast<std::int16_t>(std::llround(w_radps_ * 180.0 / kPi * 10.0));
+  s.sonar = sonar_;
   return frame(encodeSip(s).body);
 }
 

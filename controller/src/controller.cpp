@@ -71,6 +71,21 @@ Motion Controller::motionSinceUpdate(std::int64_t frame_utime, std::int64_t now_
   return moved;
 }
 
+void Controller::onSonar(SonarView sonar) {
+  if (!params_.use_local_map || sonar.readings.empty()) return;
+  if (sonar_since_update_.size() >= kSonarKept) sonar_since_update_.erase(sonar_since_update_.begin());
+  sonar_since_update_.push_back(std::move(sonar));
+}
+
+void Controller::hearSonar() {
+  // Each where the robot was when it was heard: the map's pose is the odometry's at the frame.
+  for (const SonarView& s : sonar_since_update_) {
+    const Pose2 at = odometry_at_update_ ? compose(pose_, motionBetween(*odometry_at_update_, s.at)) : pose_;
+    map_.hear(s.readings, s.beam, at);
+  }
+  sonar_since_update_.clear();
+}
+
 VelocityCommand Controller::update(std::int64_t now_us) {
   if (const auto stale = inputs_.staleness(now_us)) {
     // Never drive on old data: zero at once, not ramped down (the base brakes at its own limit).
@@ -99,6 +114,7 @@ VelocityCommand Controller::commandFor(const GridView& grid, const ValidityView&
   const bool blind = validity.invalid_ratio > params_.blind_invalid_ratio;
   if (params_.use_local_map) {
     map_.update(grid, pose_, blind);
+    hearSonar();
     mapped_frame_ = {grid.utime, grid.seq};
   }
   // How the robot moves now, for the guard's sweeps: measured if the odometry was fresh at the last

@@ -106,6 +106,8 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     l.mover_bin_m = m.getInRange("mover_bin_m", l.mover_bin_m, 0.05, 2.0);
     l.mover_fresh_s = m.getInRange("mover_fresh_s", l.mover_fresh_s, 0.0, 60.0);
     l.mover_window_m = m.getInRange("mover_window_m", l.mover_window_m, 0.1, 4.0);
+    l.sonar_use_within_m = m.getInRange("sonar_use_within_m", l.sonar_use_within_m, 0.0, 5.0);
+    l.sonar_min_bearing_rad = m.getInRange("sonar_min_bearing_deg", l.sonar_min_bearing_rad * 180.0 / M_PI, 0.0, 180.0) * M_PI / 180.0;
     p.law_sees_map = m.get<bool>("law_sees_map", p.law_sees_map);
     if (l.recentre_after_m > l.resolution_m * l.size_cells / 4) m.fail("recentre_after_m", "must be at most a quarter of the window's side");
     m.finish();

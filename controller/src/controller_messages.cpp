@@ -84,7 +84,10 @@ local_map_t localMapToMessage(const LocalMap& map, const Pose2& robot, std::int6
   msg.robot_theta_rad = robot.theta;
   msg.num_cells = static_cast<std::int32_t>(map.cells().size());
   msg.cells.resize(map.cells().size());
-  for (std::size_t k = 0; k < map.cells().size(); ++k) msg.cells[k] = static_cast<std::uint8_t>(map.cells()[k]);
+  for (std::size_t k = 0; k < map.cells().size(); ++k) {
+    const MapCell cell = map.cells()[k];
+    msg.cells[k] = !occupied(cell) && map.heardAt(k) ? local_map_t::CELL_HEARD : static_cast<std::uint8_t>(cell);
+  }
   return msg;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "poleguard/common/message_checks.hpp"
+#include "poleguard/common/sonar_message.hpp"
 #include "poleguard/base_state_t.hpp"
 #include "poleguard/controller/controller_messages.hpp"
 
@@ -72,12 +73,21 @@ void ControllerNode::onBaseState(const void* data, int size, std::int64_t now_us
     *problem = "BASE_STATE rejected: its odometry holds NaN, Inf or speeds no base has";
     return;
   }
+  SonarView sonar;
+  if (std::string error = sonarFromMessage(msg, sonar.beam, sonar.readings); !error.empty()) {
+    ++counters_.rejected;
+    *problem = "BASE_STATE rejected: " + error;
+    return;
+  }
   if (msg.link_state != base_state_t::LINK_CONNECTED || !base_order_.accept(msg.utime, now(now_us))) {
     ++counters_.dropped;  // the base is not talking (its last odometry is old), or the message is
     return;
   }
-  controller_.onOdometry({msg.x_m, msg.y_m, msg.theta_rad, msg.linear_mps, msg.angular_radps,
-                          msg.stall_left || msg.stall_right, msg.utime});
+  const OdometryView odometry{msg.x_m,          msg.y_m, msg.theta_rad, msg.linear_mps, msg.angular_radps,
+                              msg.stall_left || msg.stall_right, msg.utime};
+  controller_.onOdometry(odometry);
+  sonar.at = odometry;
+  controller_.onSonar(std::move(sonar));
 }
 
 std::optional<velocity_command_t> ControllerNode::poll(std::int64_t wall_us) {

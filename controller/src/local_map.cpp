@@ -61,6 +61,7 @@ LocalMap::LocalMap(LocalMapParams params, Footprint footprint) : params_(params)
   touched_.assign(n, 0);
   floor_seen_us_.assign(n, kNever);
   may_hold_mover_.assign(n, 0);
+  heard_.assign(n, 0);
 }
 
 long LocalMap::indexOf(double x, double y) const {
@@ -72,6 +73,36 @@ long LocalMap::indexOf(double x, double y) const {
 MapCell LocalMap::at(double x, double y) const {
   const long k = indexOf(x, y);
   return k < 0 ? MapCell::kUnknown : cells_[static_cast<std::size_t>(k)];
+}
+
+bool LocalMap::heard(double x, double y) const {
+  const long k = indexOf(x, y);
+  return k >= 0 && heard_[static_cast<std::size_t>(k)] != 0;
+}
+
+void LocalMap::hear(const std::vector<SonarReading>& readings, const SonarBeam& beam, const Pose2& centre) {
+  const double use_within = params_.sonar_use_within_m, res = params_.resolution_m;
+  if (!started_ || !(use_within > 0.0)) return;
+  const double c = std::cos(centre.theta), s = std::sin(centre.theta);
+  for (const SonarReading& r : readings) {
+    if (std::abs(std::remainder(r.at.bearing_rad, 2 * M_PI)) < params_.sonar_min_bearing_rad) continue;
+    const double tx = centre.x + c * r.at.x_m - s * r.at.y_m, ty = centre.y + s * r.at.x_m + c * r.at.y_m;
+    const double bearing = centre.theta + r.at.bearing_rad;
+    const bool echo = r.range_m < beam.max_range_m && r.range_m <= use_within;
+    const double clear_to = std::min(r.range_m, use_within) - (echo ? res : 0.0);
+    auto mark = [&](double d, double a, std::uint8_t value) {
+      const long k = indexOf(tx + d * std::cos(a), ty + d * std::sin(a));
+      if (k >= 0) heard_[static_cast<std::size_t>(k)] = value;
+    };
+    // Nothing echoed nearer than the range: what was heard there has gone (or was never there).
+    const double far = std::max(clear_to, res);
+    const int sides = std::max(1, static_cast<int>(std::ceil(2 * beam.half_angle_rad * far / (res / 2))));
+    for (int i = 0; i <= sides; ++i) {
+      const double a = bearing + beam.half_angle_rad * (2.0 * i / sides - 1.0);
+      for (double d = beam.min_range_m; d < clear_to; d += res / 2) mark(d, a, 0);
+      if (echo) mark(r.range_m, a, 1);
+    }
+  }
 }
 
 bool LocalMap::mayHoldMover(double x, double y) const {
@@ -94,6 +125,7 @@ void LocalMap::recentre(const Pose2& centre) {
   std::vector<MapCell> cells(cells_.size(), MapCell::kUnknown);
   std::vector<std::uint8_t> confidence(cells_.size(), 0);
   std::vector<std::int64_t> floor_seen(cells_.size(), kNever);
+  std::vector<std::uint8_t> heard(cells_.size(), 0);
   if (started_)
     for (int i = 0; i < n; ++i) {
       const long oi = i + di;
@@ -105,11 +137,13 @@ void LocalMap::recentre(const Pose2& centre) {
         cells[to] = cells_[from];
         confidence[to] = confidence_[from];
         floor_seen[to] = floor_seen_us_[from];
+        heard[to] = heard_[from];
       }
     }
   cells_.swap(cells);
   confidence_.swap(confidence);
   floor_seen_us_.swap(floor_seen);
+  heard_.swap(heard);
   std::fill(touched_.begin(), touched_.end(), 0u);
   origin_i_ = want_i;
   origin_j_ = want_j;
@@ -136,6 +170,7 @@ void LocalMap::markFootprint(const Pose2& centre, std::int64_t now_us) {
       cells_[static_cast<std::size_t>(k)] = MapCell::kDriven;
       confidence_[static_cast<std::size_t>(k)] = 0;
       floor_seen_us_[static_cast<std::size_t>(k)] = now_us;  // nothing else stands where the robot does
+      heard_[static_cast<std::size_t>(k)] = 0;
     }
 }
 
@@ -209,6 +244,7 @@ void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
       auto wholeCellIsFloor = [&](std::size_t k) { return interior || wholeCellIs(k, true); };
       forEachPoint(ix, iy, [&](std::size_t k) {
         MapCell& cell = cells_[k];
+        if (heard_[k] && wholeCellIsFloor(k)) heard_[k] = 0;  // its floor seen, with nothing on it
         if (cell == MapCell::kUnknown) {
           if (wholeCellIsFloor(k)) {
             cell = MapCell::kFree;

@@ -14,6 +14,7 @@ const char* toString(Blocker b) {
     case Blocker::kUnknown: return "unseen";
     case Blocker::kNotDriven: return "not driven through";
     case Blocker::kMover: return "possibly walked into";
+    case Blocker::kHeard: return "heard";
   }
   return "?";
 }
@@ -46,6 +47,7 @@ SweepVerdict checkSweep(const LocalMap& map, const Pose2& centre, double v_now, 
         const double px = pose.x + c * bx - s * by, py = pose.y + s * bx + c * by;
         Blocker blocker = blocking(map.at(px, py));
         if (blocker == Blocker::kNone && !unknown_ok && map.mayHoldMover(px, py)) blocker = Blocker::kMover;
+        if (blocker == Blocker::kNone && map.heard(px, py)) blocker = Blocker::kHeard;
         // Backing needs driven space under the outline itself; the margin is kept from obstacles only.
         const bool in_margin = std::abs(bx) > f.half_length_m || std::abs(by) > f.half_width_m;
         if (blocker == Blocker::kNotDriven && in_margin) blocker = Blocker::kNone;

@@ -48,6 +48,20 @@ Footprint footprintOf(const RobotParams& robot, const RobotState& s) {
 
 bool overlapsHeight(double z_min, double z_max, double robot_height) { return z_min < robot_height && z_max > 0.0; }
 
+// A uniform draw in (0, 1) from a splitmix64 stream.
+double uniformDraw(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return (static_cast<double>((z ^ (z >> 31)) >> 11) + 0.5) * 0x1.0p-53;
+}
+
+// Two standard normal draws (Box-Muller).
+std::pair<double, double> normalDraws(std::uint64_t& state) {
+  const double radius = std::sqrt(-2.0 * std::log(uniformDraw(state))), angle = 2.0 * M_PI * uniformDraw(state);
+  return {radius * std::cos(angle), radius * std::sin(angle)};
+}
+
 
 }  // namespace
 
@@ -87,7 +101,8 @@ double footprintDistanceToCircle(const RobotParams& robot, const RobotState& sta
 
 Simulation::Simulation(World world, RobotParams robot, SensorModel sensor, std::uint64_t seed)
     : world_(std::move(world)), robot_(robot), renderer_(sensor), seed_(seed),
-      odometry_random_(seed * 0x9E3779B97F4A7C15ull + 0x0D0E7E5ull) {
+      odometry_random_(seed * 0x9E3779B97F4A7C15ull + 0x0D0E7E5ull),
+      sonar_random_(seed * 0xD1B54A32D192ED03ull + 0x50AA2ull) {
   truth_.robot.x = world_.robot_start.x();
   truth_.robot.y = world_.robot_start.y();
   truth_.robot.theta = world_.robot_start.z();
@@ -349,16 +364,9 @@ void Simulation::advance(double commanded_linear, double commanded_angular, doub
     movePeople(dt);
   }
   time_s_ += dt_s;
-  // The wheels: the step's true motion, with noise drawn per step (splitmix64; Box-Muller).
+  // The wheels: the step's true motion, with noise drawn per step.
   {
-    auto uniform = [&] {
-      std::uint64_t z = (odometry_random_ += 0x9E3779B97F4A7C15ull);
-      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-      z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-      return (static_cast<double>((z ^ (z >> 31)) >> 11) + 0.5) * 0x1.0p-53;
-    };
-    const double radius = std::sqrt(-2.0 * std::log(uniform())), angle = 2.0 * M_PI * uniform();
-    const double n1 = radius * std::cos(angle), n2 = radius * std::sin(angle);
+    const auto [n1, n2] = normalDraws(odometry_random_);
     Odometry& o = truth_.odometry;
     o.linear_mps = truth_.robot.linear_mps * (1.0 + robot_.odometry_linear_noise * n1);
     o.angular_radps = truth_.robot.angular_radps * (1.0 + robot_.odometry_angular_noise * n2) +
@@ -377,6 +385,32 @@ void Simulation::advance(double commanded_linear, double commanded_angular, doub
     if (b.min_corner.z() >= robot_.height_m &&
         footprintDistanceToRectangle(robot_, truth_.robot, b.min_corner.head<2>(), b.max_corner.head<2>()) <= 0.0)
       truth_.under_passable = true;
+  fireSonar();
+}
+
+void Simulation::fireSonar() {
+  if (!robot_.sonar.enabled || !(robot_.sonar.firing_period_s > 0.0)) return;
+  const auto& ring = p3atSonarRing();
+  constexpr int kPerRing = kP3atSonarCount / 2;
+  const Scene now = scene();
+  const RobotState& r = truth_.robot;
+  const double c = std::cos(r.theta), s = std::sin(r.theta);
+  while (next_firing_s_ <= time_s_ + 1e-9) {
+    const int turn = firings_++ % kPerRing;
+    next_firing_s_ += robot_.sonar.firing_period_s;
+    for (const int index : {turn, kPerRing + turn}) {
+      const SonarTransducer& t = ring[static_cast<std::size_t>(index)];
+      const Eigen::Vector2d origin(r.x + c * t.x_m - s * t.y_m, r.y + s * t.x_m + c * t.y_m);
+      const double range = sonarRange(now, origin, r.theta + t.bearing_rad, robot_.sonar, normalDraws(sonar_random_).first);
+      sonar_readings_.push_back({index, t, range});
+    }
+  }
+}
+
+std::vector<SonarReading> Simulation::takeSonarReadings() {
+  std::vector<SonarReading> out;
+  out.swap(sonar_readings_);
+  return out;
 }
 
 }  // namespace poleguard

@@ -15,6 +15,7 @@
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/depth_message.hpp"
 #include "poleguard/common/process_shell.hpp"
+#include "poleguard/common/sonar_message.hpp"
 #include "poleguard/detector/calibration.hpp"
 #include "poleguard/detector/plane_file.hpp"
 #include "poleguard/sim_truth_t.hpp"
@@ -96,8 +97,9 @@ class SimulatorProcess::PioneerLink {
 
 namespace {
 
-// The wheels' odometry as base_driver would publish it, when the simulator is the base.
-base_state_t baseStateMessage(const Simulation& sim, std::int64_t utime) {
+// The wheels' odometry and the sonar fired since the last, as base_driver would publish them, when
+// the simulator is the base.
+base_state_t baseStateMessage(const Simulation& sim, const std::vector<SonarReading>& sonar, std::int64_t utime) {
   const Odometry& o = sim.truth().odometry;
   base_state_t m{};
   m.utime = utime;
@@ -110,6 +112,12 @@ base_state_t baseStateMessage(const Simulation& sim, std::int64_t utime) {
   m.stall_left = m.stall_right = o.stalled;
   m.motors_enabled = true;
   m.link_state = base_state_t::LINK_CONNECTED;
+  m.sonar = sonarMessages(sonar);
+  m.sonar_count = static_cast<std::int32_t>(m.sonar.size());
+  const SonarBeam& beam = sim.robotParams().sonar.beam;
+  m.sonar_half_angle_rad = static_cast<float>(beam.half_angle_rad);
+  m.sonar_min_range_m = static_cast<float>(beam.min_range_m);
+  m.sonar_max_range_m = static_cast<float>(beam.max_range_m);
   return m;
 }
 
@@ -251,8 +259,10 @@ void SimulatorProcess::publishFrame() {
   if (!pioneer_) {
     // The base's odometry as of this frame, before the frame: the controller has it when the
     // frame's grid arrives (with base_driver in the loop, base_driver publishes it).
-    bus_->publish(channels::kBaseState, baseStateMessage(sim_, frame_utime_));
+    bus_->publish(channels::kBaseState, baseStateMessage(sim_, sim_.takeSonarReadings(), frame_utime_));
     ++published_;
+  } else {
+    for (const SonarReading& r : sim_.takeSonarReadings()) pioneer_->robot().hearSonar(r.index, r.range_m);  // its next SIP
   }
   frame_dropped_ = false;
   if (!run_.no_depth) {

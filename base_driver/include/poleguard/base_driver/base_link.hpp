@@ -10,6 +10,7 @@
 #include <string>
 
 #include "poleguard/base_driver/p2os.hpp"
+#include "poleguard/common/sonar_ring.hpp"
 
 namespace poleguard::p2os {
 
@@ -38,6 +39,9 @@ struct BaseReport {
   double linear_mps = 0.0, angular_radps = 0.0;
   double battery_v = 0.0;
   bool left_stalled = false, right_stalled = false, motors_enabled = false;
+  // The newest SIP's sonar readings (the transducers fired since the one before), placed on the
+  // P3-AT's rings; readings of transducers it does not have are left out.
+  std::vector<SonarReading> sonar;
   std::int64_t sips = 0;
   std::optional<RobotConfig> config;  // once the robot has answered CONFIG
 };

@@ -6,6 +6,8 @@
 // command has come for 2 s). Bytes in and out; time is an argument.
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "poleguard/base_driver/p2os.hpp"
 
@@ -37,6 +39,8 @@ class EmulatedPioneer {
 
   // Told of a collision by the simulator: the wheels stall and the robot does not move.
   void setStalled(bool stalled) { stalled_ = stalled; }
+  // Sonar fired (transducer index, range in metres), sent with the next SIP.
+  void hearSonar(int index, double range_m);
 
   bool sessionOpen() const { return open_; }
   bool motorsEnabled() const { return motors_enabled_; }
@@ -74,6 +78,7 @@ class EmulatedPioneer {
   std::int64_t next_sip_us_ = 0;
   int commands_received_ = 0;
   int motion_commands_dropped_ = 0;
+  std::vector<std::pair<std::uint8_t, std::uint16_t>> sonar_;  // heard since the last SIP, in range units
 };
 
 }  // namespace poleguard::p2os

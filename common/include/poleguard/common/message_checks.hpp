@@ -14,6 +14,7 @@
 #include "poleguard/obstacle_grid_t.hpp"
 #include "poleguard/process_status_t.hpp"
 #include "poleguard/sim_truth_t.hpp"
+#include "poleguard/sonar_reading_t.hpp"
 #include "poleguard/velocity_command_t.hpp"
 
 namespace poleguard {
@@ -32,9 +33,15 @@ bool hasFixedSize(int size) {
   static const int fixed = T{}.getEncodedSize();
   return size == fixed;
 }
+// base_state_t ends with sonar_count then sonar[sonar_count], each reading of a fixed size: exactly
+// that many bytes.
 template <>
-inline bool plausibleLengths<base_state_t>(const void*, int size) {
-  return hasFixedSize<base_state_t>(size);
+inline bool plausibleLengths<base_state_t>(const void* data, int size) {
+  static const int empty_size = encodedSizeWithEmptyArray(&base_state_t::sonar_count);
+  static const int reading_size = sonar_reading_t{}._getEncodedSizeNoHash();
+  if (size < empty_size) return false;
+  const std::int64_t count = readInt32BigEndian(data, empty_size - 4);
+  return count >= 0 && count <= 255 && size == empty_size + count * reading_size;
 }
 template <>
 inline bool plausibleLengths<depth_validity_t>(const void*, int size) {

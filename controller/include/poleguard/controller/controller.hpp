@@ -35,6 +35,8 @@ class Controller {
   void onValidity(ValidityView validity, std::int64_t now_us) { inputs_.onValidity(validity, now_us); }
   // The base's odometry: the robot's measured motion, and whether it moves at all.
   void onOdometry(const OdometryView& odometry) { odometry_ = odometry; }
+  // The base's sonar: heard into the local map at the next update, placed by their odometry.
+  void onSonar(SonarView sonar);
   // The command for now: the chain on the newest frame whose grid and validity ratio have both
   // arrived, if that was within stale_after_s; otherwise a zero command with reason kStale.
   VelocityCommand update(std::int64_t now_us);
@@ -71,6 +73,9 @@ class Controller {
   std::pair<std::int64_t, std::int64_t> mapped_frame_{0, 0};
   std::optional<OdometryView> odometry_;            // the newest
   std::optional<OdometryView> odometry_at_update_;  // where the robot was, by odometry, at the last update
+  std::vector<SonarView> sonar_since_update_;       // at most kSonarKept, the newest
+  static constexpr std::size_t kSonarKept = 16;
+  void hearSonar();
 };
 
 }  // namespace poleguard

@@ -7,6 +7,7 @@
 
 #include "poleguard/common/grid_cell_flags.hpp"
 #include "poleguard/common/grid_layout.hpp"
+#include "poleguard/common/sonar_ring.hpp"
 #include "poleguard/controller/near_memory.hpp"
 
 namespace poleguard {
@@ -30,6 +31,13 @@ struct OdometryView {
   double linear_mps = 0.0, angular_radps = 0.0;  // measured
   bool stalled = false;
   std::int64_t utime = 0;  // when the base's status was read
+};
+
+// The sonar readings of one BASE_STATE, with the odometry they came with.
+struct SonarView {
+  OdometryView at;
+  SonarBeam beam;
+  std::vector<SonarReading> readings;
 };
 
 // How the robot moved from odometry reading a to b, in a's frame (forward, left, turned the short way).

@@ -9,6 +9,7 @@
 #include <limits>
 #include <vector>
 
+#include "poleguard/common/sonar_ring.hpp"
 #include "poleguard/controller/near_memory.hpp"
 
 namespace poleguard {
@@ -93,6 +94,14 @@ struct LocalMapParams {
   // cost stays bounded however many sightings there are: at least as far as a command's sweep
   // reaches (the controller's config checks that; at 0.8 m/s it is 1.1 m).
   double mover_window_m = 1.25;
+  // Sonar (BASE_STATE's readings): an echo nearer than sonar_use_within_m marks the arc of its cone
+  // at its range as heard; a reading clears what was heard in its cone nearer than its range (and
+  // beyond the transducer's blanking distance). The camera seeing a heard cell's floor, or the robot
+  // standing on it, clears it too. A heard cell is kept out of like an occupied one, beside and behind
+  // the robot where the camera never looks. Transducers pointing less than sonar_min_bearing_rad off
+  // ahead are not used (ahead is the camera's). sonar_use_within_m 0 turns sonar off.
+  double sonar_use_within_m = 1.2;
+  double sonar_min_bearing_rad = 0.0;
 };
 
 // Where something that moved was last seen coming, odometry frame.
@@ -113,8 +122,13 @@ class LocalMap {
   // marked occupied (obstacle or pole, as the map has it). So the paper's law also avoids what the
   // camera no longer sees: what is nearer than its floor, or beside its view.
   GridView withRemembered(GridView grid, const Pose2& centre) const;
+  // Sonar readings heard with the robot's centre at `centre` (see the sonar_* parameters).
+  void hear(const std::vector<SonarReading>& readings, const SonarBeam& beam, const Pose2& centre);
   // The cell holding an odometry-frame point; unknown outside the window.
   MapCell at(double x, double y) const;
+  // Whether a sonar echo was heard in the cell holding a point and not cleared since.
+  bool heard(double x, double y) const;
+  bool heardAt(std::size_t index) const { return heard_[index] != 0; }
   // Whether the cell holding a point (free or driven) may hold someone who walked out of the view
   // since (the mover_* parameters): as of the last update, within mover_window_m of the robot's
   // centre along each axis; false farther off.
@@ -154,6 +168,7 @@ class LocalMap {
   static constexpr std::int64_t kNever = std::numeric_limits<std::int64_t>::min();
   std::vector<std::int64_t> floor_seen_us_;
   std::vector<std::uint8_t> may_hold_mover_;
+  std::vector<std::uint8_t> heard_;  // a sonar echo in the cell, not cleared since
   std::vector<MoverSighting> sightings_;
   void noteSightings(const std::vector<std::size_t>& arrivals, std::int64_t now_us);
   void markMoverReach(const Pose2& centre, std::int64_t now_us);

@@ -20,7 +20,8 @@ struct MotionCheckParams {
   double step_s = 0.02;
 };
 
-enum class Blocker : std::int8_t { kNone, kOccupied, kUnknown, kNotDriven, kMover };
+// kHeard: a sonar echo (LocalMap::heard), beside or behind the robot where the camera does not look.
+enum class Blocker : std::int8_t { kNone, kOccupied, kUnknown, kNotDriven, kMover, kHeard };
 const char* toString(Blocker b);
 
 struct SweepVerdict {
@@ -31,7 +32,7 @@ struct SweepVerdict {
 
 // The sweep of command (v, w) from `centre`, moving now at (v_now, w_now). Floor that may hold
 // someone who walked out of the view (LocalMap::mayHoldMover) blocks as unknown floor does. With
-// `unknown_ok` neither blocks (a trapped robot's last resort); occupied ones always do. A cell already inside
+// `unknown_ok` neither blocks (a trapped robot's last resort); occupied and heard ones always do. A cell already inside
 // the grown outline at the start does not block as long as the motion goes no deeper into it.
 SweepVerdict checkSweep(const LocalMap& map, const Pose2& centre, double v_now, double w_now, double v, double w,
                         const MotionCheckParams& params, bool unknown_ok = false);

@@ -7,7 +7,9 @@
 
 #include <Eigen/Core>
 
+#include "poleguard/common/sonar_ring.hpp"
 #include "poleguard/simulator/depth_renderer.hpp"
+#include "poleguard/simulator/sonar_model.hpp"
 
 namespace poleguard {
 
@@ -64,6 +66,8 @@ struct RobotParams {
   double odometry_linear_noise = 0.02;
   double odometry_angular_noise = 0.05;
   double odometry_angular_drift_radps = 0.005;
+  // Its sonar rings (the P3-AT's sixteen transducers), fired in turn as time goes on.
+  SonarModelParams sonar;
 };
 
 // What the wheels say: the pose integrated from the measured speeds, in the odometry frame (the
@@ -118,6 +122,9 @@ class Simulation {
   void renderFrame(std::int64_t utime, std::int64_t seq, DepthImage& frame) const;
   // The floor in the camera frame, as a perfect calibration would find it.
   GroundPlane floorPlane() const;
+  // The sonar readings fired since the last call (each ring fires one transducer every
+  // firing_period_s, heard at the robot's pose at the end of the step it fell in); none when off.
+  std::vector<SonarReading> takeSonarReadings();
 
   const SimulationTruth& truth() const { return truth_; }
   double timeS() const { return time_s_; }
@@ -156,6 +163,11 @@ class Simulation {
   SimulationTruth truth_;
   bool contact_ = false;  // the last substep pushed against an obstacle
   std::uint64_t odometry_random_;
+  std::uint64_t sonar_random_;
+  double next_firing_s_ = 0.0;
+  int firings_ = 0;  // so far, per ring: which transducer is next
+  std::vector<SonarReading> sonar_readings_;
+  void fireSonar();
   std::vector<PersonState> people_;
 };
 

@@ -19,10 +19,11 @@ inline const cv::Vec3b kControlBox{0, 220, 255};  // BGR yellow
 inline const cv::Vec3b kText{255, 255, 255};
 inline const cv::Vec3b kDriven{200, 150, 60};  // BGR: the map's cells the footprint has been over
 inline const cv::Vec3b kRobot{255, 255, 255};
+inline const cv::Vec3b kHeard{200, 60, 200};  // BGR purple: a sonar echo the camera does not hold
 }  // namespace viewer_colours
 
 // A LOCAL_MAP cell, by local_map_t's CELL_* values (viewer_main checks that they agree).
-enum class ViewerMapCell : std::uint8_t { kUnknown = 0, kFree = 1, kDriven = 2, kObstacle = 3, kPole = 4 };
+enum class ViewerMapCell : std::uint8_t { kUnknown = 0, kFree = 1, kDriven = 2, kObstacle = 3, kPole = 4, kHeard = 5 };
 
 // LOCAL_MAP's fields (local_map_t): a window in the odometry frame, the robot's pose in it.
 struct ViewerLocalMap {
