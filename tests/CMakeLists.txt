@@ -123,7 +123,23 @@ add_test(NAME scenario.ablation.no_blind_rule_hits_people_in_the_blind_spot
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_scenario.sh --world ${PROJECT_SOURCE_DIR}/worlds/open_room.yaml
           --duration-s ${POLEGUARD_SCENARIO_SECONDS} --no-blind-rule --out ${CMAKE_BINARY_DIR}/scenarios/ablation-no-blind-rule
           --require-collisions --require-first-hit person)
+# The sonar rings hear the polished legs too (without poles but with sonar this world's legs are not
+# hit): the ablation tests the poles against the camera alone, so it switches sonar off.
 set_tests_properties(scenario.ablation.no_infinite_poles_hits_the_specular_legs PROPERTIES TIMEOUT 300
+  ENVIRONMENT "POLEGUARD_BUILD_DIR=${CMAKE_BINARY_DIR};POLEGUARD_CONTROLLER_EXTRA=local_map: {sonar_use_within_m: 0}")
+# Without sonar, someone standing beside the robot's rear half is out of every sensor's reach: in
+# crowd:2814 at high speed the robot turns in place away from a person at its right and its rear
+# corner swings into them (the contact of the 2800-2899 sweep before sonar).
+add_test(NAME scenario.ablation.no_sonar_turns_into_someone_beside
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_scenario.sh --world crowd:2814 --seed 2814 --profile high_speed
+          --duration-s 30 --out ${CMAKE_BINARY_DIR}/scenarios/ablation-no-sonar
+          --require-collisions --require-first-hit person)
+set_tests_properties(scenario.ablation.no_sonar_turns_into_someone_beside PROPERTIES TIMEOUT 300
+  ENVIRONMENT "POLEGUARD_BUILD_DIR=${CMAKE_BINARY_DIR};POLEGUARD_CONTROLLER_EXTRA=local_map: {sonar_use_within_m: 0}")
+add_test(NAME scenario.crowd_2814_with_sonar_touches_nobody
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_scenario.sh --world crowd:2814 --seed 2814 --profile high_speed
+          --duration-s 30 --out ${CMAKE_BINARY_DIR}/scenarios/crowd-2814-sonar --require-no-collisions)
+set_tests_properties(scenario.crowd_2814_with_sonar_touches_nobody PROPERTIES TIMEOUT 300
   ENVIRONMENT POLEGUARD_BUILD_DIR=${CMAKE_BINARY_DIR})
 # The paper's system without its 40 % rule, its guard the near memory. With the local map on instead,
 # this world's people are not hit even without the rule (measured, not yet explained: the map keeps
