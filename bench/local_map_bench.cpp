@@ -1,5 +1,6 @@
-// The local map's cost a frame (issue target: <= 1 ms on one core for the map's update), and the
-// motion check's: one sweep, and the worst case of a frame, every candidate tried and refused.
+// The local map's cost a frame (issue target: <= 1 ms on one core for the map's update, the sonar
+// heard with it), and the motion check's: one sweep, and the worst case of a frame, every candidate
+// tried and refused.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -59,6 +60,13 @@ void BM_LocalMapUpdate(benchmark::State& state) {
     GridView grid = grids[static_cast<std::size_t>(++frame % kWalkFrames)];  // a copy, as the controller's frame is
     grid.utime = utime += 33'333;        // 30 frames a second
     map.update(grid, pose, false);
+    // The sonar of a frame: each ring fires a transducer every 40 ms, two readings a 33 ms frame at
+    // most. The front one hears nothing (its cone cleared to the 1.2 m used, the most work), the
+    // rear one someone 0.6 m off (cleared to there, its arc marked).
+    const auto& ring = p3atSonarRing();
+    const std::size_t turn = static_cast<std::size_t>(frame % 8);
+    map.hear({{static_cast<int>(turn), ring[turn], 5.0}, {static_cast<int>(turn + 8), ring[turn + 8], 0.6}}, SonarBeam{},
+             pose);
   };
   for (int i = 0; i < 120; ++i) next();  // 4 s: the sightings of the last 3 s held
   for (auto _ : state) {
