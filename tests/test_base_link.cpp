@@ -141,6 +141,22 @@ TEST(BaseLink, SonarHeardByTheRobotReachesTheReportPlacedOnThePioneersRings) {
   robot.hearSonar(40, 1.0);
   untilTheNextSip();
   EXPECT_TRUE(link.report().sonar.empty());
+  // Heard many times between two SIPs (the simulator fires 25 times a second a ring), each
+  // transducer goes once, its newest range: the SIP stays a P2OS packet (at most 195 bytes).
+  for (int round = 0; round < 40; ++round)
+    for (int index = 0; index < kP3atSonarCount; ++index) robot.hearSonar(index, 0.5 + 0.01 * round);
+  untilTheNextSip();
+  ASSERT_EQ(link.report().sonar.size(), static_cast<std::size_t>(kP3atSonarCount));
+  EXPECT_EQ(link.report().sonar[3].index, 3);
+  EXPECT_NEAR(link.report().sonar[3].range_m, 0.89, 1e-9);
+  // More transducers than any robot has: the newest 32 go (68-99, none of them a P3-AT's), in a
+  // packet the link still reads.
+  for (int index = 0; index < 100; ++index) robot.hearSonar(index, 1.0);
+  const std::int64_t sips = link.report().sips;
+  untilTheNextSip();
+  EXPECT_EQ(link.report().sips, sips + 1);
+  EXPECT_EQ(link.state(), LinkState::kOpen);
+  EXPECT_TRUE(link.report().sonar.empty());
 }
 
 TEST(BaseLink, StaleCommandsStopTheRobotWithin250ms) {

@@ -171,7 +171,17 @@ Bytes EmulatedPioneer::advance(std::int64_t now_us) {
 
 void EmulatedPioneer::hearSonar(int index, double range_m) {
   const double units = std::clamp(range_m * 1000.0 / robot_.range_conv, 0.0, 65535.0);
-  sonar_.emplace_back(static_cast<std::uint8_t>(index), static_cast<std::uint16_t>(std::llround(units)));
+  const std::pair<std::uint8_t, std::uint16_t> reading(static_cast<std::uint8_t>(index),
+                                                       static_cast<std::uint16_t>(std::llround(units)));
+  // As the robot does: a SIP holds each transducer once, its newest reading (before the session
+  // opens, or between slow SIPs, readings would otherwise pile up past a packet's 195 bytes).
+  for (auto& held : sonar_)
+    if (held.first == reading.first) {
+      held = reading;
+      return;
+    }
+  if (sonar_.size() >= kMaxSonarPerSip) sonar_.erase(sonar_.begin());
+  sonar_.push_back(reading);
 }
 
 Bytes EmulatedPioneer::sip() const {

@@ -39,8 +39,10 @@ class EmulatedPioneer {
 
   // Told of a collision by the simulator: the wheels stall and the robot does not move.
   void setStalled(bool stalled) { stalled_ = stalled; }
-  // Sonar fired (transducer index, range in metres), sent with the next SIP.
+  // Sonar fired (transducer index, range in metres), sent with the next SIP: each transducer's
+  // newest reading, at most kMaxSonarPerSip of them (the oldest go).
   void hearSonar(int index, double range_m);
+  static constexpr std::size_t kMaxSonarPerSip = 32;
 
   bool sessionOpen() const { return open_; }
   bool motorsEnabled() const { return motors_enabled_; }
