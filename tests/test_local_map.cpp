@@ -363,11 +363,14 @@ TEST(LocalMap, AnEchoIsHeardAcrossItsConeAtItsRangeUntilAReadingOrTheFloorSaysOt
   const SonarBeam beam;  // 12.5 deg half angle, 0.15 m blanking, 5 m the most
   // From (0.147, -0.136) pointing -y: an echo at 0.40 m is the arc at y = -0.536 across
   // x = 0.147 +- 0.40 sin(12.5 deg) = +- 0.087.
+  // First an echo at 0.30 m (y = -0.436); the one at 0.40 m passes through it: gone.
+  map.hear({rightSide(0.30)}, beam, {0.0, 0.0, 0.0});
+  ASSERT_TRUE(map.heard(0.147, -0.436));
   map.hear({rightSide(0.40)}, beam, {0.0, 0.0, 0.0});
   EXPECT_TRUE(map.heard(0.147, -0.536));
   EXPECT_TRUE(map.heard(0.147 + 0.07, -0.536 + 0.01));
   EXPECT_FALSE(map.heard(0.147 + 0.15, -0.536));  // outside the cone
-  EXPECT_FALSE(map.heard(0.147, -0.40));           // nearer than the echo: nothing there
+  EXPECT_FALSE(map.heard(0.147, -0.436));          // nearer than the echo: nothing there
   EXPECT_EQ(map.at(0.147, -0.536), MapCell::kUnknown);  // the camera's cells are the camera's
   // Heard again, nothing within 1.2 m (or no echo at all): what was heard has gone.
   map.hear({rightSide(beam.max_range_m)}, beam, {0.0, 0.0, 0.0});

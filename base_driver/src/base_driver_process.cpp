@@ -32,12 +32,7 @@ base_state_t toMessage(const BaseReport& r, std::int64_t utime) {
   msg.link_state = r.link == LinkState::kOpen           ? base_state_t::LINK_CONNECTED
                    : r.link == LinkState::kDisconnected ? base_state_t::LINK_DISCONNECTED
                                                         : base_state_t::LINK_CONNECTING;
-  msg.sonar = sonarMessages(r.sonar);
-  msg.sonar_count = static_cast<std::int32_t>(msg.sonar.size());
-  const SonarBeam beam;  // the P3-AT's
-  msg.sonar_half_angle_rad = static_cast<float>(beam.half_angle_rad);
-  msg.sonar_min_range_m = static_cast<float>(beam.min_range_m);
-  msg.sonar_max_range_m = static_cast<float>(beam.max_range_m);
+  setSonar(msg, r.sonar, SonarBeam{});  // the P3-AT's beam
   return msg;
 }
 

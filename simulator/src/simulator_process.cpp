@@ -112,12 +112,7 @@ base_state_t baseStateMessage(const Simulation& sim, const std::vector<SonarRead
   m.stall_left = m.stall_right = o.stalled;
   m.motors_enabled = true;
   m.link_state = base_state_t::LINK_CONNECTED;
-  m.sonar = sonarMessages(sonar);
-  m.sonar_count = static_cast<std::int32_t>(m.sonar.size());
-  const SonarBeam& beam = sim.robotParams().sonar.beam;
-  m.sonar_half_angle_rad = static_cast<float>(beam.half_angle_rad);
-  m.sonar_min_range_m = static_cast<float>(beam.min_range_m);
-  m.sonar_max_range_m = static_cast<float>(beam.max_range_m);
+  setSonar(m, sonar, sim.robotParams().sonar.beam);
   return m;
 }
 

@@ -24,6 +24,15 @@ inline std::vector<sonar_reading_t> sonarMessages(const std::vector<SonarReading
   return out;
 }
 
+// Sets BASE_STATE's sonar fields: the readings and what any reading of `beam` means.
+inline void setSonar(base_state_t& msg, const std::vector<SonarReading>& readings, const SonarBeam& beam) {
+  msg.sonar = sonarMessages(readings);
+  msg.sonar_count = static_cast<std::int32_t>(msg.sonar.size());
+  msg.sonar_half_angle_rad = static_cast<float>(beam.half_angle_rad);
+  msg.sonar_min_range_m = static_cast<float>(beam.min_range_m);
+  msg.sonar_max_range_m = static_cast<float>(beam.max_range_m);
+}
+
 // The message's beam and readings, or what is wrong with them (empty when nothing is).
 inline std::string sonarFromMessage(const base_state_t& msg, SonarBeam& beam, std::vector<SonarReading>& readings) {
   readings.clear();
