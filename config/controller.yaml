@@ -49,6 +49,7 @@ local_map:                     # what was seen around the robot, in the odometry
   mover_fresh_s: 0.3           # within reach, floor seen since a sighting holds nobody for this long after (>= memory_s: for good)
   sonar_use_within_m: 1.2      # BASE_STATE's sonar: an echo nearer than this is kept out of until heard clear or seen; 0: off
   sonar_min_bearing_deg: 0     # transducers pointing less than this off ahead are not used (ahead is the camera's)
+  floor_behind_obstacle_share: 0.12 # floor this share of its range behind an obstacle on the line of sight is not seen (a face's bottom tau is floor to the detector: tau / sensor height); 0: off
 motion_check:                  # a command's sweep: as now for the latency, the command for commit_s, then braking
   margin_m: 0.05
   latency_s: 0.15

@@ -8,7 +8,7 @@
 #       [report checks: --require-no-collisions --require-collisions --require-first-hit WHAT --min-distance-m X ...]
 # Expects a built tree (scripts/build.sh); POLEGUARD_BUILD_DIR chooses it. POLEGUARD_CONTROLLER_EXTRA
 # (YAML lines) is added to the controller's config, to try a key: "stop_distance_m: 0.4"; POLEGUARD_DETECTOR_EXTRA
-# likewise to the detector's. POLEGUARD_LOG_LOCAL_MAP=1 records LOCAL_MAP too (about 25 KB a frame).
+# likewise to the detector's. POLEGUARD_LOG_LOCAL_MAP=1 records LOCAL_MAP (about 25 KB a frame) and BASE_STATE too.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 source "$root/scripts/private_bus.sh" "$@"
@@ -93,7 +93,7 @@ stop_all() {
 }
 trap stop_all EXIT
 logged='SIM_TRUTH|VELOCITY_COMMAND|DEPTH_VALIDITY|OBSTACLE_GRID|PROCESS_STATUS'
-[ "${POLEGUARD_LOG_LOCAL_MAP:-0}" = 1 ] && logged="$logged|LOCAL_MAP"
+[ "${POLEGUARD_LOG_LOCAL_MAP:-0}" = 1 ] && logged="$logged|LOCAL_MAP|BASE_STATE"
 lcm-logger -q -c "$logged" -f "$out/run.lcmlog" &
 pids+=($!)
 "$build/detector/poleguard_detector" -c "$out/detector.yaml" > "$out/detector.log" 2>&1 &

@@ -188,6 +188,48 @@ TEST(LocalMap, FloorBesideAnObstacleDoesNotClearTheCellItSharesWithIt) {
   EXPECT_EQ(map.at(1.225, 0.025), MapCell::kFree);
 }
 
+// The detector puts a floor pixel where its ray meets the floor: the bottom 5 cm of a box's face seen
+// from 0.45 m up is floor that far beyond the face, up to 0.11 of the range. Grid cell (32, 20) is
+// the face, 4.0-4.125 m ahead. With share 0.12, floor reported at a cell's centre is looked back from
+// by 0.12 of its range plus a cell: from row 38 (centre 4.8125) 0.70 m, to x 4.11, inside the face's
+// row: not seen; from row 39 (4.9375) 0.72 m, to x 4.22, short of it: seen.
+TEST(LocalMap, FloorJustBehindAnObstacleOnTheLineOfSightIsNotSeen) {
+  GridView g;
+  g.num_x = 48;
+  g.num_y = 40;
+  g.cells.assign(48 * 40, kFloor);
+  g.cells[g.index(32, 20)] = kObstacle;
+  const GridView evidence = withoutFloorBehindObstacles(g, 0.12);
+  for (int ix = 33; ix <= 38; ++ix) EXPECT_EQ(evidence.cells[g.index(ix, 20)], 0) << ix;
+  for (int ix : {31, 39, 47}) EXPECT_EQ(evidence.cells[g.index(ix, 20)], kFloor) << ix;  // in front; past the reach
+  EXPECT_EQ(evidence.cells[g.index(34, 23)], kFloor);  // beside the line of sight: seen
+  EXPECT_EQ(evidence.cells[g.index(32, 20)], kObstacle);
+  EXPECT_EQ(withoutFloorBehindObstacles(g, 0.0).cells, g.cells);  // off
+
+  // In the map: the box's inside, marked when it was seen at 1 m, is not cleared by floor reported
+  // behind its face from 4 m, and unknown cells there stay unknown; floor past the reach is seen.
+  LocalMapParams p = bare();
+  p.clear_after_frames = 1;
+  p.size_cells = 240;  // 12 m: from the robot at 0 the window reaches x 6
+  LocalMap map(p, Footprint{});
+  GridView near = g;
+  std::fill(near.cells.begin(), near.cells.end(), 0);
+  near.cells[near.index(8, 20)] = near.cells[near.index(9, 20)] = kObstacle;  // x 1.0-1.25 from the sensor
+  map.update(near, {3.0, 0.0, 0.0}, false);  // the sensor at x 3.22: the box at x 4.22-4.47
+  EXPECT_EQ(map.at(4.40, 0.06), MapCell::kObstacle);
+  for (int i = 0; i < 4; ++i) map.update(g, {0.0, 0.0, 0.0}, false);  // the face (32, 20) at x 4.22-4.345
+  EXPECT_EQ(map.at(4.40, 0.06), MapCell::kObstacle);  // row 33 behind the face: not cleared
+  EXPECT_EQ(map.at(4.80, 0.06), MapCell::kUnknown);   // row 36: not seen
+  EXPECT_EQ(map.at(5.15, 0.06), MapCell::kFree);      // row 39: seen
+  EXPECT_EQ(map.at(4.40, 0.50), MapCell::kFree);      // beside the line of sight
+  LocalMapParams off = p;
+  off.floor_behind_obstacle_share = 0.0;
+  LocalMap believing(off, Footprint{});
+  believing.update(near, {3.0, 0.0, 0.0}, false);
+  believing.update(g, {0.0, 0.0, 0.0}, false);
+  EXPECT_EQ(believing.at(4.40, 0.06), MapCell::kFree);  // what random_2904 did: the box's inside cleared
+}
+
 // What the law is given: the frame's grid with the remembered cells under it. Grid cell (8, 20) seen
 // from the start marks the map cells x [1.20, 1.35), y [0, 0.15) (each map cell it touches).
 // With the robot 0.5 m on, its sensor at x 0.72, they are at x [0.48, 0.63) from the sensor: grid

@@ -108,6 +108,7 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     l.mover_window_m = m.getInRange("mover_window_m", l.mover_window_m, 0.1, 4.0);
     l.sonar_use_within_m = m.getInRange("sonar_use_within_m", l.sonar_use_within_m, 0.0, 5.0);
     l.sonar_min_bearing_rad = m.getInRange("sonar_min_bearing_deg", l.sonar_min_bearing_rad * 180.0 / M_PI, 0.0, 180.0) * M_PI / 180.0;
+    l.floor_behind_obstacle_share = m.getInRange("floor_behind_obstacle_share", l.floor_behind_obstacle_share, 0.0, 1.0);
     p.law_sees_map = m.get<bool>("law_sees_map", p.law_sees_map);
     if (l.recentre_after_m > l.resolution_m * l.size_cells / 4) m.fail("recentre_after_m", "must be at most a quarter of the window's side");
     m.finish();

@@ -47,6 +47,31 @@ struct GridPlacement {
 };
 }  // namespace
 
+GridView withoutFloorBehindObstacles(GridView grid, double share) {
+  if (!(share > 0.0)) return grid;
+  const std::vector<std::uint8_t> seen = grid.cells;
+  const double step = grid.cell_size_m / 2;
+  for (int ix = 0; ix < grid.num_x; ++ix)
+    for (int iy = 0; iy < grid.num_y; ++iy) {
+      std::uint8_t& flags = grid.cells[grid.index(ix, iy)];
+      if (!(flags & kCellFloor) || (flags & kCellOccupied)) continue;
+      // Back along the line of sight from the cell's centre toward the sensor.
+      const double x = grid.centreX(ix), y = grid.centreY(iy), range = std::hypot(x, y);
+      if (!(range > 0.0)) continue;
+      const double behind = std::min(range, share * range + grid.cell_size_m), ux = x / range, uy = y / range;
+      for (double d = step;; d += step) {
+        const double back = std::min(d, behind);  // in half cells, and the reach's end itself
+        const auto at = grid.cellAt(x - ux * back, y - uy * back);
+        if (at && (seen[grid.index(at->ix, at->iy)] & kCellObstacle)) {
+          flags = static_cast<std::uint8_t>(flags & ~kCellFloor);
+          break;
+        }
+        if (back == behind) break;
+      }
+    }
+  return grid;
+}
+
 Pose2 compose(const Pose2& from, const Motion& m) {
   const double c = std::cos(from.theta), s = std::sin(from.theta);
   return {from.x + c * m.x - s * m.y, from.y + s * m.x + c * m.y, std::remainder(from.theta + m.theta, 2.0 * M_PI)};
@@ -177,10 +202,11 @@ void LocalMap::markFootprint(const Pose2& centre, std::int64_t now_us) {
 GridView LocalMap::withRemembered(GridView grid, const Pose2& centre) const {
   if (!started_) return grid;
   const GridPlacement placed(grid, centre, footprint_.centre_behind_origin_m, params_.resolution_m);
+  const GridView evidence = withoutFloorBehindObstacles(grid, params_.floor_behind_obstacle_share);
   for (int ix = 0; ix < grid.num_x; ++ix)
     for (int iy = 0; iy < grid.num_y; ++iy) {
       std::uint8_t& flags = grid.cells[grid.index(ix, iy)];
-      if (flags != 0) continue;  // the frame saw this cell: what it saw stands
+      if (evidence.cells[grid.index(ix, iy)] != 0) continue;  // the frame saw this cell: what it saw stands
       placed.forEachSample(ix, iy, [&](double x, double y) {
         const MapCell cell = at(x, y);
         if (cell == MapCell::kObstacle) flags |= kCellObstacle;
@@ -190,8 +216,9 @@ GridView LocalMap::withRemembered(GridView grid, const Pose2& centre) const {
   return grid;
 }
 
-void LocalMap::update(const GridView& grid, const Pose2& centre, bool blind) {
+void LocalMap::update(const GridView& seen_grid, const Pose2& centre, bool blind) {
   recentre(centre);
+  const GridView grid = withoutFloorBehindObstacles(seen_grid, params_.floor_behind_obstacle_share);
   const bool first_frame = !started_;
   if (!started_) {
     started_ = true;

@@ -10,11 +10,10 @@
 #include <vector>
 
 #include "poleguard/common/sonar_ring.hpp"
+#include "poleguard/controller/controller_views.hpp"
 #include "poleguard/controller/near_memory.hpp"
 
 namespace poleguard {
-
-struct GridView;
 
 // A pose in the odometry frame: the robot's centre (its turning point), heading counter-clockwise.
 struct Pose2 {
@@ -102,7 +101,19 @@ struct LocalMapParams {
   // ahead are not used (ahead is the camera's). sonar_use_within_m 0 turns sonar off.
   double sonar_use_within_m = 1.2;
   double sonar_min_bearing_rad = 0.0;
+  // Floor the grid reports just behind an obstacle, along the line of sight from the sensor, is no
+  // evidence. The detector takes a pixel within tau of the floor for floor and puts it where its ray
+  // meets the floor: the bottom tau of an obstacle's face lands up to tau / sensor height of its range
+  // behind the face, inside the obstacle (random_2904: a 0.21 m box seen from 4.5 m was mapped as its
+  // face alone, its inside free, and the robot later turned its corner into it). Floor within this
+  // share of its range (plus a grid cell) behind an obstacle cell is taken as not seen; 0 turns it off.
+  double floor_behind_obstacle_share = 0.12;
 };
+
+// `grid` without the floor flag of cells that lie within params.floor_behind_obstacle_share of their
+// range (plus a cell) behind a cell with obstacle points, along the ray from the grid's origin (the
+// sensor's floor point): what LocalMap takes as floor seen.
+GridView withoutFloorBehindObstacles(GridView grid, double share);
 
 // Where something that moved was last seen coming, odometry frame.
 struct MoverSighting {
