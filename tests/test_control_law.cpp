@@ -89,6 +89,18 @@ TEST(ControlLaw, SpeedIsTheGainTimesTheDistanceToTheNearestOccupiedCell) {
   EXPECT_EQ(Step{with_stop}(near).linear_mps, 0.0);
 }
 
+TEST(ControlLaw, ADropInTheBoxIsAvoidedLikeAnObstacle) {
+  ControllerParams paper = unlimited();
+  paper.stop_distance_m = 0.0;
+  Controller c(paper);
+  GridView g = emptyGrid(1);
+  occupy(g, 0.55, 0.01, kCellDrop);  // a stairwell's edge 0.5 m ahead, a little left
+  const auto cmd = Step{c}(g);
+  EXPECT_EQ(cmd.reason, CommandReason::kAvoid);
+  EXPECT_NEAR(cmd.linear_mps, 0.2 * 0.5, 1e-12);
+  EXPECT_LT(cmd.angular_radps, 0.0);  // away from it
+}
+
 TEST(ControlLaw, TurnsAwayFromTheObstacleSide) {
   {
     Controller c(unlimited());

@@ -61,6 +61,27 @@ TEST(LocalMap, AnObstacleIsClearedOnlyByItsFloorSeenAgainNotByTime) {
   EXPECT_EQ(map.at(1.2825, 0.0625), MapCell::kObstacle);
 }
 
+TEST(LocalMap, ADropIsKeptOutOfLikeAnObstacleUntilItsFloorIsSeen) {
+  LocalMapParams p = bare();
+  p.clear_after_frames = 4;
+  LocalMap map(p, Footprint{});
+  GridView drop = gridOf(0);
+  drop.cells[drop.index(8, 20)] = kCellDrop;
+  map.update(drop, {0.0, 0.0, 0.0}, false);
+  EXPECT_EQ(map.at(1.2825, 0.0625), MapCell::kDrop);
+  EXPECT_TRUE(occupied(map.at(1.2825, 0.0625)));
+  GridView pole = gridOf(0);
+  pole.cells[pole.index(8, 20)] = kPole;
+  map.update(pole, {0.0, 0.0, 0.0}, false);
+  EXPECT_EQ(map.at(1.2825, 0.0625), MapCell::kDrop);  // not downgraded to a pole
+  // Not seen in the frame: the law is given the drop.
+  EXPECT_TRUE(map.withRemembered(gridOf(0), {0.0, 0.0, 0.0}).cells[drop.index(8, 20)] & kCellDrop);
+  for (int i = 0; i < 3; ++i) map.update(gridOf(kFloor), {0.0, 0.0, 0.0}, false);
+  EXPECT_EQ(map.at(1.2825, 0.0625), MapCell::kDrop);
+  map.update(gridOf(kFloor), {0.0, 0.0, 0.0}, false);
+  EXPECT_EQ(map.at(1.2825, 0.0625), MapCell::kFree);  // its floor seen in 4 frames
+}
+
 GridView gridAt(std::int64_t utime, GridView g) {
   g.utime = utime;
   return g;

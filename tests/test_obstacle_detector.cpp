@@ -108,11 +108,13 @@ TEST_P(HandMadeImage, ClassesCellsPolesAndValidityAreTheHandWorkedOnes) {
   EXPECT_EQ(d.count(cell(8, 18), C::kPoleFloor), 1u);
   // Floor (3,1): z 2 (measured 1.95), y -1.5 -> (16, 8).
   EXPECT_EQ(d.count(cell(16, 8), C::kFloor), 1u);
-  // Below-floor and pass-under pixels are counted, not gridded.
-  EXPECT_EQ(d.countOutsideGrid(C::kBelowFloor), 1u);
+  // Below-floor pixels go where their rays meet the floor, like floor ones (into the opening they look
+  // through): (2,1) z 2, y -0.5 -> (16, 16). Pass-under pixels are counted, not gridded.
+  EXPECT_EQ(d.count(cell(16, 16), C::kBelowFloor), 1u);
+  EXPECT_EQ(d.countOutsideGrid(C::kBelowFloor), 0u);
   EXPECT_EQ(d.countOutsideGrid(C::kPassUnder), 2u);
 
-  const auto flags = cellFlags(d, 1);
+  const auto flags = cellFlags(d, 1, 1);
   EXPECT_EQ(flags[cell(12, 23)], kCellObstacle);
   EXPECT_EQ(flags[cell(8, 18)], kCellPole | kCellFloor);
   EXPECT_EQ(flags[cell(16, 8)], kCellFloor);
@@ -143,6 +145,48 @@ DepthImage floorFrame(int width, int height, double f, const std::vector<std::pa
                   static_cast<std::uint16_t>(std::lround(1000.0 * f / v)));
   for (auto [u, v] : invalid) frame.pixels[static_cast<std::size_t>(v) * width + u] = 0;
   return frame;
+}
+
+// A stairwell: the floor 1 m below a level camera (f = 20, principal point at row 0: row v's ray
+// meets the floor at z_f = 20 / v) has an opening from 1.5 to 2.5 m ahead, its bottom 0.5 m lower.
+// Rows 9-13 (z_f 2.22, 2.0, 1.82, 1.67, 1.54) look through it: at the far wall (z = 2.5, while the
+// lower floor's z = 1.5 z_f is beyond it: rows 9-12) or at the lower floor (row 13, z 2.31). Their
+// heights, 1 - z v / 20: -0.125, -0.25, -0.375, -0.5, -0.5, all below -tau. Each goes where its ray
+// meets the floor, inside the opening: row 11 (z_f 1.818, x row 14 of the paper's grid) at
+// y = -(u - 2) 0.0909: columns 1 and 2 in cell (14, 20), column 3 in (14, 19).
+TEST_P(HandMadeImage, PointsSeenThroughAnOpeningAreADropWhereTheirRaysCrossTheFloor) {
+  DepthImage frame = floorFrame(5, 30, 20.0, {});
+  for (int v = 9; v <= 13; ++v) {
+    const double z_floor = 20.0 / v, z = std::min(1.5 * z_floor, 2.5);
+    std::fill_n(frame.pixels.begin() + v * 5, 5, static_cast<std::uint16_t>(std::lround(1000.0 * z)));
+  }
+  ObstacleDetector detector(regionsOfNoReadingRaisePoles(), levelCameraOneMetreUp(), CalibrationMask::none(5, 30));
+  detector.setVectorPath(GetParam());
+  FrameDetection d;
+  std::vector<PixelClass> classes;
+  detector.detect(frame, d, &classes);
+  for (int v = 8; v <= 14; ++v)
+    for (int u = 0; u < 5; ++u)
+      EXPECT_EQ(classes[static_cast<std::size_t>(v) * 5 + u], v == 8 || v == 14 ? PixelClass::kFloor : PixelClass::kBelowFloor)
+          << u << ", " << v;
+  EXPECT_EQ(d.count(cell(14, 20), PixelClass::kBelowFloor), 2u);
+  EXPECT_EQ(d.count(cell(14, 19), PixelClass::kBelowFloor), 1u);
+  EXPECT_EQ(d.countOutsideGrid(PixelClass::kBelowFloor), 0u);
+  std::uint32_t below = 0;
+  for (int c = 0; c < d.num_cells; ++c) below += d.count(c, PixelClass::kBelowFloor);
+  EXPECT_EQ(below, 25u);
+  // Two below-floor points make a drop (the default); the opening's floor was not seen.
+  const auto flags = cellFlags(d, 1, 2);
+  EXPECT_EQ(flags[cell(14, 20)], kCellDrop);
+  EXPECT_EQ(flags[cell(14, 19)], 0);
+  EXPECT_EQ(cellFlags(d, 1, 1)[cell(14, 19)], kCellDrop);
+  for (int ix = 12; ix <= 17; ++ix)
+    for (int iy = 0; iy < 40; ++iy) EXPECT_FALSE(flags[cell(ix, iy)] & kCellFloor) << ix << ", " << iy;
+  EXPECT_TRUE(flags[cell(10, 20)] & kCellFloor);  // row 14, z_f 1.43: the near floor
+  // The reference detector places them alike.
+  const FrameDetection literal = detectObstaclesLiteral(frame, regionsOfNoReadingRaisePoles(), levelCameraOneMetreUp(),
+                                                        CalibrationMask::none(5, 30), FloorCellRule::kRayFloorIntersection);
+  EXPECT_EQ(cellFlags(literal, 1, 1), cellFlags(d, 1, 1));
 }
 
 // Row 0 sees no floor (h = 1: pass-under). Rows 1-5 are floor but for: a 3 x 3 region of no reading
@@ -327,7 +371,7 @@ void expectAgreesWithLiteral(const DepthImage& frame, const GroundPlane& plane, 
     for (std::size_t i = 0; i < fast.counts.size(); ++i)
       differing_pixels += std::abs(static_cast<long>(fast.counts[i]) - static_cast<long>(literal.counts[i]));
     EXPECT_LT(differing_pixels, 40) << "pixels counted in other (cell, class) slots";
-    const auto a = cellFlags(fast, 1), b = cellFlags(literal, 1);
+    const auto a = cellFlags(fast, 1, 1), b = cellFlags(literal, 1, 1);
     int differing_cells = 0;
     for (std::size_t i = 0; i < a.size(); ++i) differing_cells += a[i] != b[i];
     EXPECT_LE(differing_cells, 4);
@@ -369,9 +413,9 @@ TEST(ObstacleDetector, PoleCellsOfBothFloorRulesAgreeWithinACell) {
     const CalibrationResult c = calibrate({frame}, CalibrationParams{});
     const CalibrationMask mask = CalibrationMask::borderFromFrames({frame}, 0.95, 0.3, 10.0);
     const auto paper = cellFlags(
-        detectObstaclesLiteral(frame, DetectorParams{}, c.calibration.plane, mask, FloorCellRule::kProjectMeasuredPoint), 1);
+        detectObstaclesLiteral(frame, DetectorParams{}, c.calibration.plane, mask, FloorCellRule::kProjectMeasuredPoint), 1, 1);
     const auto ours = cellFlags(
-        detectObstaclesLiteral(frame, DetectorParams{}, c.calibration.plane, mask, FloorCellRule::kRayFloorIntersection), 1);
+        detectObstaclesLiteral(frame, DetectorParams{}, c.calibration.plane, mask, FloorCellRule::kRayFloorIntersection), 1, 1);
     const GridGeometry g;
     auto matched_share = [&](const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
       int poles = 0, matched = 0;

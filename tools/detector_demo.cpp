@@ -18,9 +18,9 @@ namespace {
 using namespace poleguard;
 
 cv::Mat composite(const DepthImage& frame, const std::vector<PixelClass>& classes, const FrameDetection& detection,
-                  const std::string& title) {
+                  const std::vector<std::uint8_t>& flags, const std::string& title) {
   cv::Mat depth = classifiedDepthPicture(frame, classes);
-  cv::Mat grid = gridPicture(detection.grid, cellFlags(detection, 1), gridPixelsPerCell(detection.grid));
+  cv::Mat grid = gridPicture(detection.grid, flags, gridPixelsPerCell(detection.grid));
   const int height = std::max(depth.rows, grid.rows) + 30;
   cv::Mat out(height, depth.cols + grid.cols + 10, CV_8UC3, cv::Scalar(255, 255, 255));
   depth.copyTo(out(cv::Rect(0, 30, depth.cols, depth.rows)));
@@ -44,8 +44,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   std::filesystem::create_directories(out_dir);
 
-  std::printf("%-17s %9s %8s %8s %8s %8s %9s %9s %6s  %s\n", "frame", "height_m", "pitch", "roll", "rms_mm",
-              "inliers", "invalid", "obstacle", "poles", "picture");
+  std::printf("%-17s %9s %8s %8s %8s %8s %9s %9s %6s %6s  %s\n", "frame", "height_m", "pitch", "roll", "rms_mm",
+              "inliers", "invalid", "obstacle", "poles", "drops", "picture");
   const CalibrationParams calibration_params;
   const DetectorParams detector_params;
   int refused = 0;
@@ -71,16 +71,16 @@ int main(int argc, char** argv) {
     FrameDetection detection;
     std::vector<PixelClass> classes;
     detector.detect(frame, detection, &classes);
-    const auto flags = cellFlags(detection, 1);
+    const auto flags = cellFlags(detection, detector_params.min_obstacle_points, detector_params.min_drop_points);
     const std::string picture = out_dir + "/" + real.name + ".png";
     char title[200];
-    std::snprintf(title, sizeof title, "%s: camera %.2f m up, pitch %.1f deg; %d obstacle cells, %d pole cells",
+    std::snprintf(title, sizeof title, "%s: camera %.2f m up, pitch %.1f deg; %d obstacle cells, %d pole cells, %d drop cells",
                   real.name.c_str(), q.camera_height_m, q.pitch_deg, countFlag(flags, kCellObstacle),
-                  countFlag(flags, kCellPole));
-    cv::imwrite(picture, composite(frame, classes, detection, title));
-    std::printf("%-17s %9.3f %8.1f %8.1f %8.1f %7.0f%% %8.1f%% %9d %6d  %s\n", real.name.c_str(), q.camera_height_m,
+                  countFlag(flags, kCellPole), countFlag(flags, kCellDrop));
+    cv::imwrite(picture, composite(frame, classes, detection, flags, title));
+    std::printf("%-17s %9.3f %8.1f %8.1f %8.1f %7.0f%% %8.1f%% %9d %6d %6d  %s\n", real.name.c_str(), q.camera_height_m,
                 q.pitch_deg, q.roll_deg, q.rms_residual_m * 1000, q.inlier_ratio * 100, detection.invalidRatio() * 100,
-                countFlag(flags, kCellObstacle), countFlag(flags, kCellPole), picture.c_str());
+                countFlag(flags, kCellObstacle), countFlag(flags, kCellPole), countFlag(flags, kCellDrop), picture.c_str());
   }
 
   // The synthetic fixture scene with its true floor: a box, a specular leg, two bridges and a wall.
@@ -91,13 +91,13 @@ int main(int argc, char** argv) {
   FrameDetection detection;
   std::vector<PixelClass> classes;
   detector.detect(frame, detection, &classes);
-  const auto flags = cellFlags(detection, 1);
+  const auto flags = cellFlags(detection, detector_params.min_obstacle_points, detector_params.min_drop_points);
   const std::string picture = out_dir + "/synthetic_fixture.png";
-  cv::imwrite(picture, composite(frame, classes, detection,
+  cv::imwrite(picture, composite(frame, classes, detection, flags,
                                  "synthetic: box (red), specular leg (poles, magenta), bridges, wall"));
-  std::printf("%-17s %9.3f %8.1f %8s %8s %8s %8.1f%% %9d %6d  %s\n", "synthetic", kFixtureCameraHeight,
+  std::printf("%-17s %9.3f %8.1f %8s %8s %8s %8.1f%% %9d %6d %6d  %s\n", "synthetic", kFixtureCameraHeight,
               kFixturePitch * 180 / M_PI, "-", "-", "-", detection.invalidRatio() * 100, countFlag(flags, kCellObstacle),
-              countFlag(flags, kCellPole), picture.c_str());
+              countFlag(flags, kCellPole), countFlag(flags, kCellDrop), picture.c_str());
   std::printf("%d real frames refused calibration (no floor in the lower half of the image)\n", refused);
   return 0;
 }

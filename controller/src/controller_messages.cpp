@@ -5,7 +5,7 @@
 namespace poleguard {
 
 static_assert(kCellObstacle == obstacle_grid_t::CELL_OBSTACLE && kCellPole == obstacle_grid_t::CELL_POLE &&
-              kCellFloor == obstacle_grid_t::CELL_FLOOR);
+              kCellFloor == obstacle_grid_t::CELL_FLOOR && kCellDrop == obstacle_grid_t::CELL_DROP);
 
 std::string gridFromMessage(const obstacle_grid_t& msg, GridView& grid) {
   if (!(std::isfinite(msg.cell_size_m) && std::isfinite(msg.x_min_m) && std::isfinite(msg.y_min_m)))
@@ -71,7 +71,7 @@ VelocityCommand commandFromMessage(const velocity_command_t& msg) {
 local_map_t localMapToMessage(const LocalMap& map, const Pose2& robot, std::int64_t utime, std::int64_t seq) {
   static_assert(int(MapCell::kUnknown) == local_map_t::CELL_UNKNOWN && int(MapCell::kFree) == local_map_t::CELL_FREE &&
                 int(MapCell::kDriven) == local_map_t::CELL_DRIVEN && int(MapCell::kObstacle) == local_map_t::CELL_OBSTACLE &&
-                int(MapCell::kPole) == local_map_t::CELL_POLE);
+                int(MapCell::kPole) == local_map_t::CELL_POLE && int(MapCell::kDrop) == local_map_t::CELL_DROP);
   local_map_t msg{};
   msg.utime = utime;
   msg.seq = seq;

@@ -211,6 +211,7 @@ GridView LocalMap::withRemembered(GridView grid, const Pose2& centre) const {
         const MapCell cell = at(x, y);
         if (cell == MapCell::kObstacle) flags |= kCellObstacle;
         else if (cell == MapCell::kPole) flags |= kCellPole;
+        else if (cell == MapCell::kDrop) flags |= kCellDrop;
       });
     }
   return grid;
@@ -292,7 +293,9 @@ void LocalMap::update(const GridView& seen_grid, const Pose2& centre, bool blind
     for (int iy = 0; iy < grid.num_y; ++iy) {
       const std::uint8_t flags = grid.cells[grid.index(ix, iy)];
       if (!(flags & kCellOccupied)) continue;
-      const MapCell kind = (flags & kCellObstacle) ? MapCell::kObstacle : MapCell::kPole;
+      const MapCell kind = (flags & kCellObstacle) ? MapCell::kObstacle
+                           : (flags & kCellDrop)   ? MapCell::kDrop
+                                                   : MapCell::kPole;
       forEachPoint(ix, iy, [&](std::size_t k) {
         // Wholly on grid cells with obstacle points: not the edge of a grid cell that also holds the
         // floor beside an obstacle (seen from a step further on, a wall's cell takes in floor seen
@@ -300,7 +303,8 @@ void LocalMap::update(const GridView& seen_grid, const Pose2& centre, bool blind
         if (movers && !occupied(cells_[k]) && floor_seen_us_[k] != kNever && floor_seen_us_[k] < now_us &&
             wholeCellIsPoints(k))
           arrivals.push_back(k);
-        if (cells_[k] != MapCell::kObstacle) cells_[k] = kind;  // an obstacle seen is not downgraded to a pole
+        // An obstacle or a drop seen is not downgraded to a pole.
+        if (kind != MapCell::kPole || !occupied(cells_[k])) cells_[k] = kind;
         confidence_[k] = full;
         touched_[k] = frame_;
       });

@@ -76,7 +76,8 @@ FrameDetection detectObstaclesLiteral(const DepthImage& frame, const DetectorPar
   for (std::size_t i = 0; i < final_classes.size(); ++i) {
     const PixelClass c = final_classes[i];
     int cell = out.num_cells;
-    const bool floor_like = c == PixelClass::kFloor || c == PixelClass::kPoleFloor;
+    // Below-floor pixels go where floor pixels would: into the opening their rays cross the floor in.
+    const bool floor_like = c == PixelClass::kFloor || c == PixelClass::kPoleFloor || c == PixelClass::kBelowFloor;
     if (floor_like && floor_rule == FloorCellRule::kRayFloorIntersection) {
       const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
       const Eigen::Vector3d ray = deproject(u, v, 1.0, frame.intrinsics);

@@ -42,7 +42,8 @@ cv::Mat gridPicture(const GridGeometry& grid, const std::vector<std::uint8_t>& f
     for (int iy = 0; iy < ny; ++iy) {
       const std::uint8_t f = flags[static_cast<std::size_t>(ix) * ny + iy];
       cv::Vec3b colour = c::kUnknownCell;
-      if (f & kCellPole) colour = c::kPole;
+      if (f & kCellDrop) colour = c::kDropCell;
+      else if (f & kCellPole) colour = c::kPole;
       else if (f & kCellObstacle) colour = c::kObstacle;
       else if (f & kCellFloor) colour = c::kFloorCell;
       // Row 0 of the picture is the far edge; column 0 is the left (largest y) edge.

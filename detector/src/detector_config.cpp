@@ -34,6 +34,7 @@ DetectorConfig loadDetectorConfig(ConfigReader r) {
     r.fail("max_obstacle_height_m", "must exceed floor_tolerance_m");
   readDepthRange(r, &d.min_depth_m, &d.max_depth_m);
   d.min_obstacle_points = r.getIntInRange("min_obstacle_points", d.min_obstacle_points, 1, 100000);
+  d.min_drop_points = r.getIntInRange("min_drop_points", d.min_drop_points, 1, 100000);
   d.infinite_poles = r.get<bool>("infinite_poles", d.infinite_poles);
   d.pole_min_block_px = r.getIntInRange("pole_min_block_px", d.pole_min_block_px, 1, 3);
   if (d.pole_min_block_px == 2) r.fail("pole_min_block_px", "must be 1 (every invalid pixel) or 3 (a 3 x 3 block)");

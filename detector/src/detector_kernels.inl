@@ -201,7 +201,6 @@ inline void classifyRow(const FramePass& p, int v, RowPlanes planes, RowTotals& 
     sum.no_reading += popcount(invalid & ~mask[k]);
     sum.no_reading_masked += popcount(invalid & mask[k]);
     sum.pass_under += popcount(above_tau_h & valid);
-    sum.below_floor += popcount(valid & ~above_minus_tau);
     // Obstacles are a minority of pixels, in few groups: those are projected one group at a time.
     std::uint64_t obstacles = valid & above_tau & ~above_tau_h;
     constexpr std::uint64_t kGroupLanes = (std::uint64_t{1} << N) - 1;
@@ -283,24 +282,34 @@ inline void finishRow(const FramePass& p, int v, const RowPlanes& above, const R
       any_pole |= poles;
     }
   }
-  if (any_floor == 0) return;
-  // Every floor-like pixel is counted as floor in its run, word by word: a word's pixels are cut at
-  // the starts of runs within it. The few poles are then moved one by one.
+  // Below-floor pixels go where their rays cross the floor too: into the opening they look through.
+  std::uint64_t* below_floor = p.below_floor_bits;
+  std::uint64_t any_below = 0;
+  for (int k = 0; k < words; ++k) any_below |= below_floor[k] = row.valid[k] & ~row.above_minus_tau[k];
+  if (any_floor == 0 && any_below == 0) return;
   const std::uint64_t* run_starts = p.floor_run_starts + static_cast<std::size_t>(v) * words;
   const std::int32_t* run_of_word = p.floor_run_of_word + static_cast<std::size_t>(v) * words;
   const std::int32_t* keys = p.floor_run_keys;
   std::uint32_t* counts = p.counts;
-  for (int k = 0; k < words; ++k) {
-    std::uint64_t rest = floor[k];
-    if (rest == 0) continue;
-    int run = run_of_word[k];
-    for (std::uint64_t starts = run_starts[k] & ~std::uint64_t{1}; starts != 0 && rest != 0; starts &= starts - 1, ++run) {
-      const std::uint64_t before = (starts & -starts) - 1;  // the pixels before the next run's start
-      counts[keys[run] + int(PixelClass::kFloor)] += popcount(rest & before);
-      rest &= ~before;
+  // Every pixel of a plane is counted as `c` in its run, word by word: a word's pixels are cut at
+  // the starts of runs within it.
+  auto countInRuns = [&](const std::uint64_t* bits, PixelClass c) __attribute__((always_inline)) {
+    for (int k = 0; k < words; ++k) {
+      std::uint64_t rest = bits[k];
+      if (rest == 0) continue;
+      int run = run_of_word[k];
+      for (std::uint64_t starts = run_starts[k] & ~std::uint64_t{1}; starts != 0 && rest != 0; starts &= starts - 1, ++run) {
+        const std::uint64_t before = (starts & -starts) - 1;  // the pixels before the next run's start
+        counts[keys[run] + int(c)] += popcount(rest & before);
+        rest &= ~before;
+      }
+      counts[keys[run] + int(c)] += popcount(rest);
     }
-    counts[keys[run] + int(PixelClass::kFloor)] += popcount(rest);
-  }
+  };
+  if (any_below != 0) countInRuns(below_floor, PixelClass::kBelowFloor);
+  if (any_floor == 0) return;
+  // Every floor-like pixel is counted as floor; the few poles are then moved one by one.
+  countInRuns(floor, PixelClass::kFloor);
   if (any_pole == 0) return;
   for (int k = 0; k < words; ++k) {
     for (std::uint64_t bits = pole[k]; bits != 0; bits &= bits - 1) {
@@ -352,5 +361,4 @@ inline void runFramePass(const FramePass& p) {
   outside[int(PixelClass::kNoReading)] += static_cast<std::uint32_t>(totals.no_reading);
   outside[int(PixelClass::kNoReadingMasked)] += static_cast<std::uint32_t>(totals.no_reading_masked);
   outside[int(PixelClass::kPassUnder)] += static_cast<std::uint32_t>(totals.pass_under);
-  outside[int(PixelClass::kBelowFloor)] += static_cast<std::uint32_t>(totals.below_floor);
 }

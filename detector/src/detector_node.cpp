@@ -76,7 +76,8 @@ std::optional<DetectorOutputs> DetectorNode::onDepth(const void* data, int size,
       return std::nullopt;
     }
     detector_->detect(frame, detection_);
-    DetectorOutputs out{gridToMessage(detection_, frame.utime, frame.seq, config_.detection.min_obstacle_points),
+    DetectorOutputs out{gridToMessage(detection_, frame.utime, frame.seq, config_.detection.min_obstacle_points,
+                                      config_.detection.min_drop_points),
                         validityToMessage(detection_, frame.utime, frame.seq)};
     counters_.published += 2;
     return out;

@@ -46,6 +46,7 @@ cv::Vec3b mapCellColour(std::uint8_t cell) {
     case ViewerMapCell::kObstacle: return picture_colours::kObstacle;
     case ViewerMapCell::kPole: return picture_colours::kPole;
     case ViewerMapCell::kHeard: return viewer_colours::kHeard;
+    case ViewerMapCell::kDrop: return picture_colours::kDropCell;
     case ViewerMapCell::kUnknown: break;
   }
   return picture_colours::kUnknownCell;  // and any value no CELL_* has

@@ -122,7 +122,8 @@ void ViewerProcess::onLocalMap(const void* data, int size) {
                 int(ViewerMapCell::kDriven) == local_map_t::CELL_DRIVEN &&
                 int(ViewerMapCell::kObstacle) == local_map_t::CELL_OBSTACLE &&
                 int(ViewerMapCell::kPole) == local_map_t::CELL_POLE &&
-                int(ViewerMapCell::kHeard) == local_map_t::CELL_HEARD);
+                int(ViewerMapCell::kHeard) == local_map_t::CELL_HEARD &&
+                int(ViewerMapCell::kDrop) == local_map_t::CELL_DROP);
   local_map_t msg{};
   if (!decodeMessage(msg, data, size) || msg.num_x <= 0 || msg.num_y <= 0 || msg.num_cells != int(msg.num_x) * msg.num_y ||
       !(msg.resolution_m > 0) || !std::isfinite(msg.origin_x_m) || !std::isfinite(msg.origin_y_m) ||

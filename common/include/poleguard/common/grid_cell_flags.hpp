@@ -9,7 +9,9 @@ enum CellFlag : std::uint8_t {
   kCellObstacle = 1,
   kCellPole = 2,
   kCellFloor = 4,
+  kCellDrop = 8,
 };
-inline constexpr std::uint8_t kCellOccupied = kCellObstacle | kCellPole;
+// What the robot must not drive into: an obstacle, an infinite pole, a drop.
+inline constexpr std::uint8_t kCellOccupied = kCellObstacle | kCellPole | kCellDrop;
 
 }  // namespace poleguard

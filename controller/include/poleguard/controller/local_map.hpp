@@ -39,8 +39,9 @@ enum class MapCell : std::uint8_t {
   kDriven = 2,    // the robot's own footprint has been over it
   kObstacle = 3,  // obstacle points seen in it
   kPole = 4,      // an infinite pole: floor next to invalid depth
+  kDrop = 6,      // a drop: points below the floor seen through it (5 is LOCAL_MAP's heard)
 };
-inline bool occupied(MapCell c) { return c == MapCell::kObstacle || c == MapCell::kPole; }
+inline bool occupied(MapCell c) { return c == MapCell::kObstacle || c == MapCell::kPole || c == MapCell::kDrop; }
 
 struct LocalMapParams {
   double resolution_m = 0.05;

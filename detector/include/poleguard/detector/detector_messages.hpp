@@ -11,7 +11,7 @@
 namespace poleguard {
 
 obstacle_grid_t gridToMessage(const FrameDetection& detection, std::int64_t utime, std::int64_t seq,
-                              int min_obstacle_points);
+                              int min_obstacle_points, int min_drop_points);
 depth_validity_t validityToMessage(const FrameDetection& detection, std::int64_t utime, std::int64_t seq);
 
 ground_plane_t planeToMessage(const Calibration& calibration);

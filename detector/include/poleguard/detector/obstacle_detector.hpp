@@ -57,6 +57,7 @@ struct DetectorParams {
   double min_depth_m = 0.3;             // readings nearer than this are treated as no reading
   double max_depth_m = 10.0;            // readings farther than this are treated as no reading
   int min_obstacle_points = 1;          // points a cell needs to count as an obstacle (paper: 1)
+  int min_drop_points = 2;              // below-floor points a cell needs to count as a drop
   bool infinite_poles = true;           // false: invalid depth raises no pole (for ablation tests)
   // Which unmasked invalid pixels are pole sources. 1: every one (the paper). 3: only the bottom row
   // of a 3 x 3 block of them, so that a specular object (a region of no reading) raises poles where
@@ -113,7 +114,8 @@ struct FrameDetection {
 };
 
 // One byte of CellFlag bits per cell (common/grid_cell_flags.hpp).
-std::vector<std::uint8_t> cellFlags(const FrameDetection& detection, int min_obstacle_points);
+// A drop: at least min_drop_points below-floor pixels whose rays cross the floor in the cell.
+std::vector<std::uint8_t> cellFlags(const FrameDetection& detection, int min_obstacle_points, int min_drop_points);
 
 namespace detector_kernels {
 struct FramePass;  // obstacle_detector.cpp: what the per-pixel passes read of the tables below

@@ -23,7 +23,7 @@ inline const cv::Vec3b kHeard{200, 60, 200};  // BGR purple: a sonar echo the ca
 }  // namespace viewer_colours
 
 // A LOCAL_MAP cell, by local_map_t's CELL_* values (viewer_main checks that they agree).
-enum class ViewerMapCell : std::uint8_t { kUnknown = 0, kFree = 1, kDriven = 2, kObstacle = 3, kPole = 4, kHeard = 5 };
+enum class ViewerMapCell : std::uint8_t { kUnknown = 0, kFree = 1, kDriven = 2, kObstacle = 3, kPole = 4, kHeard = 5, kDrop = 6 };
 
 // LOCAL_MAP's fields (local_map_t): a window in the odometry frame, the robot's pose in it.
 struct ViewerLocalMap {
