@@ -88,7 +88,7 @@ TEST_P(HandMadeImage, ClassesCellsPolesAndValidityAreTheHandWorkedOnes) {
   // (3,1) has no invalid neighbour and stays floor.
   const std::vector<C> expected = {
       C::kNoReading, C::kNoReading,  C::kPassUnder,  C::kPassUnder,
-      C::kPoleFloor, C::kObstacle,   C::kBelowFloor, C::kFloor,
+      C::kPoleFloor, C::kObstacle,   C::kDrop,       C::kFloor,
       C::kPoleFloor, C::kNoReading,  C::kPoleFloor,  C::kObstacle,
   };
   EXPECT_EQ(classes, expected);
@@ -108,10 +108,11 @@ TEST_P(HandMadeImage, ClassesCellsPolesAndValidityAreTheHandWorkedOnes) {
   EXPECT_EQ(d.count(cell(8, 18), C::kPoleFloor), 1u);
   // Floor (3,1): z 2 (measured 1.95), y -1.5 -> (16, 8).
   EXPECT_EQ(d.count(cell(16, 8), C::kFloor), 1u);
-  // Below-floor pixels go where their rays meet the floor, like floor ones (into the opening they look
-  // through): (2,1) z 2, y -0.5 -> (16, 16). Pass-under pixels are counted, not gridded.
-  EXPECT_EQ(d.count(cell(16, 16), C::kBelowFloor), 1u);
-  EXPECT_EQ(d.countOutsideGrid(C::kBelowFloor), 0u);
+  // (2,1), h -0.25 at depth 2.5, is deeper than the drop threshold (0.10 + 0.03 x 2.5 = 0.175): a drop
+  // point, gridded where its ray meets the floor like floor ones (into the opening it looks through):
+  // z 2, y -0.5 -> (16, 16). Pass-under pixels are counted, not gridded.
+  EXPECT_EQ(d.count(cell(16, 16), C::kDrop), 1u);
+  EXPECT_EQ(d.countOutsideGrid(C::kDrop), 0u);
   EXPECT_EQ(d.countOutsideGrid(C::kPassUnder), 2u);
 
   const auto flags = cellFlags(d, 1, 1);
@@ -151,9 +152,11 @@ DepthImage floorFrame(int width, int height, double f, const std::vector<std::pa
 // meets the floor at z_f = 20 / v) has an opening from 1.5 to 2.5 m ahead, its bottom 0.5 m lower.
 // Rows 9-13 (z_f 2.22, 2.0, 1.82, 1.67, 1.54) look through it: at the far wall (z = 2.5, while the
 // lower floor's z = 1.5 z_f is beyond it: rows 9-12) or at the lower floor (row 13, z 2.31). Their
-// heights, 1 - z v / 20: -0.125, -0.25, -0.375, -0.5, -0.5, all below -tau. Each goes where its ray
-// meets the floor, inside the opening: row 11 (z_f 1.818, x row 14 of the paper's grid) at
-// y = -(u - 2) 0.0909: columns 1 and 2 in cell (14, 20), column 3 in (14, 19).
+// heights, 1 - z v / 20: -0.125, -0.25, -0.375, -0.5, -0.5, all below -tau; against the drop
+// threshold, 0.10 + 0.03 z (0.175 at 2.5 m, 0.169 at 2.31 m), row 9 is below the floor but no drop,
+// rows 10-13 are drop points. Each goes where its ray meets the floor, inside the opening: row 11
+// (z_f 1.818, x row 14 of the paper's grid) at y = -(u - 2) 0.0909: columns 1 and 2 in cell
+// (14, 20), column 3 in (14, 19). Row 9 is counted outside the grid.
 TEST_P(HandMadeImage, PointsSeenThroughAnOpeningAreADropWhereTheirRaysCrossTheFloor) {
   DepthImage frame = floorFrame(5, 30, 20.0, {});
   for (int v = 9; v <= 13; ++v) {
@@ -167,15 +170,18 @@ TEST_P(HandMadeImage, PointsSeenThroughAnOpeningAreADropWhereTheirRaysCrossTheFl
   detector.detect(frame, d, &classes);
   for (int v = 8; v <= 14; ++v)
     for (int u = 0; u < 5; ++u)
-      EXPECT_EQ(classes[static_cast<std::size_t>(v) * 5 + u], v == 8 || v == 14 ? PixelClass::kFloor : PixelClass::kBelowFloor)
+      EXPECT_EQ(classes[static_cast<std::size_t>(v) * 5 + u], v == 8 || v == 14 ? PixelClass::kFloor
+                                                             : v == 9            ? PixelClass::kBelowFloor
+                                                                                 : PixelClass::kDrop)
           << u << ", " << v;
-  EXPECT_EQ(d.count(cell(14, 20), PixelClass::kBelowFloor), 2u);
-  EXPECT_EQ(d.count(cell(14, 19), PixelClass::kBelowFloor), 1u);
-  EXPECT_EQ(d.countOutsideGrid(PixelClass::kBelowFloor), 0u);
-  std::uint32_t below = 0;
-  for (int c = 0; c < d.num_cells; ++c) below += d.count(c, PixelClass::kBelowFloor);
-  EXPECT_EQ(below, 25u);
-  // Two below-floor points make a drop (the default); the opening's floor was not seen.
+  EXPECT_EQ(d.count(cell(14, 20), PixelClass::kDrop), 2u);
+  EXPECT_EQ(d.count(cell(14, 19), PixelClass::kDrop), 1u);
+  EXPECT_EQ(d.countOutsideGrid(PixelClass::kDrop), 0u);
+  EXPECT_EQ(d.countOutsideGrid(PixelClass::kBelowFloor), 5u);
+  std::uint32_t drops = 0;
+  for (int c = 0; c < d.num_cells; ++c) drops += d.count(c, PixelClass::kDrop);
+  EXPECT_EQ(drops, 20u);
+  // Two drop points make a drop (the default); the opening's floor was not seen.
   const auto flags = cellFlags(d, 1, 2);
   EXPECT_EQ(flags[cell(14, 20)], kCellDrop);
   EXPECT_EQ(flags[cell(14, 19)], 0);

@@ -40,6 +40,7 @@ FrameDetection detectObstaclesLiteral(const DepthImage& frame, const DetectorPar
       if (std::abs(height) <= params.floor_tolerance_m) classes[i] = PixelClass::kFloor;
       else if (height > params.max_obstacle_height_m) classes[i] = PixelClass::kPassUnder;
       else if (height > params.floor_tolerance_m) classes[i] = PixelClass::kObstacle;
+      else if (height < -(params.drop_depth_m + params.drop_depth_per_m * z)) classes[i] = PixelClass::kDrop;
       else classes[i] = PixelClass::kBelowFloor;
     }
 
@@ -76,8 +77,8 @@ FrameDetection detectObstaclesLiteral(const DepthImage& frame, const DetectorPar
   for (std::size_t i = 0; i < final_classes.size(); ++i) {
     const PixelClass c = final_classes[i];
     int cell = out.num_cells;
-    // Below-floor pixels go where floor pixels would: into the opening their rays cross the floor in.
-    const bool floor_like = c == PixelClass::kFloor || c == PixelClass::kPoleFloor || c == PixelClass::kBelowFloor;
+    // Drop points go where floor pixels would: into the opening their rays cross the floor in.
+    const bool floor_like = c == PixelClass::kFloor || c == PixelClass::kPoleFloor || c == PixelClass::kDrop;
     if (floor_like && floor_rule == FloorCellRule::kRayFloorIntersection) {
       const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
       const Eigen::Vector3d ray = deproject(u, v, 1.0, frame.intrinsics);

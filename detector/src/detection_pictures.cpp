@@ -23,6 +23,7 @@ cv::Mat classifiedDepthPicture(const DepthImage& frame, const std::vector<PixelC
         case PixelClass::kObstacle: colour = c::kObstacle; break;
         case PixelClass::kPassUnder: colour = cv::Vec3b(grey, grey, grey); break;
         case PixelClass::kBelowFloor: colour = c::kBelowFloor; break;
+        case PixelClass::kDrop: colour = c::kDropCell; break;
         case PixelClass::kPoleFloor: colour = c::kPole; break;
       }
       out.at<cv::Vec3b>(v, u) = colour;

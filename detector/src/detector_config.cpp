@@ -34,6 +34,9 @@ DetectorConfig loadDetectorConfig(ConfigReader r) {
     r.fail("max_obstacle_height_m", "must exceed floor_tolerance_m");
   readDepthRange(r, &d.min_depth_m, &d.max_depth_m);
   d.min_obstacle_points = r.getIntInRange("min_obstacle_points", d.min_obstacle_points, 1, 100000);
+  d.drop_depth_m = r.getInRange("drop_depth_m", d.drop_depth_m, 0.0, 5.0);
+  if (d.drop_depth_m < d.floor_tolerance_m) r.fail("drop_depth_m", "must be at least floor_tolerance_m");
+  d.drop_depth_per_m = r.getInRange("drop_depth_per_m", d.drop_depth_per_m, 0.0, 1.0);
   d.min_drop_points = r.getIntInRange("min_drop_points", d.min_drop_points, 1, 100000);
   d.infinite_poles = r.get<bool>("infinite_poles", d.infinite_poles);
   d.pole_min_block_px = r.getIntInRange("pole_min_block_px", d.pole_min_block_px, 1, 3);

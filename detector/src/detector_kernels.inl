@@ -88,7 +88,9 @@ inline void classifyRow(const FramePass& p, int v, RowPlanes planes, RowTotals& 
   const float* height_du_u = p.column_terms[Term::kHeightDu];
   const float* forward_du_u = p.column_terms[Term::kForwardDu];
   const float* left_du_u = p.column_terms[Term::kLeftDu];
-  const float* raw_b_u[3] = {p.column_terms[Term::kRawB0], p.column_terms[Term::kRawB1], p.column_terms[Term::kRawB2]};
+  constexpr int T = ObstacleDetector::kThresholds;
+  const float* raw_b_u[T] = {p.column_terms[Term::kRawB0], p.column_terms[Term::kRawB1], p.column_terms[Term::kRawB2],
+                             p.column_terms[Term::kRawB3]};
   const std::uint64_t* mask = p.mask_bits + static_cast<std::size_t>(v) * words;
   const f32 valid_min = splat(p.valid_min_sample), valid_max = splat(p.valid_max_sample);
   const f32 slope = splat(p.slope), inverse_offset = splat(p.inverse_offset), milli = splat(0.001f);
@@ -97,8 +99,9 @@ inline void classifyRow(const FramePass& p, int v, RowPlanes planes, RowTotals& 
   const f32 num_y_cells = splat(p.num_y_cells);
   const i32 outside = splat(p.outside_cell);
   // Raw: sign * s > a + b u for each threshold. Millimetres: s (n . ray) > limit.
-  f32 sign[3], a[3], limit[3];
-  for (int i = 0; i < 3; ++i) {
+  f32 sign[T], a[T], limit[T];
+  const f32 drop_ray_add = splat(p.drop_ray_add);
+  for (int i = 0; i < T; ++i) {
     if constexpr (kRaw) {
       sign[i] = splat(p.raw_sign[i]);
       a[i] = splat(p.raw_rows[v].a[i]);
@@ -113,7 +116,7 @@ inline void classifyRow(const FramePass& p, int v, RowPlanes planes, RowTotals& 
   // One pack of groups (kGroupsPerPack * N pixels from s_ptr) classified into bits, a class at a time
   // (which keeps few vectors live). Lanes past the width are cleared by the word's live bits.
   struct PackBits {
-    std::uint64_t valid, above_minus_tau, above_tau, above_tau_h;
+    std::uint64_t valid, above_minus_tau, above_tau, above_tau_h, above_drop;
   };
   // u: the pack's first pixel.
   auto classifyPack = [&](const std::uint16_t* s_ptr, int u) __attribute__((always_inline)) {
@@ -125,6 +128,10 @@ inline void classifyRow(const FramePass& p, int v, RowPlanes planes, RowTotals& 
     for (int g = 0; g < G; ++g) m[g] = maskAnd(geMask(sample[g], valid_min), leMask(sample[g], valid_max));
     bits.valid = packBits(m);
     if constexpr (kKind == SampleKind::kMillimetres) {
+      // The drop threshold first, while the samples are depths: s (n . ray + k) >= 1000 (theta - d).
+      for (int g = 0; g < G; ++g)
+        m[g] = geMask(sample[g] * (height0 + drop_ray_add + load<f32>(height_du_u + u + g * N)), limit[3]);
+      bits.above_drop = packBits(m);
       for (int g = 0; g < G; ++g) sample[g] = sample[g] * (height0 + load<f32>(height_du_u + u + g * N));  // 1000 (h - d)
       for (int g = 0; g < G; ++g) m[g] = geMask(sample[g], limit[0]);
       bits.above_minus_tau = packBits(m);
@@ -147,6 +154,8 @@ inline void classifyRow(const FramePass& p, int v, RowPlanes planes, RowTotals& 
       bits.above_tau = packBits(m);
       for (int g = 0; g < G; ++g) m[g] = gtMask(signed_sample(2, g), threshold(2, g));
       bits.above_tau_h = packBits(m);
+      for (int g = 0; g < G; ++g) m[g] = geMask(signed_sample(3, g), threshold(3, g));
+      bits.above_drop = packBits(m);
     }
     return bits;
   };
@@ -182,7 +191,7 @@ inline void classifyRow(const FramePass& p, int v, RowPlanes planes, RowTotals& 
       std::memcpy(padded, word_samples, static_cast<std::size_t>(width - 64 * k) * sizeof(std::uint16_t));
       word_samples = padded;
     }
-    std::uint64_t valid = 0, above_minus_tau = 0, above_tau = 0, above_tau_h = 0;
+    std::uint64_t valid = 0, above_minus_tau = 0, above_tau = 0, above_tau_h = 0, above_drop = 0;
     for (int pack = 0; pack < kGroupsPerWord / kGroupsPerPack; ++pack) {
       const int offset = pack * kGroupsPerPack * N;
       const PackBits bits = classifyPack(word_samples + offset, 64 * k + offset);
@@ -190,17 +199,20 @@ inline void classifyRow(const FramePass& p, int v, RowPlanes planes, RowTotals& 
       above_minus_tau |= bits.above_minus_tau << offset;
       above_tau |= bits.above_tau << offset;
       above_tau_h |= bits.above_tau_h << offset;
+      above_drop |= bits.above_drop << offset;
     }
     valid &= p.live_bits[k];
     planes.valid[k] = valid;
     planes.above_minus_tau[k] = above_minus_tau & valid;
     planes.above_tau[k] = above_tau & valid;
     planes.above_tau_h[k] = above_tau_h & valid;
+    planes.above_drop[k] = above_drop & valid;
     const std::uint64_t invalid = ~valid & p.live_bits[k];
     planes.unmasked_invalid[k] = invalid & ~mask[k];
     sum.no_reading += popcount(invalid & ~mask[k]);
     sum.no_reading_masked += popcount(invalid & mask[k]);
     sum.pass_under += popcount(above_tau_h & valid);
+    sum.below_floor += popcount(valid & ~above_minus_tau & above_drop);  // not deep enough to be a drop
     // Obstacles are a minority of pixels, in few groups: those are projected one group at a time.
     std::uint64_t obstacles = valid & above_tau & ~above_tau_h;
     constexpr std::uint64_t kGroupLanes = (std::uint64_t{1} << N) - 1;
@@ -282,10 +294,10 @@ inline void finishRow(const FramePass& p, int v, const RowPlanes& above, const R
       any_pole |= poles;
     }
   }
-  // Below-floor pixels go where their rays cross the floor too: into the opening they look through.
+  // Drop points go where their rays cross the floor too: into the opening they look through.
   std::uint64_t* below_floor = p.below_floor_bits;
   std::uint64_t any_below = 0;
-  for (int k = 0; k < words; ++k) any_below |= below_floor[k] = row.valid[k] & ~row.above_minus_tau[k];
+  for (int k = 0; k < words; ++k) any_below |= below_floor[k] = row.valid[k] & ~row.above_drop[k];
   if (any_floor == 0 && any_below == 0) return;
   const std::uint64_t* run_starts = p.floor_run_starts + static_cast<std::size_t>(v) * words;
   const std::int32_t* run_of_word = p.floor_run_of_word + static_cast<std::size_t>(v) * words;
@@ -306,7 +318,7 @@ inline void finishRow(const FramePass& p, int v, const RowPlanes& above, const R
       counts[keys[run] + int(c)] += popcount(rest);
     }
   };
-  if (any_below != 0) countInRuns(below_floor, PixelClass::kBelowFloor);
+  if (any_below != 0) countInRuns(below_floor, PixelClass::kDrop);
   if (any_floor == 0) return;
   // Every floor-like pixel is counted as floor; the few poles are then moved one by one.
   countInRuns(floor, PixelClass::kFloor);
@@ -332,6 +344,7 @@ inline void writeClasses(const FramePass& p, int v, const RowPlanes& row, std::u
     const std::uint64_t bit = std::uint64_t{1} << (u & 63);
     PixelClass c;
     if (!(row.valid[k] & bit)) c = (mask[k] & bit) ? PixelClass::kNoReadingMasked : PixelClass::kNoReading;
+    else if (!(row.above_drop[k] & bit)) c = PixelClass::kDrop;
     else if (!(row.above_minus_tau[k] & bit)) c = PixelClass::kBelowFloor;
     else if (!(row.above_tau[k] & bit)) c = (p.pole_bits[k] & bit) ? PixelClass::kPoleFloor : PixelClass::kFloor;
     else if (!(row.above_tau_h[k] & bit)) c = PixelClass::kObstacle;
@@ -344,7 +357,7 @@ inline void runFramePass(const FramePass& p) {
   const int height = p.height;
   auto planes = [&](int v) __attribute__((always_inline)) { return p.planes[v % 3]; };
   RowTotals totals{};
-  const bool one_sign = p.raw_sign[0] == p.raw_sign[1] && p.raw_sign[1] == p.raw_sign[2];
+  const bool one_sign = p.raw_sign[0] == p.raw_sign[1] && p.raw_sign[1] == p.raw_sign[2] && p.raw_sign[2] == p.raw_sign[3];
   for (int v = 0; v <= height; ++v) {
     if (v < height) {
       if (!p.raw) classifyRow<SampleKind::kMillimetres>(p, v, planes(v), totals);
@@ -361,4 +374,5 @@ inline void runFramePass(const FramePass& p) {
   outside[int(PixelClass::kNoReading)] += static_cast<std::uint32_t>(totals.no_reading);
   outside[int(PixelClass::kNoReadingMasked)] += static_cast<std::uint32_t>(totals.no_reading_masked);
   outside[int(PixelClass::kPassUnder)] += static_cast<std::uint32_t>(totals.pass_under);
+  outside[int(PixelClass::kBelowFloor)] += static_cast<std::uint32_t>(totals.below_floor);
 }

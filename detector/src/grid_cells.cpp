@@ -32,7 +32,7 @@ std::vector<std::uint8_t> cellFlags(const FrameDetection& d, int min_obstacle_po
     std::uint8_t f = 0;
     if (d.count(cell, PixelClass::kObstacle) >= threshold) f |= kCellObstacle;
     if (d.count(cell, PixelClass::kPoleFloor) > 0) f |= kCellPole;
-    if (d.count(cell, PixelClass::kBelowFloor) >= drop_threshold) f |= kCellDrop;
+    if (d.count(cell, PixelClass::kDrop) >= drop_threshold) f |= kCellDrop;
     if (d.count(cell, PixelClass::kFloor) + d.count(cell, PixelClass::kPoleFloor) > 0) f |= kCellFloor;
     flags[cell] = f;
   }

@@ -17,7 +17,7 @@
 namespace poleguard {
 
 namespace {
-constexpr int kBitPlanesPerRow = 7;  // the pointers of detector_kernels::RowPlanes
+constexpr int kBitPlanesPerRow = 8;  // the pointers of detector_kernels::RowPlanes
 constexpr int kPlaneRows = 4;        // three rows v % 3 and the edge row
 
 // The work space planes_: kPlaneRows x kBitPlanesPerRow planes, each a row's words with a zero word
@@ -70,21 +70,25 @@ void ObstacleDetector::prepareEncoding(const DepthEncoding& encoding) {
   if (num_valid > 0 && num_valid != valid_samples_.second - valid_samples_.first + 1)
     throw std::invalid_argument("the depth encoding's valid samples are not one range");
 
-  // Thresholds on height: -tau (at or above), tau and tau_h (above).
-  const double theta[3] = {-params_.floor_tolerance_m, params_.floor_tolerance_m, params_.max_obstacle_height_m};
+  // Thresholds on height: -tau (at or above), tau and tau_h (above), and -drop (at or above), which
+  // is -drop_depth - drop_depth_per_m z: z (n . ray) + d >= theta - k z <=> z (n . ray + k) + d >= theta,
+  // the same test with k added to n . ray.
+  const double theta[kThresholds] = {-params_.floor_tolerance_m, params_.floor_tolerance_m,
+                                     params_.max_obstacle_height_m, -params_.drop_depth_m};
+  const double ray_add[kThresholds] = {0.0, 0.0, 0.0, params_.drop_depth_per_m};
   const double d = plane_.offset;
-  for (int i = 0; i < 3; ++i) millimetre_limit_[i] = static_cast<float>(1000.0 * (theta[i] - d));
+  for (int i = 0; i < kThresholds; ++i) millimetre_limit_[i] = static_cast<float>(1000.0 * (theta[i] - d));
   // Raw: above theta <=> n . ray + (d - theta) (slope s + offset) > 0 <=> K s + C > 0 with
   // K = (d - theta) slope and C = n . ray + (d - theta) offset, linear in u along a row. Divided by
   // |K| (when not 0): sign(K) s > -C / |K| = a + b u.
   // b does not depend on the row: it is a column term.
   raw_rows_.resize(rows_.size());
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < kThresholds; ++i) {
     const double k = (d - theta[i]) * encoding.raw_inverse_depth_slope;
     raw_sign_[i] = k > 0 ? 1.0f : k < 0 ? -1.0f : 0.0f;
     const double scale = k != 0 ? std::abs(k) : 1.0;
     for (std::size_t v = 0; v < rows_.size(); ++v) {
-      const double c0 = rows_[v].height0 + (d - theta[i]) * encoding.raw_inverse_depth_offset;
+      const double c0 = rows_[v].height0 + ray_add[i] + (d - theta[i]) * encoding.raw_inverse_depth_offset;
       raw_rows_[v].a[i] = static_cast<float>(-c0 / scale);
     }
     fillColumnTerm(static_cast<ColumnTerm>(kRawB0 + i), static_cast<float>(-height_du_ / scale));
@@ -192,13 +196,14 @@ struct RowPlanes {
   std::uint64_t* unmasked_invalid;  // no reading, outside the calibration mask
   std::uint64_t* invalid_two_rows;  // unmasked invalid here and in the row above
   std::uint64_t* pole_source;       // unmasked invalid pixels that raise poles (DetectorParams::pole_min_block_px)
+  std::uint64_t* above_drop;        // h >= -(drop_depth + drop_depth_per_m z)
   std::uint64_t* any_pole_source;   // one word: not 0 when pole_source has a bit set
 };
 static_assert(sizeof(RowPlanes) == (kBitPlanesPerRow + 1) * sizeof(std::uint64_t*));
 
 // Pixels counted in the cell outside the grid, summed over a frame.
 struct RowTotals {
-  std::int64_t no_reading, no_reading_masked, pass_under;
+  std::int64_t no_reading, no_reading_masked, pass_under, below_floor;
 };
 
 
@@ -211,9 +216,10 @@ struct FramePass {
   bool raw;
   float slope, inverse_offset;  // raw 11-bit: 1/z = slope * raw + inverse_offset
   float valid_min_sample, valid_max_sample;  // samples with depth in [min_depth, max_depth]
-  float raw_sign[3];                                  // raw: per threshold, -1, 0 or 1
+  float raw_sign[ObstacleDetector::kThresholds];       // raw: per threshold, -1, 0 or 1
   const ObstacleDetector::RawRowThresholds* raw_rows;  // raw: per row
-  float millimetre_limit[3];                          // millimetres: 1000 (theta - d) per threshold
+  float millimetre_limit[ObstacleDetector::kThresholds];  // millimetres: 1000 (theta - d) per threshold
+  float drop_ray_add;                                 // millimetres: k of the drop threshold (n . ray + k)
   const ObstacleDetector::RowCoefficients* rows;
   const float* column_terms[kNumColumnTerms];  // see ObstacleDetector::ColumnTerm
   const std::uint64_t* mask_bits;     // calibration mask, 1 = masked, `words` a row
@@ -423,10 +429,11 @@ void ObstacleDetector::detect(const DepthImage& frame, FrameDetection& out, std:
   pass.inverse_offset = frame.encoding.raw_inverse_depth_offset;
   pass.valid_min_sample = static_cast<float>(valid_samples_.first);
   pass.valid_max_sample = static_cast<float>(valid_samples_.second);
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < kThresholds; ++i) {
     pass.raw_sign[i] = raw_sign_[i];
     pass.millimetre_limit[i] = millimetre_limit_[i];
   }
+  pass.drop_ray_add = static_cast<float>(params_.drop_depth_per_m);
   pass.raw_rows = raw_rows_.data();
   pass.words = words_;
   pass.rows = rows_.data();
@@ -447,7 +454,7 @@ void ObstacleDetector::detect(const DepthImage& frame, FrameDetection& out, std:
   const PlaneLayout layout = planeLayout(words_);
   auto planes_of = [&](int row) {
     auto plane = [&](int i) { return planes_.data() + layout.plane(row, i); };
-    return detector_kernels::RowPlanes{plane(0), plane(1), plane(2), plane(3), plane(4), plane(5), plane(6),
+    return detector_kernels::RowPlanes{plane(0), plane(1), plane(2), plane(3), plane(4), plane(5), plane(6), plane(7),
                                        planes_.data() + layout.anyPoleSource(row)};
   };
   for (int row = 0; row < 3; ++row) pass.planes[row] = planes_of(row);

@@ -46,8 +46,9 @@ enum class PixelClass : std::uint8_t {
   kFloor = 2,            // |h| <= tau
   kObstacle = 3,         // tau < h <= tau_h
   kPassUnder = 4,        // h > tau_h: the robot passes under it
-  kBelowFloor = 5,       // h < -tau
+  kBelowFloor = 5,       // -drop < h < -tau (drop: drop_depth_m + drop_depth_per_m * depth)
   kPoleFloor = 6,        // floor pixel with a pole source among its 8 neighbours: an infinite pole
+  kDrop = 7,             // h < -drop: seen through an opening in the floor, gridded where its ray crosses the floor
 };
 inline constexpr int kNumPixelClassSlots = 8;
 
@@ -57,7 +58,11 @@ struct DetectorParams {
   double min_depth_m = 0.3;             // readings nearer than this are treated as no reading
   double max_depth_m = 10.0;            // readings farther than this are treated as no reading
   int min_obstacle_points = 1;          // points a cell needs to count as an obstacle (paper: 1)
-  int min_drop_points = 2;              // below-floor points a cell needs to count as a drop
+  // A drop point lies deeper below the floor than drop_depth_m plus drop_depth_per_m times its depth:
+  // beyond what a calibration's tilt and the sensor's noise put there at that range.
+  double drop_depth_m = 0.10;
+  double drop_depth_per_m = 0.03;
+  int min_drop_points = 2;              // drop points a cell needs to count as a drop
   bool infinite_poles = true;           // false: invalid depth raises no pole (for ablation tests)
   // Which unmasked invalid pixels are pole sources. 1: every one (the paper). 3: only the bottom row
   // of a 3 x 3 block of them, so that a specular object (a region of no reading) raises poles where
@@ -114,7 +119,7 @@ struct FrameDetection {
 };
 
 // One byte of CellFlag bits per cell (common/grid_cell_flags.hpp).
-// A drop: at least min_drop_points below-floor pixels whose rays cross the floor in the cell.
+// A drop: at least min_drop_points drop points whose rays cross the floor in the cell.
 std::vector<std::uint8_t> cellFlags(const FrameDetection& detection, int min_obstacle_points, int min_drop_points);
 
 namespace detector_kernels {
@@ -145,6 +150,7 @@ class ObstacleDetector {
   void setVectorPath(VectorPath path);
 
   static constexpr int kMaxLanes = 16;
+  static constexpr int kThresholds = 4;  // heights a pixel is compared with: -tau, tau, tau_h, -drop
 
  private:
   friend struct detector_kernels::FramePass;
@@ -157,11 +163,12 @@ class ObstacleDetector {
   };
   // Per column u, each coefficient times u as the hot loop would compute it (float(coefficient * u)),
   // padded with zeros to whole 64-pixel words and kMaxLanes beyond.
-  enum ColumnTerm { kHeightDu, kForwardDu, kLeftDu, kRawB0, kRawB1, kRawB2, kNumColumnTerms };
-  // Raw samples: per row and height threshold i (-tau, tau, tau_h), a pixel is above it when
-  // sign * sample > a[i] + b_i * u (see prepareEncoding; b_i * u is the column term kRawB0 + i).
+  enum ColumnTerm { kHeightDu, kForwardDu, kLeftDu, kRawB0, kRawB1, kRawB2, kRawB3, kNumColumnTerms };
+  // Raw samples: per row and height threshold i (-tau, tau, tau_h, and -drop, which grows with depth),
+  // a pixel is above it when sign * sample > a[i] + b_i * u (see prepareEncoding; b_i * u is the
+  // column term kRawB0 + i).
   struct RawRowThresholds {
-    float a[3];
+    float a[kThresholds];
   };
 
   void prepare(const DepthImage& frame);
@@ -182,8 +189,8 @@ class ObstacleDetector {
   // Tables valid for prepared_encoding_ (and the above).
   std::optional<DepthEncoding> prepared_encoding_;
   std::pair<int, int> valid_samples_{1, 0};
-  float raw_sign_[3] = {};
-  float millimetre_limit_[3] = {};
+  float raw_sign_[kThresholds] = {};
+  float millimetre_limit_[kThresholds] = {};
   std::vector<RawRowThresholds> raw_rows_;
   std::vector<float> column_terms_;  // kNumColumnTerms tables of column_stride_ floats
   std::size_t column_stride_ = 0;
