@@ -199,10 +199,20 @@ void LocalMap::markFootprint(const Pose2& centre, std::int64_t now_us) {
     }
 }
 
+const GridView& LocalMap::evidenceOf(const GridView& grid, GridView& scratch) const {
+  const bool last = grid.cells == evidence_from_ && grid.num_x == evidence_.num_x && grid.num_y == evidence_.num_y &&
+                    grid.cell_size_m == evidence_.cell_size_m && grid.x_min_m == evidence_.x_min_m &&
+                    grid.y_min_m == evidence_.y_min_m;
+  if (last) return evidence_;
+  scratch = withoutFloorBehindObstacles(grid, params_.floor_behind_obstacle_share);
+  return scratch;
+}
+
 GridView LocalMap::withRemembered(GridView grid, const Pose2& centre) const {
   if (!started_) return grid;
   const GridPlacement placed(grid, centre, footprint_.centre_behind_origin_m, params_.resolution_m);
-  const GridView evidence = withoutFloorBehindObstacles(grid, params_.floor_behind_obstacle_share);
+  GridView scratch;
+  const GridView& evidence = evidenceOf(grid, scratch);
   for (int ix = 0; ix < grid.num_x; ++ix)
     for (int iy = 0; iy < grid.num_y; ++iy) {
       std::uint8_t& flags = grid.cells[grid.index(ix, iy)];
@@ -219,7 +229,9 @@ GridView LocalMap::withRemembered(GridView grid, const Pose2& centre) const {
 
 void LocalMap::update(const GridView& seen_grid, const Pose2& centre, bool blind) {
   recentre(centre);
-  const GridView grid = withoutFloorBehindObstacles(seen_grid, params_.floor_behind_obstacle_share);
+  evidence_ = withoutFloorBehindObstacles(seen_grid, params_.floor_behind_obstacle_share);
+  evidence_from_ = seen_grid.cells;
+  const GridView& grid = evidence_;
   const bool first_frame = !started_;
   if (!started_) {
     started_ = true;

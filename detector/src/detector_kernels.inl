@@ -206,7 +206,7 @@ inline void classifyRow(const FramePass& p, int v, RowPlanes planes, RowTotals& 
     planes.above_minus_tau[k] = above_minus_tau & valid;
     planes.above_tau[k] = above_tau & valid;
     planes.above_tau_h[k] = above_tau_h & valid;
-    planes.above_drop[k] = above_drop & valid;
+    planes.drop[k] = valid & ~above_drop;
     const std::uint64_t invalid = ~valid & p.live_bits[k];
     planes.unmasked_invalid[k] = invalid & ~mask[k];
     sum.no_reading += popcount(invalid & ~mask[k]);
@@ -295,10 +295,9 @@ inline void finishRow(const FramePass& p, int v, const RowPlanes& above, const R
     }
   }
   // Drop points go where their rays cross the floor too: into the opening they look through.
-  std::uint64_t* below_floor = p.below_floor_bits;
-  std::uint64_t any_below = 0;
-  for (int k = 0; k < words; ++k) any_below |= below_floor[k] = row.valid[k] & ~row.above_drop[k];
-  if (any_floor == 0 && any_below == 0) return;
+  std::uint64_t any_drop = 0;
+  for (int k = 0; k < words; ++k) any_drop |= row.drop[k];
+  if (any_floor == 0 && any_drop == 0) return;
   const std::uint64_t* run_starts = p.floor_run_starts + static_cast<std::size_t>(v) * words;
   const std::int32_t* run_of_word = p.floor_run_of_word + static_cast<std::size_t>(v) * words;
   const std::int32_t* keys = p.floor_run_keys;
@@ -318,7 +317,7 @@ inline void finishRow(const FramePass& p, int v, const RowPlanes& above, const R
       counts[keys[run] + int(c)] += popcount(rest);
     }
   };
-  if (any_below != 0) countInRuns(below_floor, PixelClass::kDrop);
+  if (any_drop != 0) countInRuns(row.drop, PixelClass::kDrop);
   if (any_floor == 0) return;
   // Every floor-like pixel is counted as floor; the few poles are then moved one by one.
   countInRuns(floor, PixelClass::kFloor);
@@ -344,7 +343,7 @@ inline void writeClasses(const FramePass& p, int v, const RowPlanes& row, std::u
     const std::uint64_t bit = std::uint64_t{1} << (u & 63);
     PixelClass c;
     if (!(row.valid[k] & bit)) c = (mask[k] & bit) ? PixelClass::kNoReadingMasked : PixelClass::kNoReading;
-    else if (!(row.above_drop[k] & bit)) c = PixelClass::kDrop;
+    else if (row.drop[k] & bit) c = PixelClass::kDrop;
     else if (!(row.above_minus_tau[k] & bit)) c = PixelClass::kBelowFloor;
     else if (!(row.above_tau[k] & bit)) c = (p.pole_bits[k] & bit) ? PixelClass::kPoleFloor : PixelClass::kFloor;
     else if (!(row.above_tau_h[k] & bit)) c = PixelClass::kObstacle;

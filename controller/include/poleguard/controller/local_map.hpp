@@ -184,6 +184,11 @@ class LocalMap {
   std::vector<MoverSighting> sightings_;
   void noteSightings(const std::vector<std::size_t>& arrivals, std::int64_t now_us);
   void markMoverReach(const Pose2& centre, std::int64_t now_us);
+  // The last update's grid as floor evidence (withoutFloorBehindObstacles), and the cells it came
+  // from: withRemembered, given the same grid just after, takes it instead of working it out again.
+  GridView evidence_;
+  std::vector<std::uint8_t> evidence_from_;
+  const GridView& evidenceOf(const GridView& grid, GridView& scratch) const;
   std::uint32_t frame_ = 0;
   long origin_i_ = 0, origin_j_ = 0;  // the window's lower corner, in cells from the odometry origin
   bool started_ = false;
