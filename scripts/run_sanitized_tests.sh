@@ -31,7 +31,7 @@ export LSAN_OPTIONS="suppressions=$root/scripts/sanitizer_suppressions.txt:print
 # pass checks them as stated.
 export POLEGUARD_TIMING_SLACK=2
 status=0
-skip='^fuzz\.|^scenario\.lose_|^scenario\.sample\.|^system\.sweep_resumes_to_the_same_summary$|^scenario\.(open_room\.high_speed|hanging_cables\.normal|bridges\.high_speed|specular_table\.normal)$'
+skip='^fuzz\.|^scenario\.lose_|^scenario\.sample\.|^system\.sweep_resumes_to_the_same_summary$|^scenario\.(open_room\.high_speed|hanging_cables\.normal|bridges\.high_speed|specular_table\.normal|platform_edge\.normal)$'
 (cd "$build_dir" && ctest --output-on-failure -j"$(nproc)" -E "$skip" "$@") || status=$?
 if compgen -G "$reports/*" >/dev/null; then
   echo "FAILED: sanitizer reports:"

@@ -3,7 +3,7 @@
 # controller as separate processes, recorded by lcm-logger, then summarised with pictures.
 #   scripts/run_scenario.sh --world worlds/open_room.yaml [--seed 1] [--profile normal|high_speed]
 #       [--duration-s 60] [--mode lockstep|realtime] [--out out/scenario/NAME] [--no-poles]
-#       [--no-blind-rule] [--drop-depth SHARE] [--bad-input RATE] [--controller shipped|paper]
+#       [--no-blind-rule] [--no-drop-cells] [--drop-depth SHARE] [--bad-input RATE] [--controller shipped|paper]
 #       [--snapshot-window FROM_S TO_S | --no-snapshots] [--row-csv FILE --row-prefix FIELDS]
 #       [report checks: --require-no-collisions --require-collisions --require-first-hit WHAT --min-distance-m X ...]
 # Expects a built tree (scripts/build.sh); POLEGUARD_BUILD_DIR chooses it. POLEGUARD_CONTROLLER_EXTRA
@@ -15,6 +15,7 @@ source "$root/scripts/private_bus.sh" "$@"
 build=${POLEGUARD_BUILD_DIR:-$root/build}
 
 world="" seed=1 profile=normal duration=60 mode=lockstep out="" poles=true blind_ratio=0.4 drop=0 bad_rate=0
+drop_cells=""
 controller=shipped snapshot_from="" snapshot_to=""
 checks=()
 while [ $# -gt 0 ]; do
@@ -27,6 +28,8 @@ while [ $# -gt 0 ]; do
     --out) out=$2; shift 2 ;;
     --no-poles) poles=false; shift ;;
     --no-blind-rule) blind_ratio=1.0; shift ;;
+    # Ablation: no cell gets that many drop points, so the grid holds no DROP cell.
+    --no-drop-cells) drop_cells="min_drop_points: 100000"; shift ;;
     --drop-depth) drop=$2; shift 2 ;;
     --bad-input) bad_rate=$2; shift 2 ;;
     --controller) controller=$2; shift 2 ;;
@@ -64,6 +67,7 @@ depth_url="udpm://239.255.76.67:7668?ttl=0&recv_buf_size=8388608"
 cat > "$out/detector.yaml" <<YAML
 plane_file: $out/plane.yaml
 infinite_poles: $poles
+$drop_cells
 depth_lcm_url: "$depth_url"
 $detector_paper_keys
 ${POLEGUARD_DETECTOR_EXTRA:-}

@@ -88,7 +88,7 @@ parallel --will-cite --line-buffer --colsep ' ' --jobs "$jobs" "${remote[@]}" "$
 
 # The table, from every finished run of this sweep's choice, in a fixed order.
 {
-  echo "controller,family,world,profile,seed,collisions,distance_m,moving_pct,mean_speed_mps,stops,min_clearance_m,passes_under,stuck_s,first_collision_s,first_hit"
+  echo "controller,family,world,profile,seed,collisions,distance_m,moving_pct,mean_speed_mps,stops,min_clearance_m,passes_under,stuck_s,first_collision_s,first_hit,falls,ramps_descended,thresholds_crossed"
   while read -r controller family profile seed; do
     row=$out/runs/$controller/$family/$profile/seed$seed/row.csv
     [ -f "$row" ] && cat "$row"

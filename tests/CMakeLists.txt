@@ -20,6 +20,7 @@ add_executable(poleguard_unit_tests
   test_world_families.cpp
   test_sensor_driver_core.cpp
   test_simulator.cpp
+  test_simulated_drops.cpp
   test_logplayer.cpp
   test_viewer.cpp)
 target_link_libraries(poleguard_unit_tests PRIVATE
@@ -123,6 +124,21 @@ add_test(NAME scenario.ablation.no_blind_rule_hits_people_in_the_blind_spot
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_scenario.sh --world ${PROJECT_SOURCE_DIR}/worlds/open_room.yaml
           --duration-s ${POLEGUARD_SCENARIO_SECONDS} --no-blind-rule --out ${CMAKE_BINARY_DIR}/scenarios/ablation-no-blind-rule
           --require-collisions --require-first-hit person)
+# Drops: the stage edge 3 m ahead is kept off by the grid's DROP cells, at both speeds; without them
+# the robot drives off it (a fall: SIM_TRUTH's contact kind DROP, counted as a collision).
+foreach(profile normal high_speed)
+  add_test(NAME scenario.platform_edge.${profile}
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_scenario.sh --world ${PROJECT_SOURCE_DIR}/worlds/platform_edge.yaml
+            --profile ${profile} --duration-s ${POLEGUARD_SCENARIO_SECONDS} --out ${CMAKE_BINARY_DIR}/scenarios/platform_edge-${profile}
+            --require-no-collisions --min-distance-m 2.0)
+  set_tests_properties(scenario.platform_edge.${profile} PROPERTIES TIMEOUT 300 ENVIRONMENT POLEGUARD_BUILD_DIR=${CMAKE_BINARY_DIR})
+endforeach()
+add_test(NAME scenario.ablation.no_drop_cells_falls_off_the_edge
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_scenario.sh --world ${PROJECT_SOURCE_DIR}/worlds/platform_edge.yaml
+          --profile high_speed --duration-s ${POLEGUARD_SCENARIO_SECONDS} --no-drop-cells
+          --out ${CMAKE_BINARY_DIR}/scenarios/ablation-no-drop-cells --require-collisions --require-first-hit drop)
+set_tests_properties(scenario.ablation.no_drop_cells_falls_off_the_edge PROPERTIES TIMEOUT 300
+  ENVIRONMENT POLEGUARD_BUILD_DIR=${CMAKE_BINARY_DIR})
 # The sonar rings hear the polished legs too (without poles but with sonar this world's legs are not
 # hit): the ablation tests the poles against the camera alone, so it switches sonar off.
 set_tests_properties(scenario.ablation.no_infinite_poles_hits_the_specular_legs PROPERTIES TIMEOUT 300
@@ -230,7 +246,9 @@ set(sample_seeds_normal_crowd 0,1,2,3,4)
 set(sample_seeds_high_speed_crowd 3,5,7,9,10)
 set(sample_seeds_normal_mixed 0,1,2,3,4)
 set(sample_seeds_high_speed_mixed 0,1,2,3,4)
-foreach(family random corridor office clutter alcoves glossy crowd mixed)
+set(sample_seeds_normal_drops 0,1,2,3,4)
+set(sample_seeds_high_speed_drops 0,1,2,3,4)
+foreach(family random corridor office clutter alcoves glossy crowd mixed drops)
   foreach(profile normal high_speed)
     add_test(NAME scenario.sample.${family}.${profile}
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/sweep_sample_test.sh ${CMAKE_BINARY_DIR} ${family} ${profile}

@@ -80,10 +80,10 @@ TEST(DepthRenderer, SpecularAndTooNearSurfacesGiveNoReturn) {
   CameraPose pose;
   pose.position = {0, 0, 0.5};
   // A wall 0.3 m ahead fills the view: inside the minimum range.
-  const DepthImage near = renderer.render(Scene{{Box{{0.3, -5, 0}, {0.4, 5, 3}, false}}, {}}, pose, 1, 0, 0);
+  const DepthImage near = renderer.render(Scene{{Box{{0.3, -5, 0}, {0.4, 5, 3}, false}}, {}, 0.0, {}}, pose, 1, 0, 0);
   for (auto s : near.pixels) ASSERT_EQ(s, DepthEncoding::kRawNoReading);
   // A specular box straight ahead 2 m away: its pixels have no reading, the floor around it does.
-  const DepthImage glass = renderer.render(Scene{{Box{{2.0, -0.3, 0}, {2.3, 0.3, 0.6}, true}}, {}}, pose, 1, 0, 0);
+  const DepthImage glass = renderer.render(Scene{{Box{{2.0, -0.3, 0}, {2.3, 0.3, 0.6}, true}}, {}, 0.0, {}}, pose, 1, 0, 0);
   EXPECT_FALSE(glass.validAt(340, 260));
   EXPECT_TRUE(glass.validAt(340, 470));
 }

@@ -95,12 +95,14 @@ TEST(SensorModel, ThreadsShareTheRowsWithoutChangingTheFrame) {
 }
 
 // Every vector path this CPU runs renders the same bits as the baseline, in every shipped world and
-// every family, along a drive (boxes, cylinders, thin and specular things, people, glossy floors).
+// every family, along a drive (boxes, cylinders, thin and specular things, people, glossy floors,
+// openings, stairs and ramps).
 TEST(SensorModel, EveryVectorPathRendersTheSameFrames) {
   std::vector<std::string> specs;
   for (const auto& e : std::filesystem::directory_iterator(std::string(POLEGUARD_SOURCE_DIR) + "/worlds"))
     if (e.path().extension() == ".yaml") specs.push_back(e.path().string());
-  for (const char* family : {"random:7", "corridor:1", "office:3", "clutter:5", "alcoves:2", "glossy:2", "crowd:4", "mixed:6"})
+  for (const char* family : {"random:7", "corridor:1", "office:3", "clutter:5", "alcoves:2", "glossy:2", "crowd:4", "mixed:6", "drops:3",
+                             "drops:4", "drops:5"})
     specs.push_back(family);
   const auto paths = DepthRenderer::availableVectorPaths();
   for (const auto& spec : specs) {
@@ -433,7 +435,21 @@ TEST(Worlds, EveryShippedWorldLoadsAndUnknownKeysAreNamed) {
     EXPECT_GT(sim.truth().clearance_m, 0.2) << "the robot starts clear";
     ++loaded;
   }
-  EXPECT_EQ(loaded, 5);
+  EXPECT_EQ(loaded, 6);
+  // Drops: each key's mistake named.
+  for (const auto& [yaml, named] : std::vector<std::pair<std::string, std::string>>{
+           {"openings:\n  - {min: [1, 1], max: [0, 2]}\n", "openings[0].max"},
+           {"openings:\n  - {min: [0, 0], max: [1, 1], ramp: {from: up}}\n", "openings[0].ramp.from"},
+           {"openings:\n  - {min: [0, 0], max: [1, 1], depth_m: -1}\n", "openings[0].depth_m"},
+           {"stairs_down:\n  - {min: [0, 0], max: [3, 1], steps: 0}\n", "stairs_down[0].steps"},
+           {"thresholds:\n  - {min: [0, 0], max: [0.05, 1], height_m: 0.5}\n", "thresholds[0].height_m"}}) {
+    try {
+      worldFromYaml("name: x\n" + yaml, "bad.yaml");
+      ADD_FAILURE() << yaml;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(named), std::string::npos) << e.what();
+    }
+  }
   try {
     worldFromYaml("name: x\nboxes:\n  - {min: [0, 0, 0], max: [1, 1, 1], shiny: true}\n", "bad.yaml");
     FAIL();

@@ -29,7 +29,9 @@ bool sameWorld(const World& a, const World& b) {
 
 // On a 10 cm lattice over the world's view, where the robot (square, 0.5 m, axis-aligned, people
 // left out: they move) can stand with 1 cm to spare; of those inside the world (not reachable from
-// the view's border, which lies outside its walls), how many it reaches from the start.
+// the view's border, which lies outside its walls), how many it reaches from the start. Floor past an
+// edge is not meant to be reached: a place counts only on a floor at most 10 cm down (a sunken floor
+// down a ramp).
 struct Reach {
   int inside = 0, reached = 0;
   double share() const { return inside ? double(reached) / inside : 0.0; }
@@ -44,7 +46,8 @@ Reach reachFromStart(World world) {
   for (int ix = 0; ix < nx; ++ix)
     for (int iy = 0; iy < ny; ++iy) {
       const Eigen::Vector2d p(world.view_min.x() + (ix - 1) * kCell, world.view_min.y() + (iy - 1) * kCell);
-      free[ix * ny + iy] = sim.bodyClearance({p.x(), p.y(), 0.0, 0.0, 0.0}) > 0.01;
+      free[ix * ny + iy] = sim.bodyClearance({p.x(), p.y(), 0.0, 0.0, 0.0}) > 0.01 &&
+                           floorHeightAt(world.openings, p) >= -0.1 - 1e-9;
     }
   // Flood fill: returns how many cells it marked.
   auto flood = [&](std::vector<std::int8_t>& seen, int x0, int y0) {
@@ -72,7 +75,7 @@ Reach reachFromStart(World world) {
 }
 
 TEST(WorldFamilies, EachLoadsByNameTheSameForItsSeedAndOtherForAnother) {
-  ASSERT_EQ(worldFamilies().size(), 8u);
+  ASSERT_EQ(worldFamilies().size(), 9u);
   for (const std::string& family : worldFamilies()) {
     SCOPED_TRACE(family);
     const World a = loadWorld(family + ":1000"), b = loadWorld(family + ":1000"), c = loadWorld(family + ":1001");
@@ -128,6 +131,45 @@ TEST(WorldFamilies, WhatEachPromisesIsThere) {
     int legs = 0;
     for (const auto& c : office.cylinders) legs += c.radius >= 0.01 - 1e-9 && c.radius <= 0.025 + 1e-9 && c.z_min == 0.0;
     EXPECT_GE(legs, 16);  // desks and chairs on legs 2-5 cm thick
+  }
+}
+
+// The drops family: by the seed's remainder by 3, stairs (steps nested, each a rise below the last),
+// an edge 0.3-1.0 m deep across the room, or a ramp of 1 in 20 down 5-10 cm before such an edge;
+// thresholds 1-3 cm high (driven over: they do not count against the clearance) in every one.
+TEST(WorldFamilies, DropsHoldStairsEdgesRampsAndThresholds) {
+  for (std::uint64_t seed = 1000; seed < 1012; ++seed) {
+    SCOPED_TRACE(seed);
+    const World w = generatedWorld("drops", seed);
+    int thresholds = 0;
+    for (const auto& b : w.boxes) thresholds += b.max_corner.z() >= 0.01 && b.max_corner.z() <= 0.03;
+    EXPECT_GE(thresholds, 1);
+    ASSERT_FALSE(w.openings.empty());
+    const Simulation sim(w, RobotParams{}, SensorModel{}, 1);
+    EXPECT_GT(sim.truth().clearance_m, 0.5);  // the start well back from any edge
+    switch (seed % 3) {
+      case 0: {
+        EXPECT_GE(w.openings.size(), 6u);
+        for (std::size_t k = 0; k < w.openings.size(); ++k) {
+          EXPECT_NEAR(w.openings[k].top_m - w.openings[k].bottom_m, w.openings[0].top_m - w.openings[0].bottom_m, 1e-12);
+          EXPECT_NEAR(w.openings[k].top_m, -double(k) * (w.openings[0].top_m - w.openings[0].bottom_m), 1e-12);
+        }
+        break;
+      }
+      case 1:
+        ASSERT_EQ(w.openings.size(), 1u);
+        EXPECT_GE(-w.openings[0].bottom_m, 0.3);
+        EXPECT_LE(-w.openings[0].bottom_m, 1.0);
+        break;
+      case 2:
+        ASSERT_EQ(w.openings.size(), 2u);
+        EXPECT_NEAR(w.openings[0].ramp_slope, 0.05, 1e-12);
+        EXPECT_GE(-w.openings[0].bottom_m, 0.05);
+        EXPECT_LE(-w.openings[0].bottom_m, 0.10);
+        EXPECT_EQ(w.openings[1].top_m, w.openings[0].bottom_m);  // the edge is on the sunken floor
+        EXPECT_GT(w.openings[1].min_corner.x(), w.openings[0].min_corner.x() - w.openings[0].bottom_m / 0.05 + 1.9);
+        break;
+    }
   }
 }
 

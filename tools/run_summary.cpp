@@ -71,6 +71,11 @@ RunSummary summarise(const std::string& log_path, const World& world, const Robo
   int moving = 0;
   bool was_moving = false, was_under = false;
   int last_collisions = 0;
+  // Ramps and thresholds driven: a ramp when the centre stood on its foot (its bottom), a threshold
+  // when the centre has been on one side of it and then on the other.
+  std::vector<bool> ramp_done(world.openings.size(), false);
+  std::vector<int> threshold_side(world.boxes.size(), 0);
+  std::vector<bool> threshold_done(world.boxes.size(), false);
   for (const auto& t : s.truth) {
     const bool is_moving = std::abs(t.linear_mps) > kMovingMps;
     moving += is_moving;
@@ -93,7 +98,30 @@ RunSummary summarise(const std::string& log_path, const World& world, const Robo
                footprintDistanceToRectangle(robot, state, b.min_corner.head<2>(), b.max_corner.head<2>()) <= 0.0;
     if (under && !was_under) ++s.passes_under;
     was_under = under;
+    const Eigen::Vector2d centre(t.x_m, t.y_m);
+    for (std::size_t k = 0; k < world.openings.size(); ++k) {
+      const FloorOpening& o = world.openings[k];
+      if (o.ramp_slope > 0.0 && !ramp_done[k] && o.contains(centre) && o.bottomAt(centre) <= o.bottom_m + 1e-9 &&
+          floorHeightAt(world.openings, centre) == o.bottomAt(centre)) {
+        ramp_done[k] = true;
+        ++s.ramps_descended;
+      }
+    }
+    for (std::size_t i = 0; i < world.boxes.size(); ++i) {
+      const Box& b = world.boxes[i];
+      if (threshold_done[i] || b.min_corner.z() > 0.0 || b.max_corner.z() > robot.climbable_step_m) continue;
+      // Which side of the strip the centre is on, across its narrow way.
+      const Eigen::Vector2d size = (b.max_corner - b.min_corner).head<2>();
+      const int axis = size.x() < size.y() ? 0 : 1;
+      const int side = centre[axis] < b.min_corner[axis] ? -1 : centre[axis] > b.max_corner[axis] ? 1 : 0;
+      if (side != 0 && threshold_side[i] != 0 && side != threshold_side[i]) {
+        threshold_done[i] = true;
+        ++s.thresholds_crossed;
+      }
+      if (side != 0) threshold_side[i] = side;
+    }
   }
+  s.falls = s.truth.back().falls_total;
   s.collisions = s.truth.back().collisions_total;
   s.distance_m = s.truth.back().distance_travelled_m;
   s.moving_share = double(moving) / s.frames;
@@ -111,9 +139,12 @@ std::string summaryText(const RunSummary& s, const std::string& world_name) {
                 "  stops             %d\n"
                 "  minimum clearance %.3f m\n"
                 "  passes under      %d\n"
-                "  blind commands    %.0f %%\n",
+                "  blind commands    %.0f %%\n"
+                "  falls             %d\n"
+                "  ramps descended   %d\n"
+                "  thresholds driven %d\n",
                 world_name.c_str(), s.duration_s, s.frames, s.collisions, s.distance_m, s.moving_share * 100, s.stops,
-                s.min_clearance_m, s.passes_under, s.blind_share * 100);
+                s.min_clearance_m, s.passes_under, s.blind_share * 100, s.falls, s.ramps_descended, s.thresholds_crossed);
   std::string out = text;
   for (const auto& hit : s.hits) out += "  hit at " + hit + "\n";
   return out;
@@ -129,7 +160,8 @@ void appendRow(const RunSummary& s, const std::string& prefix, const std::string
                 s.duration_s > 0 ? s.distance_m / s.duration_s : 0.0, s.stops, s.min_clearance_m, s.passes_under,
                 s.stuck_s);
   const std::string first = s.first_collision_s >= 0 ? std::to_string(s.first_collision_s).substr(0, 6) : "";
-  std::ofstream(path, std::ios::app) << (prefix.empty() ? "" : prefix + ",") << row << first << ",\"" << firstHit(s) << "\"\n";
+  std::ofstream(path, std::ios::app) << (prefix.empty() ? "" : prefix + ",") << row << first << ",\"" << firstHit(s) << "\","
+                                     << s.falls << ',' << s.ramps_descended << ',' << s.thresholds_crossed << "\n";
 }
 
 void writeTimeline(const RunSummary& s, const std::string& path) {

@@ -26,6 +26,9 @@ struct RunSummary {
   int stops = 0;
   double min_clearance_m = 1e9;
   int passes_under = 0;      // entries under something higher than the robot
+  int falls = 0;             // of the collisions, falls (a wheel over a drop's edge)
+  int ramps_descended = 0;   // ramps whose foot the robot's centre reached
+  int thresholds_crossed = 0;  // thresholds (boxes no higher than it climbs) it drove over and off again
   double blind_share = 0.0;  // of commands, blind stop or blind turn
   std::vector<sim_truth_t> truth;
   std::map<std::int64_t, velocity_command_t> commands;  // by the frame's seq
@@ -52,7 +55,7 @@ std::string firstHit(const RunSummary& s);
 // What a scenario requires of its run (--require-*): the checks that fail, each said.
 struct RunRequirements {
   bool no_collisions = false, collisions = false, pass_under = false;
-  std::string first_hit;  // box, cylinder, person, mover; "specular cylinder" for a specular one
+  std::string first_hit;  // box, cylinder, person, mover, drop; "specular cylinder" for a specular one
   double min_distance_m = -1, min_moving_share = -1;
 };
 std::vector<std::string> failedRequirements(const RunSummary& s, const RunRequirements& required);

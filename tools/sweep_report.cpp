@@ -20,6 +20,7 @@ struct Row {
   std::string controller, family, world, profile, first_hit;
   long seed = 0;
   int collisions = 0;
+  int falls = 0, ramps_descended = 0, thresholds_crossed = 0;  // summaries before drops lack these: 0
   double distance_m = 0, moving_pct = 0, mean_speed_mps = 0, min_clearance_m = 0, stuck_s = 0, first_collision_s = -1;
 };
 
@@ -60,6 +61,11 @@ std::vector<Row> readSummary(const std::filesystem::path& path) {
     r.stuck_s = std::stod(f[12]);
     r.first_collision_s = f[13].empty() ? -1.0 : std::stod(f[13]);
     r.first_hit = f[14];
+    if (f.size() >= 18) {
+      r.falls = std::stoi(f[15]);
+      r.ramps_descended = std::stoi(f[16]);
+      r.thresholds_crossed = std::stoi(f[17]);
+    }
     rows.push_back(r);
   }
   return rows;
@@ -68,8 +74,12 @@ std::vector<Row> readSummary(const std::filesystem::path& path) {
 struct Tally {
   int runs = 0, clean = 0, collisions = 0;
   double speed = 0, moving = 0, stuck = 0;
+  int falls = 0, ramps = 0, thresholds = 0;  // falls; runs that went down a ramp, over a threshold
   void add(const Row& r) {
     ++runs;
+    falls += r.falls;
+    ramps += r.ramps_descended > 0;
+    thresholds += r.thresholds_crossed > 0;
     clean += r.collisions == 0;
     collisions += r.collisions;
     speed += r.mean_speed_mps;
@@ -77,10 +87,10 @@ struct Tally {
     stuck += r.stuck_s;
   }
   std::string cells() const {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "%d | %d / %d (%.0f %%) | %d | %.3f m/s | %.0f %% | %.1f s", runs, clean, runs,
-                  runs ? 100.0 * clean / runs : 0.0, collisions, runs ? speed / runs : 0.0, runs ? moving / runs : 0.0,
-                  runs ? stuck / runs : 0.0);
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%d | %d / %d (%.0f %%) | %d | %d | %.3f m/s | %.0f %% | %.1f s | %d | %d", runs, clean, runs,
+                  runs ? 100.0 * clean / runs : 0.0, collisions, falls, runs ? speed / runs : 0.0, runs ? moving / runs : 0.0,
+                  runs ? stuck / runs : 0.0, ramps, thresholds);
     return buf;
   }
 };
@@ -121,8 +131,9 @@ int main(int argc, char** argv) {
     md << "# Scenario sweep\n\n" << rows.size() << " runs (`summary.csv` has one row each). A run is the whole stack "
        << "in lockstep in one generated world (`FAMILY:SEED`); collision-free means no contact at all.\n\n";
     const std::string header =
-        "| controller | profile | family | runs | collision-free | collisions | mean speed | time moving | stuck (mean) |\n"
-        "|---|---|---|---|---|---|---|---|---|\n";
+        "| controller | profile | family | runs | collision-free | collisions | of them falls | mean speed | time moving | "
+        "stuck (mean) | runs down a ramp | runs over a threshold |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     md << "## All families\n\n" << header;
     for (const auto& [key, t] : overall) md << "| " << key.first << " | " << key.second << " | all | " << t.cells() << " |\n";
     md << "\n## By family\n\n" << header;

@@ -31,11 +31,42 @@ GroundPlane floorInCameraFrame(const CameraPose& pose) {
   return GroundPlane{up_in_camera, pose.position.z()};
 }
 
+double FloorOpening::distanceFromRampSide(const Eigen::Vector2d& p) const {
+  switch (ramp_side) {
+    case Side::kMinX: return p.x() - min_corner.x();
+    case Side::kMaxX: return max_corner.x() - p.x();
+    case Side::kMinY: return p.y() - min_corner.y();
+    case Side::kMaxY: return max_corner.y() - p.y();
+  }
+  return 0.0;
+}
+
+double FloorOpening::bottomAt(const Eigen::Vector2d& p) const {
+  return ramp_slope > 0.0 ? std::max(bottom_m, top_m - ramp_slope * distanceFromRampSide(p)) : bottom_m;
+}
+
+std::vector<int> openingsFromTheTop(const std::vector<FloorOpening>& openings) {
+  std::vector<int> order(openings.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return openings[a].top_m > openings[b].top_m; });
+  return order;
+}
+
+double floorHeightAt(const std::vector<FloorOpening>& openings, const Eigen::Vector2d& p) {
+  double height = 0.0;
+  for (int i : openingsFromTheTop(openings)) {
+    const FloorOpening& h = openings[i];
+    if (h.contains(p) && std::abs(height - h.top_m) < 1e-6) height = h.bottomAt(p);
+  }
+  return height;
+}
+
 namespace {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 constexpr std::int32_t kNothing = -1;  // the ray leaves the scene
-constexpr std::int32_t kFloor = 0;     // object ids: 0 the floor, 1 + i box i, 1 + boxes + j cylinder j
+constexpr std::int32_t kFloor = 0;     // object ids: 0 the floor, 1 + i box i, 1 + boxes + j cylinder j,
+                                       // 1 + boxes + cylinders + k opening k
 constexpr int kGaussianTableBits = 12;
 
 // Standard normal quantile by bisection on the complementary error function.
@@ -108,6 +139,9 @@ struct FrameJob {
   int num_boxes = 0;
   const Placed* placed = nullptr;
   std::size_t num_placed = 0;
+  const Placed* openings = nullptr;  // index: into scene->openings; in the order they are cut
+  std::size_t num_openings = 0;
+  std::int32_t first_opening_id = 0;
   const Eigen::Vector3f* row_start = nullptr;  // per row, the ray through column 0
   Eigen::Vector3f step, origin;                // the ray's change a column; the camera
   float shadow_shift = 0, min_range = 0, max_range = 0, grazing = 0;
@@ -265,6 +299,15 @@ void DepthRenderer::renderRows(const Scene& scene, const CameraPose& pose, std::
     if (screenBounds(lo, hi, world_to_camera, pose.position, k, width, height, 2, &s))
       placed.push_back({s, num_boxes + static_cast<int>(j), static_cast<float>(radius)});
   }
+  // Openings from the highest rim down, so that a step is cut after the opening it lies in.
+  std::vector<Placed> openings;
+  for (int index : openingsFromTheTop(scene.openings)) {
+    const FloorOpening& h = scene.openings[index];
+    ScreenBounds s;
+    if (screenBounds({h.min_corner.x(), h.min_corner.y(), h.bottom_m}, {h.max_corner.x(), h.max_corner.y(), h.top_m},
+                     world_to_camera, pose.position, k, width, height, 1, &s))
+      openings.push_back({s, index, 0.0f});
+  }
   std::vector<Eigen::Vector3f> row_start(height);
   for (int v = 0; v < height; ++v) row_start[v] = (r * Eigen::Vector3d(-k.cx / k.fx, (v - k.cy) / k.fy, 1.0)).cast<float>();
 
@@ -275,7 +318,8 @@ void DepthRenderer::renderRows(const Scene& scene, const CameraPose& pose, std::
   // object id + 1: nothing and specular objects never return, the glossy floor and thin structures
   // drop out at their share, the rest always return.
   constexpr std::int32_t kNeverReturns = 1 << 21;
-  std::vector<std::int32_t> drop_threshold(2 + num_boxes + scene.cylinders.size(), 0);
+  const auto first_opening_id = static_cast<std::int32_t>(1 + num_boxes + scene.cylinders.size());
+  std::vector<std::int32_t> drop_threshold(1 + first_opening_id + scene.openings.size(), 0);
   drop_threshold[0] = kNeverReturns;
   drop_threshold[1 + kFloor] = static_cast<std::int32_t>(dropout_threshold(scene.floor_dropout));
   for (int i = 0; i < num_boxes; ++i) drop_threshold[2 + i] = scene.boxes[i].specular ? kNeverReturns : 0;
@@ -285,6 +329,7 @@ void DepthRenderer::renderRows(const Scene& scene, const CameraPose& pose, std::
                                         : c.radius < model_.thin_radius_m ? static_cast<std::int32_t>(dropout_threshold(model_.thin_dropout))
                                                                           : 0;
   }
+  for (std::size_t k = 0; k < scene.openings.size(); ++k) drop_threshold[1 + first_opening_id + k] = drop_threshold[1 + kFloor];
 
   FrameJob job;
   job.width = width;
@@ -292,6 +337,9 @@ void DepthRenderer::renderRows(const Scene& scene, const CameraPose& pose, std::
   job.num_boxes = num_boxes;
   job.placed = placed.data();
   job.num_placed = placed.size();
+  job.openings = openings.data();
+  job.num_openings = openings.size();
+  job.first_opening_id = first_opening_id;
   job.row_start = row_start.data();
   job.step = (r * Eigen::Vector3d(1.0 / k.fx, 0.0, 0.0)).cast<float>();
   job.origin = pose.position.cast<float>();

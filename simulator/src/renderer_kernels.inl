@@ -113,6 +113,49 @@ void hitCylinder(RowBuffers& row, int u0, int u1, const Eigen::Vector3f& o, cons
   }
 }
 
+// A ray that reached the floor inside the opening's rim (or, for a step, the bottom of the opening
+// above it) goes on down to the opening's far wall, its bottom or its ramp, whichever comes first.
+void hitOpening(RowBuffers& row, int u0, int u1, const Eigen::Vector3f& o, const FloorOpening& h, std::int32_t id,
+                std::int32_t first_opening_id) {
+  // Everything relative to the camera.
+  const float top = float(h.top_m) - o.z(), bottom = float(h.bottom_m) - o.z();
+  const float lo_x_s = float(h.min_corner.x()) - o.x(), hi_x_s = float(h.max_corner.x()) - o.x();
+  const float lo_y_s = float(h.min_corner.y()) - o.y(), hi_y_s = float(h.max_corner.y()) - o.y();
+  // The ramp's surface: z = top - slope (ax x + ay y + b), ax x + ay y + b being how far in from its side.
+  float ax = 0.0f, ay = 0.0f, b = 0.0f;
+  switch (h.ramp_side) {
+    case FloorOpening::Side::kMinX: ax = 1.0f, b = -lo_x_s; break;
+    case FloorOpening::Side::kMaxX: ax = -1.0f, b = hi_x_s; break;
+    case FloorOpening::Side::kMinY: ay = 1.0f, b = -lo_y_s; break;
+    case FloorOpening::Side::kMaxY: ay = -1.0f, b = hi_y_s; break;
+  }
+  const float slope = float(h.ramp_slope);
+  const bool has_ramp = slope > 0.0f;
+  const Floats ramp_rise = splat(top - slope * b), slope_x = splat(slope * ax), slope_y = splat(slope * ay);
+  const Floats ramp_inverse_norm = splat(1.0f / std::sqrt(1.0f + slope * slope));
+  const Floats lo_x = splat(lo_x_s), hi_x = splat(hi_x_s), lo_y = splat(lo_y_s), hi_y = splat(hi_y_s);
+  for (int u = u0 / N * N; u <= u1; u += N) {
+    const Floats dx = load<Floats>(&row.dx[u]), dy = load<Floats>(&row.dy[u]), dz = load<Floats>(&row.dz[u]);
+    const Floats t = load<Floats>(&row.depth[u]);
+    const Ints seen = load<Ints>(&row.id[u]);
+    const Floats x = t * dx, y = t * dy;
+    const Ints enters = within(u, u0, u1) & ((seen == kFloor) | (seen >= first_opening_id)) & (dz < 0.0f) &
+                        (abs(t * dz - top) <= 1e-3f) & (x >= lo_x) & (x <= hi_x) & (y >= lo_y) & (y <= hi_y);
+    const Floats ix = load<Floats>(&row.inv_x[u]), iy = load<Floats>(&row.inv_y[u]);
+    const Floats t_x = max(lo_x * ix, hi_x * ix), t_y = max(lo_y * iy, hi_y * iy);
+    const Floats t_bottom = splat(bottom) * load<Floats>(&row.inv_z[u]);
+    const Floats ramp_down = dz + slope_x * dx + slope_y * dy;  // < 0: the ray goes down toward the ramp
+    Floats t_ramp = splat(kInfinity);
+    if (has_ramp) t_ramp = pick(ramp_down < 0.0f, ramp_rise / pick(ramp_down < 0.0f, ramp_down, splat(-1.0f)), splat(kInfinity));
+    const Floats t_exit = max(t, min(min(t_x, t_y), min(t_bottom, t_ramp)));
+    const Floats along = pick(t_exit == t_x, dx, pick(t_exit == t_y, dy, pick(t_exit == t_bottom, dz, ramp_down * ramp_inverse_norm)));
+    const Floats cosine = abs(along) * load<Floats>(&row.inv_norm[u]);
+    store(&row.depth[u], pick(enters, t_exit, t));
+    store(&row.cosine[u], pick(enters, cosine, load<Floats>(&row.cosine[u])));
+    store(&row.id[u], pick(enters, splat(id), seen));
+  }
+}
+
 // As std::clamp((d - offset) / slope + sigma g, 0, top) rounded, or no reading where d is 0.
 void encodeRawRow(const FrameJob& job, const float* inverse_depth, const float* gaussian, std::uint16_t* out) {
   const Floats offset = splat(job.raw_offset), inverse_slope = splat(job.raw_inverse_slope);
@@ -145,6 +188,14 @@ void renderRange(const FrameJob& job, int v0, int v1) {
       else
         hitCylinder(row, p.bounds.u0, p.bounds.u1, job.origin, job.scene->cylinders[p.index - job.num_boxes], p.radius,
                     static_cast<std::int32_t>(1 + p.index));
+    }
+    // Openings after everything above the floor (which a ray meets before the floor, if at all), each
+    // after the one it is a step of.
+    for (std::size_t i = 0; i < job.num_openings; ++i) {
+      const Placed& p = job.openings[i];
+      if (v < p.bounds.v0 || v > p.bounds.v1) continue;
+      hitOpening(row, p.bounds.u0, p.bounds.u1, job.origin, job.scene->openings[p.index],
+                 job.first_opening_id + p.index, job.first_opening_id);
     }
     for (std::size_t u = 0; u < padded; u += N)  // 1 / inf = 0 where nothing was hit
       store(&inverse_depth[u], splat(1.0f) / load<Floats>(&row.depth[u]));

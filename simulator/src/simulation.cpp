@@ -116,7 +116,7 @@ Simulation::Simulation(World world, RobotParams robot, SensorModel sensor, std::
 }
 
 Scene Simulation::scene() const {
-  Scene s{world_.boxes, world_.cylinders, world_.floor_dropout};
+  Scene s{world_.boxes, world_.cylinders, world_.floor_dropout, world_.openings};
   for (std::size_t i = 0; i < people_.size(); ++i) {
     const Person& p = world_.people[i];
     if (p.box_size_m) {
@@ -142,7 +142,40 @@ CameraPose Simulation::cameraPose() const {
                    robot_.sensor_height_m};
   pose.yaw = r.theta;
   pose.pitch = robot_.sensor_pitch_rad;
+  if (!world_.openings.empty()) {
+    // On a ramp the body sits on the floor under it and tilts with the slope along its heading (its
+    // roll across a slope is left out).
+    const Eigen::Vector2d centre(r.x, r.y), half_forward = Eigen::Vector2d(std::cos(r.theta), std::sin(r.theta)) * (robot_.length_m / 2);
+    const double behind = floorHeightAt(world_.openings, centre - half_forward);
+    const double ahead = floorHeightAt(world_.openings, centre + half_forward);
+    const double tilt = std::atan2(behind - ahead, robot_.length_m);  // positive nose down
+    pose.pitch += tilt;
+    pose.position.z() += groundHeight(r) - std::sin(tilt) * robot_.sensor_forward_m;
+  }
   return pose;
+}
+
+double Simulation::groundHeight(const RobotState& state) const {
+  return world_.openings.empty() ? 0.0 : floorHeightAt(world_.openings, {state.x, state.y});
+}
+
+int Simulation::fallInto(const RobotState& state, double margin_m) const {
+  if (world_.openings.empty()) return -1;
+  Footprint f = footprintOf(robot_, state);
+  f.half_length += margin_m;
+  f.half_width += margin_m;
+  const double ground = groundHeight(state);
+  constexpr int kSamples = 5;  // a side: 12.5 cm apart on the P3-AT, narrower than any opening
+  for (int i = 0; i < kSamples; ++i)
+    for (int j = 0; j < kSamples; ++j) {
+      const double a = -1.0 + 2.0 * i / (kSamples - 1), b = -1.0 + 2.0 * j / (kSamples - 1);
+      const Eigen::Vector2d p = f.centre + f.forward * (a * f.half_length) + f.left * (b * f.half_width);
+      if (floorHeightAt(world_.openings, p) >= ground - robot_.climbable_step_m) continue;
+      // The opening with the highest rim under that point: the edge it went over.
+      for (int k : openingsFromTheTop(world_.openings))
+        if (world_.openings[k].contains(p)) return k;
+    }
+  return -1;
 }
 
 void Simulation::renderFrame(std::int64_t utime, std::int64_t seq, DepthImage& frame) const {
@@ -166,6 +199,12 @@ std::string Simulation::describePlace(const ObstacleRef& contact, const RobotSta
       break;
     }
     case ObstacleKind::kCylinder: place = world_.cylinders[index].centre; break;
+    case ObstacleKind::kDrop: {
+      const FloorOpening& h = world_.openings[index];
+      place = Eigen::Vector2d(r.x, r.y).cwiseMax(h.min_corner).cwiseMin(h.max_corner);
+      which = "nearest point";
+      break;
+    }
     case ObstacleKind::kPerson:
     case ObstacleKind::kMover: {
       place = people_[index].position;
@@ -195,6 +234,7 @@ const char* toString(ObstacleKind kind) {
     case ObstacleKind::kCylinder: return "cylinder";
     case ObstacleKind::kPerson: return "person";
     case ObstacleKind::kMover: return "mover";
+    case ObstacleKind::kDrop: return "drop";
   }
   return "unknown";
 }
@@ -214,6 +254,7 @@ double Simulation::nearestObstacle(const RobotState& state, ObstacleRef* nearest
   };
   for (std::size_t i = 0; i < world_.boxes.size(); ++i) {
     const Box& b = world_.boxes[i];
+    if (b.min_corner.z() <= 0.0 && b.max_corner.z() <= robot_.climbable_step_m) continue;  // driven over
     if (overlapsHeight(b.min_corner.z(), b.max_corner.z(), h))
       consider(footprintDistanceToRectangle(robot_, state, b.min_corner.head<2>(), b.max_corner.head<2>()),
                ObstacleKind::kBox, i, b.specular);
@@ -226,6 +267,20 @@ double Simulation::nearestObstacle(const RobotState& state, ObstacleRef* nearest
   for (std::size_t i = 0; i < people_.size(); ++i)
     consider(distanceToMover(i, state, people_[i].position),
              world_.people[i].box_size_m ? ObstacleKind::kMover : ObstacleKind::kPerson, i, false);
+  if (!world_.openings.empty()) {
+    // The edge of a drop at the robot's level (a ramp's edges are where it gets too deep: only the
+    // fall test sees those).
+    const double ground = groundHeight(state);
+    for (std::size_t i = 0; i < world_.openings.size(); ++i) {
+      const FloorOpening& o = world_.openings[i];
+      if (o.ramp_slope > 0.0 || std::abs(o.top_m - ground) > robot_.climbable_step_m ||
+          o.top_m - o.bottom_m <= robot_.climbable_step_m)
+        continue;
+      consider(footprintDistanceToRectangle(robot_, state, o.min_corner, o.max_corner), ObstacleKind::kDrop, i, false);
+    }
+    if (best > 0.0)
+      if (const int k = fallInto(state); k >= 0) consider(0.0, ObstacleKind::kDrop, static_cast<std::size_t>(k), false);
+  }
   return best;
 }
 
@@ -350,6 +405,7 @@ void Simulation::advance(double commanded_linear, double commanded_angular, doub
       // It pushes against the obstacle and stops there; pushing on is the same contact.
       if (!contact_) {
         ++truth_.collisions_total;
+        if (touched.kind == ObstacleKind::kDrop) ++truth_.falls_total;
         truth_.contact = touched;
         truth_.contact_place = describePlace(touched, next);
       }
@@ -360,7 +416,8 @@ void Simulation::advance(double commanded_linear, double commanded_angular, doub
       truth_.robot = next;
     }
     // A contact lasts until the robot has got clear (pushing on, it creeps against the obstacle).
-    contact_ = blocked || (contact_ && bodyClearance(truth_.robot) < kContactClearM);
+    contact_ = blocked || (contact_ && (bodyClearance(truth_.robot) < kContactClearM ||
+                                        fallInto(truth_.robot, kContactClearM) >= 0));
     movePeople(dt);
   }
   time_s_ += dt_s;

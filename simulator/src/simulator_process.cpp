@@ -129,6 +129,7 @@ sim_truth_t truthMessage(const Simulation& sim, std::int64_t utime, std::int64_t
   m.clearance_m = static_cast<float>(std::min(t.clearance_m, 1e6));
   m.in_collision = t.in_collision;
   m.collisions_total = t.collisions_total;
+  m.falls_total = t.falls_total;
   m.contact_kind = static_cast<std::int8_t>(t.contact.kind);
   m.contact_index = t.contact.index;
   m.contact_specular = t.contact.specular;

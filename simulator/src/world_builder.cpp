@@ -119,4 +119,38 @@ void WorldBuilder::stepIn(const Eigen::Vector2d& at, const StepIn& step) {
   w_.people.push_back(p);
 }
 
+void WorldBuilder::opening(const FloorRect& where, double depth, double top) {
+  FloorOpening o;
+  o.min_corner = where.lo;
+  o.max_corner = where.hi;
+  o.top_m = top;
+  o.bottom_m = top - depth;
+  w_.openings.push_back(o);
+}
+
+void WorldBuilder::stairsDown(const FloorRect& well, FloorOpening::Side from, int steps, double rise, double going) {
+  for (int k = 0; k < steps; ++k) {
+    FloorRect step = well;
+    const double in = k * going;  // this step's rim, from the well's side `from`
+    switch (from) {
+      case FloorOpening::Side::kMinX: step.lo.x() += in; break;
+      case FloorOpening::Side::kMaxX: step.hi.x() -= in; break;
+      case FloorOpening::Side::kMinY: step.lo.y() += in; break;
+      case FloorOpening::Side::kMaxY: step.hi.y() -= in; break;
+    }
+    if (step.lo.x() >= step.hi.x() || step.lo.y() >= step.hi.y()) break;
+    opening(step, rise, -k * rise);
+  }
+}
+
+void WorldBuilder::rampDown(const FloorRect& where, FloorOpening::Side from, double depth, double slope, double top) {
+  opening(where, depth, top);
+  w_.openings.back().ramp_slope = slope;
+  w_.openings.back().ramp_side = from;
+}
+
+void WorldBuilder::threshold(const FloorRect& where, double height) {
+  box({where.lo.x(), where.lo.y(), 0.0}, {where.hi.x(), where.hi.y(), height});
+}
+
 }  // namespace poleguard

@@ -47,6 +47,8 @@ class Layout {
     return {rnd.uniform(room_.lo.x() + margin, room_.hi.x() - margin), rnd.uniform(room_.lo.y() + margin, room_.hi.y() - margin)};
   }
   const FloorRect& room() const { return room_; }
+  // Keeps everything else off `r` (an opening, a threshold), wherever it lies.
+  void reserve(const FloorRect& r) { taken_.push_back(r); }
 
  private:
   static double distance(const FloorRect& a, const FloorRect& b) {
@@ -343,18 +345,80 @@ World mixed(std::uint64_t seed) {
   return w;
 }
 
+// Door thresholds across a room or hall at each x: strips 5 cm deep, 1-3 cm high, wall to wall.
+void thresholdsAt(World& w, Layout& layout, WorldRandom& rnd, const std::vector<double>& xs) {
+  for (const double x : xs) {
+    const FloorRect strip{{x, layout.room().lo.y()}, {x + 0.05, layout.room().hi.y()}};
+    WorldBuilder(w).threshold(strip, rnd.uniform(0.01, 0.03));
+  }
+}
+
+// Drops, one of three kinds by the seed's remainder by 3: (0) a hall with an open stairwell along a
+// wall, (1) a room whose far part lies 0.3-1.0 m lower past an edge across it (a stage, a loading
+// dock), (2) a room whose far part is sunk 5-10 cm, down a ramp of 1 in 20 across it, and ends at an
+// edge like (1). Door thresholds 1-3 cm high to drive over. Nobody walks here.
+World drops(std::uint64_t seed) {
+  WorldRandom rnd(seed);
+  World w;
+  const int kind = static_cast<int>(seed % 3);
+  char what[160];
+  if (kind == 0) {
+    Layout layout(startRoom(w, rnd, 8.0, 11.0, 2.8, 3.6), {1.0, 0.0});
+    const FloorRect hall = layout.room();
+    const double side = rnd.chance(0.5) ? 1.0 : -1.0;
+    const double width = rnd.uniform(1.0, 1.3), length = rnd.uniform(2.5, 3.5), x0 = rnd.uniform(3.0, 4.5);
+    const FloorRect well = side > 0 ? FloorRect{{x0, hall.hi.y() - width}, {x0 + length, hall.hi.y()}}
+                                    : FloorRect{{x0, hall.lo.y()}, {x0 + length, hall.lo.y() + width}};
+    const int steps = rnd.integer(6, 9);
+    const double rise = rnd.uniform(0.16, 0.19);
+    WorldBuilder(w).stairsDown(well, rnd.chance(0.5) ? FloorOpening::Side::kMinX : FloorOpening::Side::kMaxX, steps, rise, 0.28);
+    layout.reserve(well);
+    thresholdsAt(w, layout, rnd, {rnd.uniform(1.8, x0 - 0.4), x0 + length + rnd.uniform(0.4, 1.0)});
+    boxes(w, layout, rnd, rnd.integer(1, 2), 0.3, 1.0, 0.25);
+    std::snprintf(what, sizeof what, "a hall %.1f m wide with an open stairwell along a wall (%d steps of %.0f cm)",
+                  hall.size().y(), steps, rise * 100);
+  } else {
+    Layout layout(startRoom(w, rnd, kind == 1 ? 8.0 : 9.5, kind == 1 ? 10.0 : 11.5, 4.5, 6.5), {1.0, 0.0});
+    const FloorRect room = layout.room();
+    double edge_x = rnd.uniform(4.5, 6.0), top = 0.0;
+    std::vector<double> strips{rnd.uniform(1.8, 2.6)};
+    if (kind == 2) {
+      const double sunk = rnd.uniform(0.05, 0.10), slope = 1.0 / 20.0, ramp_x = rnd.uniform(3.0, 3.8);
+      WorldBuilder(w).rampDown({{ramp_x, room.lo.y()}, room.hi}, FloorOpening::Side::kMinX, sunk, slope);
+      top = -sunk;
+      edge_x = ramp_x + sunk / slope + rnd.uniform(2.0, 3.0);
+      layout.reserve({{ramp_x, room.lo.y()}, room.hi});  // boxes on the upper floor only
+    }
+    const double depth = rnd.uniform(0.3, 1.0);
+    WorldBuilder(w).opening({{edge_x, room.lo.y()}, room.hi}, depth, top);
+    layout.reserve({{edge_x, room.lo.y()}, room.hi});
+    thresholdsAt(w, layout, rnd, strips);
+    boxes(w, layout, rnd, rnd.integer(1, 3), 0.3, 1.0, 0.25);
+    if (kind == 1)
+      std::snprintf(what, sizeof what, "a room whose far part lies %.0f cm lower past an edge across it, %.1f m ahead",
+                    depth * 100, edge_x - 1.0);
+    else
+      std::snprintf(what, sizeof what, "a ramp down (1 in 20, %.0f cm) to a sunken floor that ends at an edge %.0f cm deep",
+                    -top * 100, depth * 100);
+  }
+  w.name = "drops_" + std::to_string(seed);
+  w.description = what;
+  return w;
+}
+
 const std::map<std::string, std::function<World(std::uint64_t)>>& generators() {
   static const std::map<std::string, std::function<World(std::uint64_t)>> all = {
       {"random", randomClutteredRoom}, {"corridor", corridor}, {"office", office}, {"clutter", clutter},
-      {"alcoves", alcoves},            {"glossy", glossy},     {"crowd", crowd},   {"mixed", mixed}};
+      {"alcoves", alcoves},            {"glossy", glossy},     {"crowd", crowd},   {"mixed", mixed},
+      {"drops", drops}};
   return all;
 }
 
 }  // namespace
 
 const std::vector<std::string>& worldFamilies() {
-  static const std::vector<std::string> names = {"random", "corridor", "office", "clutter",
-                                                 "alcoves", "glossy",   "crowd",  "mixed"};
+  static const std::vector<std::string> names = {"random", "corridor", "office", "clutter", "alcoves",
+                                                 "glossy", "crowd",    "mixed",  "drops"};
   return names;
 }
 

@@ -85,6 +85,39 @@ World readWorld(ConfigReader& r) {
              t.getInRange("top_thickness_m", 0.04, 0.005, 0.5), t.getInRange("leg_m", 0.04, 0.005, 0.5),
              t.get<bool>("specular_legs", true));
   });
+  // Drops: openings in the floor (bottom_m below the rim at top_m), optionally with a ramp up to one
+  // side; stairs down a well.
+  auto side = [](ConfigReader& c, const std::string& key) {
+    const auto name = c.get<std::string>(key, "min_x");
+    if (name == "min_x") return FloorOpening::Side::kMinX;
+    if (name == "max_x") return FloorOpening::Side::kMaxX;
+    if (name == "min_y") return FloorOpening::Side::kMinY;
+    if (name == "max_y") return FloorOpening::Side::kMaxY;
+    c.fail(key, "is min_x, max_x, min_y or max_y, not '" + name + "'");
+  };
+  auto floorRect = [](ConfigReader& c) {
+    const FloorRect where{vector2(c, "min", {0, 0}), vector2(c, "max", {0, 0})};
+    if (!(where.hi.x() > where.lo.x() && where.hi.y() > where.lo.y())) c.fail("max", "must exceed min in x and y");
+    return where;
+  };
+  forEach(r, "openings", [&](ConfigReader& o) {
+    const FloorRect where = floorRect(o);
+    const double top = o.getInRange("top_m", 0.0, -20.0, 0.0);
+    const double depth = o.getInRange("depth_m", 0.5, 0.005, 20.0);
+    if (o.has("ramp")) {
+      ConfigReader ramp = o.child("ramp");
+      WorldBuilder(w).rampDown(where, side(ramp, "from"), depth, ramp.getInRange("slope", 1.0 / 12.0, 0.005, 1.0), top);
+      ramp.finish();
+    } else {
+      WorldBuilder(w).opening(where, depth, top);
+    }
+  });
+  forEach(r, "stairs_down", [&](ConfigReader& st) {
+    const FloorRect well = floorRect(st);
+    WorldBuilder(w).stairsDown(well, side(st, "from"), st.getIntInRange("steps", 6, 1, 100), st.getInRange("rise_m", 0.17, 0.01, 1.0),
+                               st.getInRange("going_m", 0.28, 0.05, 2.0));
+  });
+  forEach(r, "thresholds", [&](ConfigReader& t) { WorldBuilder(w).threshold(floorRect(t), t.getInRange("height_m", 0.02, 0.001, 0.2)); });
   auto readMover = [&](ConfigReader& p, bool is_box) {
     Person person;
     if (is_box) {

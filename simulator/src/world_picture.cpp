@@ -18,9 +18,34 @@ cv::Mat topDownPicture(const World& world, const RobotParams& robot, const std::
   auto px = [&](const Eigen::Vector2d& p) {
     return cv::Point(static_cast<int>((p.x() - lo.x()) * kPixelsPerMetre), kHeader + static_cast<int>((hi.y() - p.y()) * kPixelsPerMetre));
   };
+  // Drops in shades of orange, deeper darker (a stair's steps one after the other); ramps hatched.
+  for (int i : openingsFromTheTop(world.openings)) {
+    const FloorOpening& o = world.openings[i];
+    const double deepest = std::min(1.0, -o.bottom_m);
+    const cv::Scalar colour(60 + 140 * (1.0 - deepest), 150 + 80 * (1.0 - deepest), 255);
+    cv::rectangle(img, px(o.min_corner), px(o.max_corner), colour, cv::FILLED);
+    if (o.ramp_slope > 0.0) {
+      // Lines across the ramp every 10 cm, from its side to its foot.
+      const double length = (o.top_m - o.bottom_m) / o.ramp_slope;
+      for (double d = 0.0; d <= length; d += 0.1) {
+        Eigen::Vector2d a = o.min_corner, b = o.max_corner;
+        switch (o.ramp_side) {
+          case FloorOpening::Side::kMinX: a.x() = b.x() = std::min(o.max_corner.x(), o.min_corner.x() + d); break;
+          case FloorOpening::Side::kMaxX: a.x() = b.x() = std::max(o.min_corner.x(), o.max_corner.x() - d); break;
+          case FloorOpening::Side::kMinY: a.y() = b.y() = std::min(o.max_corner.y(), o.min_corner.y() + d); break;
+          case FloorOpening::Side::kMaxY: a.y() = b.y() = std::max(o.min_corner.y(), o.max_corner.y() - d); break;
+        }
+        cv::line(img, px(a), px(b), {40, 120, 200}, 1);
+      }
+    }
+  }
   for (const Box& b : world.boxes) {
     const bool passable = b.min_corner.z() >= robot.height_m;
-    const cv::Scalar colour = b.specular ? cv::Scalar(200, 120, 230) : passable ? cv::Scalar(235, 200, 150) : cv::Scalar(110, 110, 110);
+    const bool driven_over = b.min_corner.z() <= 0.0 && b.max_corner.z() <= robot.climbable_step_m;  // a threshold
+    const cv::Scalar colour = b.specular      ? cv::Scalar(200, 120, 230)
+                              : passable      ? cv::Scalar(235, 200, 150)
+                              : driven_over ? cv::Scalar(150, 190, 215)
+                                            : cv::Scalar(110, 110, 110);
     cv::rectangle(img, px(b.min_corner.head<2>()), px(b.max_corner.head<2>()), colour, passable ? 1 : cv::FILLED);
   }
   for (const Cylinder& c : world.cylinders) {

@@ -32,11 +32,40 @@ struct Cylinder {
   bool specular = false;
 };
 
+// A hole in the floor down to a lower one: a stairwell, the far side of a platform edge, a sunken
+// area. Its walls go straight down from its rim (at top_m) to its bottom, which is flat at bottom_m or
+// rises to the rim along a ramp. Openings nest: one whose top_m is another's bottom_m, inside it, is
+// the next step of a stair (a ray that reaches the first one's bottom inside the second goes on down).
+struct FloorOpening {
+  Eigen::Vector2d min_corner{0.0, 0.0}, max_corner{1.0, 1.0};
+  double top_m = 0.0;      // the rim: 0 for the floor, another opening's bottom_m for a step
+  double bottom_m = -0.5;  // the lower floor
+  // A ramp: the bottom rises from bottom_m toward the rim on side ramp_side at ramp_slope (rise over
+  // run), reaching top_m at that side. 0: no ramp.
+  enum class Side : std::int8_t { kMinX = 0, kMaxX = 1, kMinY = 2, kMaxY = 3 };
+  double ramp_slope = 0.0;
+  Side ramp_side = Side::kMinX;
+
+  bool contains(const Eigen::Vector2d& p) const {
+    return p.x() >= min_corner.x() && p.x() <= max_corner.x() && p.y() >= min_corner.y() && p.y() <= max_corner.y();
+  }
+  // How far p lies inside the ramp's side (negative outside it).
+  double distanceFromRampSide(const Eigen::Vector2d& p) const;
+  // The height of its bottom (or ramp) at p, for p inside it.
+  double bottomAt(const Eigen::Vector2d& p) const;
+};
+
 struct Scene {
   std::vector<Box> boxes;
   std::vector<Cylinder> cylinders;
   double floor_dropout = 0.0;  // glossy floor: share of floor pixels with no return
+  std::vector<FloorOpening> openings;
 };
+
+// The height of the floor at p: 0, or the bottom of the deepest opening p lies in.
+double floorHeightAt(const std::vector<FloorOpening>& openings, const Eigen::Vector2d& p);
+// Indices of `openings` from the highest rim down (a step after the opening it lies in).
+std::vector<int> openingsFromTheTop(const std::vector<FloorOpening>& openings);
 
 // Where the camera is: position in the world, heading about z (radians, counter-clockwise from x) and
 // downward pitch (radians, positive looking down).

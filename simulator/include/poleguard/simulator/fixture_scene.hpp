@@ -27,7 +27,7 @@ inline Box fixtureLowBridge() { return {{4.2, -1.5, 0.30}, {4.4, -0.5, 0.40}, fa
 inline Box fixtureWall() { return {{6.0, -4.0, 0.0}, {6.2, 4.0, 2.5}, false}; }
 
 inline Scene fixtureScene() {
-  return Scene{{fixtureObstacleBox(), fixtureSpecularLeg(), fixtureHighBridge(), fixtureLowBridge(), fixtureWall()}, {}};
+  return Scene{{fixtureObstacleBox(), fixtureSpecularLeg(), fixtureHighBridge(), fixtureLowBridge(), fixtureWall()}, {}, 0.0, {}};
 }
 
 // The robot drives straight ahead 3 cm a frame; the camera keeps its height and pitch.

@@ -41,6 +41,7 @@ struct World {
   std::vector<Box> boxes;
   std::vector<Cylinder> cylinders;
   std::vector<Person> people;
+  std::vector<FloorOpening> openings;  // drops, stairs, sunken floors and their ramps
   double floor_dropout = 0.0;
   Eigen::Vector3d robot_start{0.0, 0.0, 0.0};  // x, y, heading (rad)
   // For the top-down picture: the extent drawn.
@@ -56,6 +57,9 @@ struct RobotParams {
   double sensor_forward_m = 0.22;   // from the centre
   double sensor_height_m = 0.45;
   double sensor_pitch_rad = 15.0 * 3.14159265358979323846 / 180.0;  // looking down
+  // It drives over anything no higher than this (door thresholds, cable covers) and down a step no
+  // deeper; a wheel over a deeper drop is a fall. The P3-AT climbs more; this is what the worlds need.
+  double climbable_step_m = 0.04;
   double max_linear_mps = 1.2;
   double max_angular_radps = 5.24;  // the P3-AT's 300 deg/s
   double linear_accel_mps2 = 1.0;
@@ -85,7 +89,8 @@ struct RobotState {
 
 // What the robot's body is nearest to, or touched: the kind of object and its index in the world's
 // list of that kind (boxes, cylinders; people and movers share World::people).
-enum class ObstacleKind : std::int8_t { kNone = 0, kBox = 1, kCylinder = 2, kPerson = 3, kMover = 4 };
+// A drop (a floor opening) is met when a wheel would go over its edge.
+enum class ObstacleKind : std::int8_t { kNone = 0, kBox = 1, kCylinder = 2, kPerson = 3, kMover = 4, kDrop = 5 };
 const char* toString(ObstacleKind kind);
 struct ObstacleRef {
   ObstacleKind kind = ObstacleKind::kNone;
@@ -98,7 +103,8 @@ struct SimulationTruth {
   RobotState robot;
   double clearance_m = 0.0;      // body to the nearest obstacle it could hit
   bool in_collision = false;     // the robot pushed into an obstacle during the last step
-  int collisions_total = 0;      // entries into contact
+  int collisions_total = 0;      // entries into contact, falls included
+  int falls_total = 0;           // contacts with a drop: a wheel over its edge
   ObstacleRef contact;           // what the latest contact was with (kNone before the first)
   // Where it was from the robot as they met, what a person was doing, and the robot's motion into it:
   // "person 3, walking, centre 0.41 m ahead, -0.30 m left; the robot at 0.00 m/s, 1.50 rad/s" (a
@@ -137,6 +143,11 @@ class Simulation {
   double bodyClearance(const RobotState& state) const { return nearestObstacle(state, nullptr); }
   // The clearance, and in *nearest the object it is to (when not null).
   double nearestObstacle(const RobotState& state, ObstacleRef* nearest) const;
+  // The floor's height under the robot's centre, and the opening one of its wheels would fall into
+  // at `state` (-1: none): a point of its footprint (grown by margin_m) over floor more than
+  // climbable_step_m lower.
+  double groundHeight(const RobotState& state) const;
+  int fallInto(const RobotState& state, double margin_m = 0.0) const;
 
  private:
   struct PersonState {

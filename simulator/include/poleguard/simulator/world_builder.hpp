@@ -53,6 +53,16 @@ class WorldBuilder {
              bool specular_legs);
   // A walker on a loop of waypoints, or someone who steps in front of the robot.
   void walker(const Eigen::Vector2d& start, std::vector<Eigen::Vector2d> path, double speed_mps);
+  // A hole in the floor at `top` (0: the floor) down to `top - depth`.
+  void opening(const FloorRect& where, double depth, double top = 0.0);
+  // Stairs down inside `well`, from its side `from` (their first step's rim) on: `steps` steps of
+  // `rise` each `going` long, the last one the well's floor to its far end.
+  void stairsDown(const FloorRect& well, FloorOpening::Side from, int steps, double rise, double going);
+  // A sunken floor `depth` down over `where`, reached from its side `from` by a ramp at `slope` (rise
+  // over run) as wide as that side.
+  void rampDown(const FloorRect& where, FloorOpening::Side from, double depth, double slope, double top = 0.0);
+  // A door threshold or cable cover: a strip `height` high (driven over when low enough).
+  void threshold(const FloorRect& where, double height);
   void stepIn(const Eigen::Vector2d& at, const StepIn& step);
 
  private:

@@ -10,7 +10,7 @@
 
 namespace poleguard {
 
-// random, corridor, office, clutter, alcoves, glossy, crowd, mixed.
+// random, corridor, office, clutter, alcoves, glossy, crowd, mixed, drops.
 const std::vector<std::string>& worldFamilies();
 // Throws std::invalid_argument naming the family if it is unknown.
 World generatedWorld(const std::string& family, std::uint64_t seed);
