@@ -8,6 +8,7 @@ min_obstacle_points: 1         # obstacle points a cell needs (the paper: 1)
 drop_depth_m: 0.10             # a drop point lies deeper below the floor than this
 drop_depth_per_m: 0.03         #   plus this times its depth (a calibration's tilt grows with range)
 min_drop_points: 2             # drop points a cell needs to be a drop, where their rays cross the floor
+min_suspect_points: 8          # unmasked no-reading pixels crossing the floor in a cell with no floor seen: suspect
 infinite_poles: true           # false only for ablation: invalid depth then raises no pole
 pole_min_block_px: 3           # a pole needs a 3 x 3 block of invalid pixels (glossy floors' drop-out raises none; the paper: 1)
 grid:                          # ground frame: x forward, y left, origin under the camera

@@ -63,6 +63,13 @@ TEST(DepthMessage, MalformedFramesAreRejectedWithTheReason) {
             std::string::npos);
 }
 
+DetectorParams paramsWith(int min_obstacle_points, int min_drop_points) {
+  DetectorParams p;
+  p.min_obstacle_points = min_obstacle_points;
+  p.min_drop_points = min_drop_points;
+  return p;
+}
+
 TEST(GridMessage, CarriesTheFlagsAndTheSourceFrame) {
   FrameDetection d;
   d.grid = GridGeometry::paper();
@@ -72,7 +79,7 @@ TEST(GridMessage, CarriesTheFlagsAndTheSourceFrame) {
   d.counts[7 * kNumPixelClassSlots + int(PixelClass::kPoleFloor)] = 1;
   d.counts[7 * kNumPixelClassSlots + int(PixelClass::kObstacle)] = 1;
   d.counts[9 * kNumPixelClassSlots + int(PixelClass::kFloor)] = 10;
-  const obstacle_grid_t one = gridToMessage(d, 77, 5, 1, 1);
+  const obstacle_grid_t one = gridToMessage(d, 77, 5, paramsWith(1, 1));
   EXPECT_EQ(one.utime, 77);
   EXPECT_EQ(one.seq, 5);
   EXPECT_EQ(one.num_x, 40);
@@ -84,7 +91,7 @@ TEST(GridMessage, CarriesTheFlagsAndTheSourceFrame) {
   EXPECT_EQ(one.num_pole_cells, 1);
   EXPECT_EQ(one.num_pass_under_pixels, 0);
   // With two points needed, the single point of cell 7 is not an obstacle.
-  const obstacle_grid_t two = gridToMessage(d, 77, 5, 2, 1);
+  const obstacle_grid_t two = gridToMessage(d, 77, 5, paramsWith(2, 1));
   EXPECT_EQ(two.num_obstacle_cells, 1);
 }
 

@@ -115,7 +115,7 @@ TEST_P(HandMadeImage, ClassesCellsPolesAndValidityAreTheHandWorkedOnes) {
   EXPECT_EQ(d.countOutsideGrid(C::kDrop), 0u);
   EXPECT_EQ(d.countOutsideGrid(C::kPassUnder), 2u);
 
-  const auto flags = cellFlags(d, 1, 1);
+  const auto flags = cellFlags(d, 1, 1, 1000000);
   EXPECT_EQ(flags[cell(12, 23)], kCellObstacle);
   EXPECT_EQ(flags[cell(8, 18)], kCellPole | kCellFloor);
   EXPECT_EQ(flags[cell(16, 8)], kCellFloor);
@@ -182,17 +182,61 @@ TEST_P(HandMadeImage, PointsSeenThroughAnOpeningAreADropWhereTheirRaysCrossTheFl
   for (int c = 0; c < d.num_cells; ++c) drops += d.count(c, PixelClass::kDrop);
   EXPECT_EQ(drops, 20u);
   // Two drop points make a drop (the default); the opening's floor was not seen.
-  const auto flags = cellFlags(d, 1, 2);
+  const auto flags = cellFlags(d, 1, 2, 1000000);
   EXPECT_EQ(flags[cell(14, 20)], kCellDrop);
   EXPECT_EQ(flags[cell(14, 19)], 0);
-  EXPECT_EQ(cellFlags(d, 1, 1)[cell(14, 19)], kCellDrop);
+  EXPECT_EQ(cellFlags(d, 1, 1, 1000000)[cell(14, 19)], kCellDrop);
   for (int ix = 12; ix <= 17; ++ix)
     for (int iy = 0; iy < 40; ++iy) EXPECT_FALSE(flags[cell(ix, iy)] & kCellFloor) << ix << ", " << iy;
   EXPECT_TRUE(flags[cell(10, 20)] & kCellFloor);  // row 14, z_f 1.43: the near floor
   // The reference detector places them alike.
   const FrameDetection literal = detectObstaclesLiteral(frame, regionsOfNoReadingRaisePoles(), levelCameraOneMetreUp(),
                                                         CalibrationMask::none(5, 30), FloorCellRule::kRayFloorIntersection);
-  EXPECT_EQ(cellFlags(literal, 1, 1), cellFlags(d, 1, 1));
+  EXPECT_EQ(cellFlags(literal, 1, 1, 1), cellFlags(d, 1, 1, 1));
+}
+
+// Missing floor: in the stairwell's frame above, rows 11 and 12 give no reading instead (a hole too
+// deep or too dark to return). Their rays cross the floor at z_f = 20 / v: row 11 at 1.818 (x row 14),
+// y = -(u - 2) 0.0909, so columns 1 and 2 in (14, 20), 0, 3 and 4 in (14, 21), (14, 19), (14, 18); row
+// 12 at 1.667 (x row 13), y = -(u - 2) 0.0833: columns 1 and 2 in (13, 20), the others one each in
+// (13, 21), (13, 19), (13, 18). No floor is seen in those rows of cells (rows 10 and 13 of the image
+// cross at x rows 16 and 12), and a region two pixels high raises no pole. All ten still count
+// toward the invalid ratio, outside the grid; inside the calibration mask none is missing floor.
+TEST_P(HandMadeImage, FloorThatShouldBeSeenButGivesNoReadingIsSuspect) {
+  DepthImage frame = floorFrame(5, 30, 20.0, {});
+  for (int v = 11; v <= 12; ++v) std::fill_n(frame.pixels.begin() + v * 5, 5, std::uint16_t{0});
+  ObstacleDetector detector(regionsOfNoReadingRaisePoles(), levelCameraOneMetreUp(), CalibrationMask::none(5, 30));
+  detector.setVectorPath(GetParam());
+  FrameDetection d;
+  detector.detect(frame, d);
+  EXPECT_EQ(d.count(cell(14, 20), PixelClass::kNoReading), 2u);
+  EXPECT_EQ(d.count(cell(13, 20), PixelClass::kNoReading), 2u);
+  for (const int iy : {18, 19, 21}) {
+    EXPECT_EQ(d.count(cell(14, iy), PixelClass::kNoReading), 1u) << iy;
+    EXPECT_EQ(d.count(cell(13, iy), PixelClass::kNoReading), 1u) << iy;
+  }
+  EXPECT_EQ(d.countOutsideGrid(PixelClass::kNoReading), 10u);
+  EXPECT_EQ(d.num_invalid_unmasked, 10);
+  const auto flags = cellFlags(d, 1, 2, 2);
+  for (int ix = 12; ix <= 16; ++ix)
+    for (int iy = 0; iy < 40; ++iy)
+      EXPECT_EQ(flags[cell(ix, iy)], (ix == 13 || ix == 14) && iy == 20 ? kCellSuspect : ix == 12 || ix == 16 ? flags[cell(ix, iy)] : 0)
+          << ix << ", " << iy;
+  EXPECT_EQ(cellFlags(d, 1, 2, 3)[cell(14, 20)], 0);  // two are not three
+  // Where the floor is seen, its missing pixels make no suspect: (12, 20) holds row 13's floor.
+  EXPECT_TRUE(flags[cell(12, 20)] & kCellFloor);
+  // The reference detector counts them alike.
+  const FrameDetection literal = detectObstaclesLiteral(frame, regionsOfNoReadingRaisePoles(), levelCameraOneMetreUp(),
+                                                        CalibrationMask::none(5, 30), FloorCellRule::kRayFloorIntersection);
+  EXPECT_EQ(literal.counts, d.counts);
+  // In the calibration mask (pixels that saw nothing in the clear scene either) nothing is missing.
+  CalibrationMask mask = CalibrationMask::none(5, 30);
+  for (int i = 55; i < 65; ++i) mask.masked[static_cast<std::size_t>(i)] = 1;
+  ObstacleDetector masked(regionsOfNoReadingRaisePoles(), levelCameraOneMetreUp(), mask);
+  masked.setVectorPath(GetParam());
+  masked.detect(frame, d);
+  for (int c = 0; c < d.num_cells; ++c) EXPECT_EQ(d.count(c, PixelClass::kNoReading), 0u) << c;
+  EXPECT_EQ(d.countOutsideGrid(PixelClass::kNoReadingMasked), 10u);
 }
 
 // Row 0 sees no floor (h = 1: pass-under). Rows 1-5 are floor but for: a 3 x 3 region of no reading
@@ -377,7 +421,7 @@ void expectAgreesWithLiteral(const DepthImage& frame, const GroundPlane& plane, 
     for (std::size_t i = 0; i < fast.counts.size(); ++i)
       differing_pixels += std::abs(static_cast<long>(fast.counts[i]) - static_cast<long>(literal.counts[i]));
     EXPECT_LT(differing_pixels, 40) << "pixels counted in other (cell, class) slots";
-    const auto a = cellFlags(fast, 1, 1), b = cellFlags(literal, 1, 1);
+    const auto a = cellFlags(fast, 1, 1, 1), b = cellFlags(literal, 1, 1, 1);
     int differing_cells = 0;
     for (std::size_t i = 0; i < a.size(); ++i) differing_cells += a[i] != b[i];
     EXPECT_LE(differing_cells, 4);
@@ -419,9 +463,9 @@ TEST(ObstacleDetector, PoleCellsOfBothFloorRulesAgreeWithinACell) {
     const CalibrationResult c = calibrate({frame}, CalibrationParams{});
     const CalibrationMask mask = CalibrationMask::borderFromFrames({frame}, 0.95, 0.3, 10.0);
     const auto paper = cellFlags(
-        detectObstaclesLiteral(frame, DetectorParams{}, c.calibration.plane, mask, FloorCellRule::kProjectMeasuredPoint), 1, 1);
+        detectObstaclesLiteral(frame, DetectorParams{}, c.calibration.plane, mask, FloorCellRule::kProjectMeasuredPoint), 1, 1, 1000000);
     const auto ours = cellFlags(
-        detectObstaclesLiteral(frame, DetectorParams{}, c.calibration.plane, mask, FloorCellRule::kRayFloorIntersection), 1, 1);
+        detectObstaclesLiteral(frame, DetectorParams{}, c.calibration.plane, mask, FloorCellRule::kRayFloorIntersection), 1, 1, 1000000);
     const GridGeometry g;
     auto matched_share = [&](const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
       int poles = 0, matched = 0;

@@ -207,7 +207,7 @@ TEST(RealFrameCalibration, NyuChairLegsGiveOccupiedCells) {
   for (int v = 360; v < 480; ++v)
     for (int u = 200; u < 450; ++u) leg_pixels += classes[v * 640 + u] == PixelClass::kObstacle;
   EXPECT_GT(leg_pixels, 2000);
-  const auto flags = cellFlags(d, 1, 1);
+  const auto flags = cellFlags(d, 1, 1, 1000000);
   int near_obstacle_cells = 0;
   for (int cell = 0; cell < d.num_cells; ++cell)
     if ((flags[cell] & kCellObstacle) && d.grid.cellCentre(cell).x() < 3.0) ++near_obstacle_cells;

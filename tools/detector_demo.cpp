@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
     FrameDetection detection;
     std::vector<PixelClass> classes;
     detector.detect(frame, detection, &classes);
-    const auto flags = cellFlags(detection, detector_params.min_obstacle_points, detector_params.min_drop_points);
+    const auto flags = cellFlags(detection, detector_params);
     const std::string picture = out_dir + "/" + real.name + ".png";
     char title[200];
     std::snprintf(title, sizeof title, "%s: camera %.2f m up, pitch %.1f deg; %d obstacle cells, %d pole cells, %d drop cells",
@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
   FrameDetection detection;
   std::vector<PixelClass> classes;
   detector.detect(frame, detection, &classes);
-  const auto flags = cellFlags(detection, detector_params.min_obstacle_points, detector_params.min_drop_points);
+  const auto flags = cellFlags(detection, detector_params);
   const std::string picture = out_dir + "/synthetic_fixture.png";
   cv::imwrite(picture, composite(frame, classes, detection, flags,
                                  "synthetic: box (red), specular leg (poles, magenta), bridges, wall"));

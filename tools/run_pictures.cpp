@@ -47,7 +47,7 @@ cv::Mat snapshotStrip(const std::string& dir, const std::string& plane_path, con
     std::vector<PixelClass> classes;
     detector.detect(frame, detection, &classes);
     cv::Mat depth = classifiedDepthPicture(frame, classes);
-    cv::Mat grid = gridPicture(detection.grid, cellFlags(detection, params.min_obstacle_points, params.min_drop_points), gridPixelsPerCell(detection.grid));
+    cv::Mat grid = gridPicture(detection.grid, cellFlags(detection, params), gridPixelsPerCell(detection.grid));
     cv::Mat tile(std::max(depth.rows, grid.rows) + 24, depth.cols + grid.cols + 6, CV_8UC3, cv::Scalar(255, 255, 255));
     depth.copyTo(tile(cv::Rect(0, 24, depth.cols, depth.rows)));
     grid.copyTo(tile(cv::Rect(depth.cols + 6, 24, grid.cols, grid.rows)));

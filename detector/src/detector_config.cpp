@@ -38,6 +38,7 @@ DetectorConfig loadDetectorConfig(ConfigReader r) {
   if (d.drop_depth_m < d.floor_tolerance_m) r.fail("drop_depth_m", "must be at least floor_tolerance_m");
   d.drop_depth_per_m = r.getInRange("drop_depth_per_m", d.drop_depth_per_m, 0.0, 1.0);
   d.min_drop_points = r.getIntInRange("min_drop_points", d.min_drop_points, 1, 100000);
+  d.min_suspect_points = r.getIntInRange("min_suspect_points", d.min_suspect_points, 1, 100000);
   d.infinite_poles = r.get<bool>("infinite_poles", d.infinite_poles);
   d.pole_min_block_px = r.getIntInRange("pole_min_block_px", d.pole_min_block_px, 1, 3);
   if (d.pole_min_block_px == 2) r.fail("pole_min_block_px", "must be 1 (every invalid pixel) or 3 (a 3 x 3 block)");

@@ -294,10 +294,11 @@ inline void finishRow(const FramePass& p, int v, const RowPlanes& above, const R
       any_pole |= poles;
     }
   }
-  // Drop points go where their rays cross the floor too: into the opening they look through.
-  std::uint64_t any_drop = 0;
-  for (int k = 0; k < words; ++k) any_drop |= row.drop[k];
-  if (any_floor == 0 && any_drop == 0) return;
+  // Drop points go where their rays cross the floor too: into the opening they look through; and so
+  // do unmasked pixels of no reading, in the cell's kNoReading count (missing floor: suspect).
+  std::uint64_t any_drop = 0, any_missing = 0;
+  for (int k = 0; k < words; ++k) any_drop |= row.drop[k], any_missing |= row.unmasked_invalid[k];
+  if (any_floor == 0 && any_drop == 0 && any_missing == 0) return;
   const std::uint64_t* run_starts = p.floor_run_starts + static_cast<std::size_t>(v) * words;
   const std::int32_t* run_of_word = p.floor_run_of_word + static_cast<std::size_t>(v) * words;
   const std::int32_t* keys = p.floor_run_keys;
@@ -318,6 +319,7 @@ inline void finishRow(const FramePass& p, int v, const RowPlanes& above, const R
     }
   };
   if (any_drop != 0) countInRuns(row.drop, PixelClass::kDrop);
+  if (any_missing != 0) countInRuns(row.unmasked_invalid, PixelClass::kNoReading);
   if (any_floor == 0) return;
   // Every floor-like pixel is counted as floor; the few poles are then moved one by one.
   countInRuns(floor, PixelClass::kFloor);
@@ -370,7 +372,8 @@ inline void runFramePass(const FramePass& p) {
     if (p.classes_out) writeClasses(p, done, planes(done), p.classes_out + static_cast<std::size_t>(done) * p.width);
   }
   std::uint32_t* outside = p.counts + static_cast<std::size_t>(p.outside_cell) * kSlots;
-  outside[int(PixelClass::kNoReading)] += static_cast<std::uint32_t>(totals.no_reading);
+  // Every unmasked pixel of no reading, wherever its ray crosses the floor (the runs put some here too).
+  outside[int(PixelClass::kNoReading)] = static_cast<std::uint32_t>(totals.no_reading);
   outside[int(PixelClass::kNoReadingMasked)] += static_cast<std::uint32_t>(totals.no_reading_masked);
   outside[int(PixelClass::kPassUnder)] += static_cast<std::uint32_t>(totals.pass_under);
   outside[int(PixelClass::kBelowFloor)] += static_cast<std::uint32_t>(totals.below_floor);

@@ -4,8 +4,7 @@
 
 namespace poleguard {
 
-obstacle_grid_t gridToMessage(const FrameDetection& d, std::int64_t utime, std::int64_t seq, int min_obstacle_points,
-                              int min_drop_points) {
+obstacle_grid_t gridToMessage(const FrameDetection& d, std::int64_t utime, std::int64_t seq, const DetectorParams& params) {
   obstacle_grid_t msg{};
   msg.utime = utime;
   msg.seq = seq;
@@ -14,7 +13,7 @@ obstacle_grid_t gridToMessage(const FrameDetection& d, std::int64_t utime, std::
   msg.y_min_m = static_cast<float>(d.grid.y_min_m);
   msg.num_x = static_cast<std::int16_t>(d.grid.numX());
   msg.num_y = static_cast<std::int16_t>(d.grid.numY());
-  const auto flags = cellFlags(d, min_obstacle_points, min_drop_points);
+  const auto flags = cellFlags(d, params);
   msg.num_cells = static_cast<std::int32_t>(flags.size());
   msg.cells.assign(flags.begin(), flags.end());
   msg.num_obstacle_cells = 0;
@@ -24,7 +23,8 @@ obstacle_grid_t gridToMessage(const FrameDetection& d, std::int64_t utime, std::
     msg.num_pole_cells += (f & kCellPole) != 0;
   }
   static_assert(kCellObstacle == obstacle_grid_t::CELL_OBSTACLE && kCellPole == obstacle_grid_t::CELL_POLE &&
-                kCellFloor == obstacle_grid_t::CELL_FLOOR && kCellDrop == obstacle_grid_t::CELL_DROP);
+                kCellFloor == obstacle_grid_t::CELL_FLOOR && kCellDrop == obstacle_grid_t::CELL_DROP &&
+                kCellSuspect == obstacle_grid_t::CELL_SUSPECT);
   msg.num_pass_under_pixels = static_cast<std::int32_t>(d.countOutsideGrid(PixelClass::kPassUnder));
   msg.num_below_floor_pixels = static_cast<std::int32_t>(d.countOutsideGrid(PixelClass::kBelowFloor));
   return msg;

@@ -76,8 +76,7 @@ std::optional<DetectorOutputs> DetectorNode::onDepth(const void* data, int size,
       return std::nullopt;
     }
     detector_->detect(frame, detection_);
-    DetectorOutputs out{gridToMessage(detection_, frame.utime, frame.seq, config_.detection.min_obstacle_points,
-                                      config_.detection.min_drop_points),
+    DetectorOutputs out{gridToMessage(detection_, frame.utime, frame.seq, config_.detection),
                         validityToMessage(detection_, frame.utime, frame.seq)};
     counters_.published += 2;
     return out;

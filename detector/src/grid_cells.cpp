@@ -24,19 +24,26 @@ Eigen::Vector2d GridGeometry::cellCentre(int index) const {
   return {cells.centreX(index / cells.num_y), cells.centreY(index % cells.num_y)};
 }
 
-std::vector<std::uint8_t> cellFlags(const FrameDetection& d, int min_obstacle_points, int min_drop_points) {
+std::vector<std::uint8_t> cellFlags(const FrameDetection& d, int min_obstacle_points, int min_drop_points,
+                                    int min_suspect_points) {
   std::vector<std::uint8_t> flags(static_cast<std::size_t>(d.num_cells), 0);
   const auto threshold = static_cast<std::uint32_t>(std::max(1, min_obstacle_points));
   const auto drop_threshold = static_cast<std::uint32_t>(std::max(1, min_drop_points));
+  const auto suspect_threshold = static_cast<std::uint32_t>(std::max(1, min_suspect_points));
   for (int cell = 0; cell < d.num_cells; ++cell) {
     std::uint8_t f = 0;
     if (d.count(cell, PixelClass::kObstacle) >= threshold) f |= kCellObstacle;
     if (d.count(cell, PixelClass::kPoleFloor) > 0) f |= kCellPole;
     if (d.count(cell, PixelClass::kDrop) >= drop_threshold) f |= kCellDrop;
     if (d.count(cell, PixelClass::kFloor) + d.count(cell, PixelClass::kPoleFloor) > 0) f |= kCellFloor;
+    else if (d.count(cell, PixelClass::kNoReading) >= suspect_threshold) f |= kCellSuspect;
     flags[cell] = f;
   }
   return flags;
+}
+
+std::vector<std::uint8_t> cellFlags(const FrameDetection& d, const DetectorParams& params) {
+  return cellFlags(d, params.min_obstacle_points, params.min_drop_points, params.min_suspect_points);
 }
 
 }  // namespace poleguard

@@ -10,6 +10,7 @@ enum CellFlag : std::uint8_t {
   kCellPole = 2,
   kCellFloor = 4,
   kCellDrop = 8,
+  kCellSuspect = 16,  // floor that should be seen but gives no reading: said, not avoided
 };
 // What the robot must not drive into: an obstacle, an infinite pole, a drop.
 inline constexpr std::uint8_t kCellOccupied = kCellObstacle | kCellPole | kCellDrop;

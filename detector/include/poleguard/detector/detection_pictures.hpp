@@ -18,6 +18,7 @@ inline const cv::Vec3b kPole{230, 60, 200};
 inline const cv::Vec3b kBelowFloor{160, 60, 120};
 inline const cv::Vec3b kFloorCell{90, 170, 90};
 inline const cv::Vec3b kDropCell{0, 140, 255};  // orange: a drop
+inline const cv::Vec3b kSuspectCell{170, 160, 40};  // teal: floor that should be seen gives no reading
 inline const cv::Vec3b kUnknownCell{35, 35, 35};
 }  // namespace picture_colours
 

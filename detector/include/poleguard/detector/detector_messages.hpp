@@ -10,8 +10,9 @@
 
 namespace poleguard {
 
+// Cells flagged by params' min_*_points.
 obstacle_grid_t gridToMessage(const FrameDetection& detection, std::int64_t utime, std::int64_t seq,
-                              int min_obstacle_points, int min_drop_points);
+                              const DetectorParams& params);
 depth_validity_t validityToMessage(const FrameDetection& detection, std::int64_t utime, std::int64_t seq);
 
 ground_plane_t planeToMessage(const Calibration& calibration);

@@ -41,7 +41,7 @@ struct GridGeometry {
 
 // What one pixel is. Values are stable: they index FrameDetection::counts.
 enum class PixelClass : std::uint8_t {
-  kNoReading = 0,        // invalid depth
+  kNoReading = 0,        // invalid depth (a grid cell's count: those outside the calibration mask whose rays cross the floor in it)
   kNoReadingMasked = 1,  // invalid depth where calibration saw none either: raises no pole
   kFloor = 2,            // |h| <= tau
   kObstacle = 3,         // tau < h <= tau_h
@@ -63,6 +63,10 @@ struct DetectorParams {
   double drop_depth_m = 0.10;
   double drop_depth_per_m = 0.03;
   int min_drop_points = 2;              // drop points a cell needs to count as a drop
+  // Missing floor: a cell where at least this many pixels outside the calibration mask (pixels that
+  // saw floor in the clear scene) have no reading and cross the floor, and no floor is seen, is
+  // suspect (CELL_SUSPECT): a hole too deep or too dark to return, or the sensor failing there.
+  int min_suspect_points = 8;
   bool infinite_poles = true;           // false: invalid depth raises no pole (for ablation tests)
   // Which unmasked invalid pixels are pole sources. 1: every one (the paper). 3: only the bottom row
   // of a 3 x 3 block of them, so that a specular object (a region of no reading) raises poles where
@@ -119,8 +123,11 @@ struct FrameDetection {
 };
 
 // One byte of CellFlag bits per cell (common/grid_cell_flags.hpp).
-// A drop: at least min_drop_points drop points whose rays cross the floor in the cell.
-std::vector<std::uint8_t> cellFlags(const FrameDetection& detection, int min_obstacle_points, int min_drop_points);
+// A drop: at least min_drop_points drop points whose rays cross the floor in the cell. Suspect: at
+// least min_suspect_points unmasked pixels of no reading cross the floor in it, and no floor is seen.
+std::vector<std::uint8_t> cellFlags(const FrameDetection& detection, int min_obstacle_points, int min_drop_points,
+                                    int min_suspect_points);
+std::vector<std::uint8_t> cellFlags(const FrameDetection& detection, const DetectorParams& params);
 
 namespace detector_kernels {
 struct FramePass;  // obstacle_detector.cpp: what the per-pixel passes read of the tables below
