@@ -82,6 +82,26 @@ TEST(LocalMap, ADropIsKeptOutOfLikeAnObstacleUntilItsFloorIsSeen) {
   EXPECT_EQ(map.at(1.2825, 0.0625), MapCell::kFree);  // its floor seen in 4 frames
 }
 
+// A stair's first step seen from afar is below the floor but not yet a drop (CELL_BELOW_FLOOR). The
+// blind spot's rule takes unknown floor just ahead as free (what stood there would be in view), but
+// not such a cell: a hole in the blind spot is not in view. Its floor seen frees it as any other.
+TEST(LocalMap, FloorALittleBelowIsNotTakenAsFreeInTheBlindSpot) {
+  LocalMapParams p = bare();
+  p.near_clear_range_m = 0.8;  // as shipped: up to 0.8 m ahead of the sensor, in view
+  LocalMap map(p, Footprint{});
+  GridView far = gridOf(0);
+  far.cells[far.index(8, 20)] = kCellBelowFloor;  // odometry x [1.22, 1.345), y [0, 0.125)
+  map.update(far, {0.0, 0.0, 0.0}, false);
+  EXPECT_EQ(map.at(1.2825, 0.0625), MapCell::kUnknown);
+  // Driven up to it: now 0.3 m ahead of the sensor, in its blind spot, with nothing in the grid.
+  map.update(gridOf(0), {0.8, 0.0, 0.0}, false);
+  EXPECT_EQ(map.at(1.2825, 0.0625), MapCell::kUnknown);
+  EXPECT_EQ(map.at(1.2825, -0.0625), MapCell::kFree);  // beside it: the rule as before
+  // Its floor seen: free.
+  map.update(gridOf(kFloor), {0.0, 0.0, 0.0}, false);
+  EXPECT_EQ(map.at(1.2825, 0.0625), MapCell::kFree);
+}
+
 GridView gridAt(std::int64_t utime, GridView g) {
   g.utime = utime;
   return g;

@@ -62,7 +62,10 @@ GridView withoutFloorBehindObstacles(GridView grid, double share) {
       for (double d = step;; d += step) {
         const double back = std::min(d, behind);  // in half cells, and the reach's end itself
         const auto at = grid.cellAt(x - ux * back, y - uy * back);
-        if (at && (seen[grid.index(at->ix, at->iy)] & kCellObstacle)) {
+        // An obstacle's face, or an opening's far wall seen across it (drop points and points a
+        // little below the floor before it): the bottom tau of the face, the top tau of the wall,
+        // is floor to the detector and lands behind them.
+        if (at && (seen[grid.index(at->ix, at->iy)] & (kCellObstacle | kCellDrop | kCellBelowFloor))) {
           flags = static_cast<std::uint8_t>(flags & ~kCellFloor);
           break;
         }
@@ -87,6 +90,7 @@ LocalMap::LocalMap(LocalMapParams params, Footprint footprint) : params_(params)
   floor_seen_us_.assign(n, kNever);
   may_hold_mover_.assign(n, 0);
   heard_.assign(n, 0);
+  below_floor_.assign(n, 0);
 }
 
 long LocalMap::indexOf(double x, double y) const {
@@ -150,7 +154,7 @@ void LocalMap::recentre(const Pose2& centre) {
   std::vector<MapCell> cells(cells_.size(), MapCell::kUnknown);
   std::vector<std::uint8_t> confidence(cells_.size(), 0);
   std::vector<std::int64_t> floor_seen(cells_.size(), kNever);
-  std::vector<std::uint8_t> heard(cells_.size(), 0);
+  std::vector<std::uint8_t> heard(cells_.size(), 0), below_floor(cells_.size(), 0);
   if (started_)
     for (int i = 0; i < n; ++i) {
       const long oi = i + di;
@@ -163,12 +167,14 @@ void LocalMap::recentre(const Pose2& centre) {
         confidence[to] = confidence_[from];
         floor_seen[to] = floor_seen_us_[from];
         heard[to] = heard_[from];
+        below_floor[to] = below_floor_[from];
       }
     }
   cells_.swap(cells);
   confidence_.swap(confidence);
   floor_seen_us_.swap(floor_seen);
   heard_.swap(heard);
+  below_floor_.swap(below_floor);
   std::fill(touched_.begin(), touched_.end(), 0u);
   origin_i_ = want_i;
   origin_j_ = want_j;
@@ -182,7 +188,7 @@ void LocalMap::markDisc(const Pose2& centre, double radius, MapCell kind, bool o
       const long k = indexOf(centre.x + x, centre.y + y);
       if (k < 0) continue;
       auto& cell = cells_[static_cast<std::size_t>(k)];
-      if (!only_unknown || cell == MapCell::kUnknown) cell = kind;
+      if (!only_unknown || (cell == MapCell::kUnknown && !below_floor_[static_cast<std::size_t>(k)])) cell = kind;
     }
 }
 
@@ -196,6 +202,7 @@ void LocalMap::markFootprint(const Pose2& centre, std::int64_t now_us) {
       confidence_[static_cast<std::size_t>(k)] = 0;
       floor_seen_us_[static_cast<std::size_t>(k)] = now_us;  // nothing else stands where the robot does
       heard_[static_cast<std::size_t>(k)] = 0;
+      below_floor_[static_cast<std::size_t>(k)] = 0;
     }
 }
 
@@ -289,6 +296,7 @@ void LocalMap::update(const GridView& seen_grid, const Pose2& centre, bool blind
           if (wholeCellIsFloor(k)) {
             cell = MapCell::kFree;
             floor_seen_us_[k] = now_us;
+            below_floor_[k] = 0;
           }
         } else if (occupied(cell) && touched_[k] != frame_ && wholeCellIsFloor(k)) {
           touched_[k] = frame_;
@@ -299,6 +307,14 @@ void LocalMap::update(const GridView& seen_grid, const Pose2& centre, bool blind
         }
       });
     }
+  // Unknown cells with points a little below the floor in them stay unknown to the blind spot's
+  // rules below: a stair's first step seen from afar is such a point, not yet a drop.
+  for (int ix = 0; ix < grid.num_x; ++ix)
+    for (int iy = 0; iy < grid.num_y; ++iy)
+      if (grid.cells[grid.index(ix, iy)] & kCellBelowFloor)
+        forEachPoint(ix, iy, [&](std::size_t k) {
+          if (cells_[k] == MapCell::kUnknown) below_floor_[k] = 1;
+        });
   std::vector<std::size_t> arrivals;
   const auto full = static_cast<std::uint8_t>(std::clamp(params_.clear_after_frames, 1, 255));
   for (int ix = 0; ix < grid.num_x; ++ix)
@@ -341,6 +357,7 @@ void LocalMap::update(const GridView& seen_grid, const Pose2& centre, bool blind
         const long k = indexOf(placed.odometryX(gx, gy), placed.odometryY(gx, gy));
         if (k < 0) continue;
         MapCell& cell = cells_[static_cast<std::size_t>(k)];
+        if (below_floor_[static_cast<std::size_t>(k)]) continue;  // a lower floor or a drop, not yet told apart
         if (cell == MapCell::kUnknown) cell = MapCell::kFree;
         // In view and nearer than the camera's floor: what stood there would be in the image.
         if (in_view && !occupied(cell)) floor_seen_us_[static_cast<std::size_t>(k)] = now_us;

@@ -93,16 +93,16 @@ FrameDetection detectObstaclesLiteral(const DepthImage& frame, const DetectorPar
       cell = g.cellIndex(q.x(), q.y()).value_or(out.num_cells);
     }
     ++out.counts[static_cast<std::size_t>(cell) * kNumPixelClassSlots + static_cast<int>(c)];
-    // An unmasked pixel of no reading is counted outside the grid (the invalid ratio) and, as missing
-    // floor, in the cell its ray crosses the floor in.
-    if (c == PixelClass::kNoReading) {
+    // An unmasked pixel of no reading (missing floor) and a point below the floor but not a drop are
+    // counted outside the grid (the frame's totals) and in the cell their rays cross the floor in.
+    if (c == PixelClass::kNoReading || c == PixelClass::kBelowFloor) {
       const int u = static_cast<int>(i % w), v = static_cast<int>(i / w);
       const Eigen::Vector3d ray = deproject(u, v, 1.0, frame.intrinsics);
       const double toward_floor = (n / n.norm()).dot(ray);
       if (toward_floor < 0.0) {
         const Eigen::Vector3d q = ground.fromCamera(ray * (-(d / n.norm()) / toward_floor));
         if (const auto missing = g.cellIndex(q.x(), q.y()))
-          ++out.counts[static_cast<std::size_t>(*missing) * kNumPixelClassSlots + static_cast<int>(PixelClass::kNoReading)];
+          ++out.counts[static_cast<std::size_t>(*missing) * kNumPixelClassSlots + static_cast<int>(c)];
       }
     }
   }

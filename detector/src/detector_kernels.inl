@@ -295,10 +295,17 @@ inline void finishRow(const FramePass& p, int v, const RowPlanes& above, const R
     }
   }
   // Drop points go where their rays cross the floor too: into the opening they look through; and so
-  // do unmasked pixels of no reading, in the cell's kNoReading count (missing floor: suspect).
-  std::uint64_t any_drop = 0, any_missing = 0;
-  for (int k = 0; k < words; ++k) any_drop |= row.drop[k], any_missing |= row.unmasked_invalid[k];
-  if (any_floor == 0 && any_drop == 0 && any_missing == 0) return;
+  // do points below the floor but not so deep (kBelowFloor: a lower floor, or a drop seen from
+  // afar) and unmasked pixels of no reading (kNoReading: missing floor), in the cell's counts of
+  // those classes (the frame's totals of both are the outside cell's).
+  std::uint64_t any_drop = 0, any_missing = 0, any_below = 0;
+  std::uint64_t* below_floor = p.below_floor_bits;
+  for (int k = 0; k < words; ++k) {
+    any_drop |= row.drop[k];
+    any_missing |= row.unmasked_invalid[k];
+    any_below |= below_floor[k] = row.valid[k] & ~row.above_minus_tau[k] & ~row.drop[k];
+  }
+  if (any_floor == 0 && any_drop == 0 && any_missing == 0 && any_below == 0) return;
   const std::uint64_t* run_starts = p.floor_run_starts + static_cast<std::size_t>(v) * words;
   const std::int32_t* run_of_word = p.floor_run_of_word + static_cast<std::size_t>(v) * words;
   const std::int32_t* keys = p.floor_run_keys;
@@ -320,6 +327,7 @@ inline void finishRow(const FramePass& p, int v, const RowPlanes& above, const R
   };
   if (any_drop != 0) countInRuns(row.drop, PixelClass::kDrop);
   if (any_missing != 0) countInRuns(row.unmasked_invalid, PixelClass::kNoReading);
+  if (any_below != 0) countInRuns(below_floor, PixelClass::kBelowFloor);
   if (any_floor == 0) return;
   // Every floor-like pixel is counted as floor; the few poles are then moved one by one.
   countInRuns(floor, PixelClass::kFloor);
@@ -372,9 +380,10 @@ inline void runFramePass(const FramePass& p) {
     if (p.classes_out) writeClasses(p, done, planes(done), p.classes_out + static_cast<std::size_t>(done) * p.width);
   }
   std::uint32_t* outside = p.counts + static_cast<std::size_t>(p.outside_cell) * kSlots;
-  // Every unmasked pixel of no reading, wherever its ray crosses the floor (the runs put some here too).
+  // Every unmasked pixel of no reading and every point below the floor, wherever its ray crosses the
+  // floor (the runs put some here too).
   outside[int(PixelClass::kNoReading)] = static_cast<std::uint32_t>(totals.no_reading);
   outside[int(PixelClass::kNoReadingMasked)] += static_cast<std::uint32_t>(totals.no_reading_masked);
   outside[int(PixelClass::kPassUnder)] += static_cast<std::uint32_t>(totals.pass_under);
-  outside[int(PixelClass::kBelowFloor)] += static_cast<std::uint32_t>(totals.below_floor);
+  outside[int(PixelClass::kBelowFloor)] = static_cast<std::uint32_t>(totals.below_floor);
 }

@@ -24,7 +24,7 @@ obstacle_grid_t gridToMessage(const FrameDetection& d, std::int64_t utime, std::
   }
   static_assert(kCellObstacle == obstacle_grid_t::CELL_OBSTACLE && kCellPole == obstacle_grid_t::CELL_POLE &&
                 kCellFloor == obstacle_grid_t::CELL_FLOOR && kCellDrop == obstacle_grid_t::CELL_DROP &&
-                kCellSuspect == obstacle_grid_t::CELL_SUSPECT);
+                kCellSuspect == obstacle_grid_t::CELL_SUSPECT && kCellBelowFloor == obstacle_grid_t::CELL_BELOW_FLOOR);
   msg.num_pass_under_pixels = static_cast<std::int32_t>(d.countOutsideGrid(PixelClass::kPassUnder));
   msg.num_below_floor_pixels = static_cast<std::int32_t>(d.countOutsideGrid(PixelClass::kBelowFloor));
   return msg;

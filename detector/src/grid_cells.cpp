@@ -36,7 +36,10 @@ std::vector<std::uint8_t> cellFlags(const FrameDetection& d, int min_obstacle_po
     if (d.count(cell, PixelClass::kPoleFloor) > 0) f |= kCellPole;
     if (d.count(cell, PixelClass::kDrop) >= drop_threshold) f |= kCellDrop;
     if (d.count(cell, PixelClass::kFloor) + d.count(cell, PixelClass::kPoleFloor) > 0) f |= kCellFloor;
-    else if (d.count(cell, PixelClass::kNoReading) >= suspect_threshold) f |= kCellSuspect;
+    else {
+      if (d.count(cell, PixelClass::kNoReading) >= suspect_threshold) f |= kCellSuspect;
+      if (!(f & kCellDrop) && d.count(cell, PixelClass::kBelowFloor) >= drop_threshold) f |= kCellBelowFloor;
+    }
     flags[cell] = f;
   }
   return flags;

@@ -173,7 +173,7 @@ void ObstacleDetector::prepare(const DepthImage& frame) {
 
   // Work space: the planes of each of 3 rows and the edge row (which stays 0: no invalid pixel).
   planes_.assign(planeLayout(words_).size(), 0);
-  row_bits_.assign(2 * static_cast<std::size_t>(words_ + 1), 0);
+  row_bits_.assign(3 * static_cast<std::size_t>(words_ + 1), 0);
   obstacle_keys_.assign(frame.width + kMaxLanes, 0);
   prepared_intrinsics_ = k;
   prepared_encoding_.reset();
@@ -237,6 +237,7 @@ struct FramePass {
   RowPlanes edge;       // above the first and below the last row: all floor, no invalid pixel
   std::uint64_t* floor_bits;    // words + 1
   std::uint64_t* pole_bits;     // words + 1
+  std::uint64_t* below_floor_bits;  // words + 1
   std::uint64_t* start_bits;    // words, with a zero word before and after (markPoleSources)
   std::int32_t* obstacle_keys;  // width + padding
   std::uint32_t* counts;
@@ -461,6 +462,7 @@ void ObstacleDetector::detect(const DepthImage& frame, FrameDetection& out, std:
   pass.start_bits = planes_.data() + layout.startBits();
   pass.floor_bits = row_bits_.data();
   pass.pole_bits = row_bits_.data() + words_ + 1;
+  pass.below_floor_bits = row_bits_.data() + 2 * (words_ + 1);
   pass.obstacle_keys = obstacle_keys_.data();
   pass.counts = out.counts.data();
   pass.classes_out = classes ? reinterpret_cast<std::uint8_t*>(classes->data()) : nullptr;

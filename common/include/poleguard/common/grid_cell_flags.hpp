@@ -11,6 +11,7 @@ enum CellFlag : std::uint8_t {
   kCellFloor = 4,
   kCellDrop = 8,
   kCellSuspect = 16,  // floor that should be seen but gives no reading: said, not avoided
+  kCellBelowFloor = 32,  // a little below the floor, no drop: not taken as free unseen (local map)
 };
 // What the robot must not drive into: an obstacle, an infinite pole, a drop.
 inline constexpr std::uint8_t kCellOccupied = kCellObstacle | kCellPole | kCellDrop;

@@ -112,8 +112,10 @@ struct LocalMapParams {
 };
 
 // `grid` without the floor flag of cells that lie within params.floor_behind_obstacle_share of their
-// range (plus a cell) behind a cell with obstacle points, along the ray from the grid's origin (the
-// sensor's floor point): what LocalMap takes as floor seen.
+// range (plus a cell) behind a cell with obstacle points, a drop or points a little below the floor,
+// along the ray from the grid's origin (the sensor's floor point): what LocalMap takes as floor seen.
+// An opening's far wall is an obstacle's face upside down: its top tau is floor to the detector and
+// lands inside the opening, just behind the cells its lower parts put there (drops:3069 fell so).
 GridView withoutFloorBehindObstacles(GridView grid, double share);
 
 // Where something that moved was last seen coming, odometry frame.
@@ -181,6 +183,10 @@ class LocalMap {
   std::vector<std::int64_t> floor_seen_us_;
   std::vector<std::uint8_t> may_hold_mover_;
   std::vector<std::uint8_t> heard_;  // a sonar echo in the cell, not cleared since
+  // Unknown, with points a little below the floor seen in it (CELL_BELOW_FLOOR): a lower floor, or
+  // a drop seen from too far to tell. Not taken as free unseen (the blind spot's rules), until its
+  // floor or a drop is seen there.
+  std::vector<std::uint8_t> below_floor_;
   std::vector<MoverSighting> sightings_;
   void noteSightings(const std::vector<std::size_t>& arrivals, std::int64_t now_us);
   void markMoverReach(const Pose2& centre, std::int64_t now_us);

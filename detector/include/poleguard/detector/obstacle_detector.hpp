@@ -46,7 +46,7 @@ enum class PixelClass : std::uint8_t {
   kFloor = 2,            // |h| <= tau
   kObstacle = 3,         // tau < h <= tau_h
   kPassUnder = 4,        // h > tau_h: the robot passes under it
-  kBelowFloor = 5,       // -drop < h < -tau (drop: drop_depth_m + drop_depth_per_m * depth)
+  kBelowFloor = 5,       // -drop < h < -tau (drop: drop_depth_m + drop_depth_per_m * depth); a grid cell's count: where their rays cross the floor
   kPoleFloor = 6,        // floor pixel with a pole source among its 8 neighbours: an infinite pole
   kDrop = 7,             // h < -drop: seen through an opening in the floor, gridded where its ray crosses the floor
 };
@@ -123,8 +123,10 @@ struct FrameDetection {
 };
 
 // One byte of CellFlag bits per cell (common/grid_cell_flags.hpp).
-// A drop: at least min_drop_points drop points whose rays cross the floor in the cell. Suspect: at
-// least min_suspect_points unmasked pixels of no reading cross the floor in it, and no floor is seen.
+// A drop: at least min_drop_points drop points whose rays cross the floor in the cell. Below the
+// floor: no drop, no floor seen, and at least min_drop_points points below the floor (not as deep)
+// crossing it: a lower floor, or a drop seen from too far to tell. Suspect: at least
+// min_suspect_points unmasked pixels of no reading cross the floor in it, and no floor is seen.
 std::vector<std::uint8_t> cellFlags(const FrameDetection& detection, int min_obstacle_points, int min_drop_points,
                                     int min_suspect_points);
 std::vector<std::uint8_t> cellFlags(const FrameDetection& detection, const DetectorParams& params);
