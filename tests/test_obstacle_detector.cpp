@@ -156,7 +156,7 @@ DepthImage floorFrame(int width, int height, double f, const std::vector<std::pa
 // threshold, 0.10 + 0.03 z (0.175 at 2.5 m, 0.169 at 2.31 m), row 9 is below the floor but no drop,
 // rows 10-13 are drop points. Each goes where its ray meets the floor, inside the opening: row 11
 // (z_f 1.818, x row 14 of the paper's grid) at y = -(u - 2) 0.0909: columns 1 and 2 in cell
-// (14, 20), column 3 in (14, 19). Row 9 is counted outside the grid.
+// (14, 20), column 3 in (14, 19). Row 9 is counted outside the grid, and in its cells as below the floor.
 TEST_P(HandMadeImage, PointsSeenThroughAnOpeningAreADropWhereTheirRaysCrossTheFloor) {
   DepthImage frame = floorFrame(5, 30, 20.0, {});
   for (int v = 9; v <= 13; ++v) {
@@ -189,6 +189,11 @@ TEST_P(HandMadeImage, PointsSeenThroughAnOpeningAreADropWhereTheirRaysCrossTheFl
   for (int ix = 12; ix <= 17; ++ix)
     for (int iy = 0; iy < 40; ++iy) EXPECT_FALSE(flags[cell(ix, iy)] & kCellFloor) << ix << ", " << iy;
   EXPECT_TRUE(flags[cell(10, 20)] & kCellFloor);  // row 14, z_f 1.43: the near floor
+  // Row 9, below the floor but no drop, goes where its ray crosses it too (z_f 2.22, x row 17; y =
+  // -(u - 2) 0.111: columns 1 and 2 in (17, 20)): a cell a little below the floor, not yet a drop.
+  EXPECT_EQ(d.count(cell(17, 20), PixelClass::kBelowFloor), 2u);
+  EXPECT_EQ(flags[cell(17, 20)], kCellBelowFloor);
+  EXPECT_EQ(flags[cell(17, 19)], 0);  // one point is not two
   // The reference detector places them alike.
   const FrameDetection literal = detectObstaclesLiteral(frame, regionsOfNoReadingRaisePoles(), levelCameraOneMetreUp(),
                                                         CalibrationMask::none(5, 30), FloorCellRule::kRayFloorIntersection);

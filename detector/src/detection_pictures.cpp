@@ -48,6 +48,7 @@ cv::Mat gridPicture(const GridGeometry& grid, const std::vector<std::uint8_t>& f
       else if (f & kCellObstacle) colour = c::kObstacle;
       else if (f & kCellFloor) colour = c::kFloorCell;
       else if (f & kCellSuspect) colour = c::kSuspectCell;
+      else if (f & kCellBelowFloor) colour = c::kBelowFloor;
       // Row 0 of the picture is the far edge; column 0 is the left (largest y) edge.
       const int row = (nx - 1 - ix) * pixels_per_cell;
       const int col = (ny - 1 - iy) * pixels_per_cell;
