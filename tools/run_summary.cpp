@@ -109,7 +109,7 @@ RunSummary summarise(const std::string& log_path, const World& world, const Robo
     }
     for (std::size_t i = 0; i < world.boxes.size(); ++i) {
       const Box& b = world.boxes[i];
-      if (threshold_done[i] || b.min_corner.z() > 0.0 || b.max_corner.z() > robot.climbable_step_m) continue;
+      if (threshold_done[i] || !drivenOver(b, robot)) continue;
       // Which side of the strip the centre is on, across its narrow way.
       const Eigen::Vector2d size = (b.max_corner - b.min_corner).head<2>();
       const int axis = size.x() < size.y() ? 0 : 1;

@@ -53,10 +53,19 @@ std::vector<int> openingsFromTheTop(const std::vector<FloorOpening>& openings) {
 }
 
 double floorHeightAt(const std::vector<FloorOpening>& openings, const Eigen::Vector2d& p) {
+  // Down from the floor through each opening whose rim is the height reached so far, in any order
+  // (no sorting, no allocation: the simulation asks this for 25 points of the footprint a substep).
   double height = 0.0;
-  for (int i : openingsFromTheTop(openings)) {
-    const FloorOpening& h = openings[i];
-    if (h.contains(p) && std::abs(height - h.top_m) < 1e-6) height = h.bottomAt(p);
+  for (bool deeper = true; deeper;) {
+    deeper = false;
+    for (const FloorOpening& h : openings) {
+      if (!h.contains(p) || std::abs(height - h.top_m) >= 1e-6) continue;
+      const double bottom = h.bottomAt(p);
+      if (bottom < height) {
+        height = bottom;
+        deeper = true;
+      }
+    }
   }
   return height;
 }

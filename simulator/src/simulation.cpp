@@ -172,8 +172,11 @@ int Simulation::fallInto(const RobotState& state, double margin_m) const {
       const Eigen::Vector2d p = f.centre + f.forward * (a * f.half_length) + f.left * (b * f.half_width);
       if (floorHeightAt(world_.openings, p) >= ground - robot_.climbable_step_m) continue;
       // The opening with the highest rim under that point: the edge it went over.
-      for (int k : openingsFromTheTop(world_.openings))
-        if (world_.openings[k].contains(p)) return k;
+      int highest = -1;
+      for (std::size_t k = 0; k < world_.openings.size(); ++k)
+        if (world_.openings[k].contains(p) && (highest < 0 || world_.openings[k].top_m > world_.openings[highest].top_m))
+          highest = static_cast<int>(k);
+      return highest;
     }
   return -1;
 }
@@ -254,7 +257,7 @@ double Simulation::nearestObstacle(const RobotState& state, ObstacleRef* nearest
   };
   for (std::size_t i = 0; i < world_.boxes.size(); ++i) {
     const Box& b = world_.boxes[i];
-    if (b.min_corner.z() <= 0.0 && b.max_corner.z() <= robot_.climbable_step_m) continue;  // driven over
+    if (drivenOver(b, robot_)) continue;
     if (overlapsHeight(b.min_corner.z(), b.max_corner.z(), h))
       consider(footprintDistanceToRectangle(robot_, state, b.min_corner.head<2>(), b.max_corner.head<2>()),
                ObstacleKind::kBox, i, b.specular);

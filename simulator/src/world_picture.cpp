@@ -41,7 +41,7 @@ cv::Mat topDownPicture(const World& world, const RobotParams& robot, const std::
   }
   for (const Box& b : world.boxes) {
     const bool passable = b.min_corner.z() >= robot.height_m;
-    const bool driven_over = b.min_corner.z() <= 0.0 && b.max_corner.z() <= robot.climbable_step_m;  // a threshold
+    const bool driven_over = drivenOver(b, robot);  // a threshold
     const cv::Scalar colour = b.specular      ? cv::Scalar(200, 120, 230)
                               : passable      ? cv::Scalar(235, 200, 150)
                               : driven_over ? cv::Scalar(150, 190, 215)

@@ -74,6 +74,11 @@ struct RobotParams {
   SonarModelParams sonar;
 };
 
+// A box on the floor no higher than the robot climbs (a door threshold): driven over, not hit.
+inline bool drivenOver(const Box& b, const RobotParams& robot) {
+  return b.min_corner.z() <= 0.0 && b.max_corner.z() <= robot.climbable_step_m;
+}
+
 // What the wheels say: the pose integrated from the measured speeds, in the odometry frame (the
 // start pose, x forward), and whether they are stalled (pushing against something).
 struct Odometry {
