@@ -7,6 +7,7 @@ add_library(poleguard_controller_core
   src/map_guard.cpp
   src/memory_guard.cpp
   src/rate_limiter.cpp
+  src/request_arbiter.cpp
   src/local_map.cpp
   src/motion_check.cpp
   src/open_side.cpp
