@@ -1,5 +1,14 @@
 # poleguard_controller. Every key is optional; these are the defaults (the paper's normal speeds).
 profile: normal                # normal: 0.2 m/s, 2.8 rad/s; high_speed: 0.8 m/s, 5.6 rad/s
+mode: wander                   # wander: the paper's law drives; guard: the request in force (VELOCITY_REQUEST) drives, made safe
+guard:                         # guard mode: zones along the requested arc, from the footprint grown by motion_check.margin_m
+  stop_m: 0.10                 # something this near on the arc: forward motion stops (a turn in place asked for is kept if clear)
+  slowdown_m: 0.40             # this near: at slowdown_share of the request's speed
+  slowdown_share: 0.5
+  time_to_collision_s: 1.5     # and never faster than reaching it in this long (the approach)
+  look_ahead_m: 2.5            # the arc is followed this far
+  steer_max_radps: 1.0         # the request's arc would touch something: a nearby one turning at most this much more or less (around), else stop
+  request_max_hold_s: 0.5      # a request asking to hold longer than this is refused (a dead source must stop the robot soon)
 box:                           # the box looked at, ground frame (x forward, y left)
   x_min_m: 0.0
   x_max_m: 1.0

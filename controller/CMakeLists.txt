@@ -8,6 +8,7 @@ add_library(poleguard_controller_core
   src/memory_guard.cpp
   src/rate_limiter.cpp
   src/request_arbiter.cpp
+  src/request_guard.cpp
   src/local_map.cpp
   src/motion_check.cpp
   src/open_side.cpp

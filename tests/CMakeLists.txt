@@ -7,6 +7,7 @@ add_executable(poleguard_unit_tests
   test_config.cpp
   test_control_law.cpp
   test_request_arbiter.cpp
+  test_request_guard.cpp
   test_controller_chain.cpp
   test_depth_io.cpp
   test_local_map.cpp

@@ -16,6 +16,10 @@ const char* toString(CommandReason reason) {
     case CommandReason::kStale: return "stale input stop";
     case CommandReason::kStop: return "stop";
     case CommandReason::kRecover: return "recovering";
+    case CommandReason::kRequested: return "as requested";
+    case CommandReason::kGuardSlow: return "guard slows";
+    case CommandReason::kGuardAround: return "guard steers";
+    case CommandReason::kGuardStop: return "guard stops";
   }
   return "unknown";
 }
@@ -39,6 +43,7 @@ Controller::Controller(ControllerParams params)
       limiter_({params.max_linear_mps, params.max_angular_radps, params.linear_accel_mps2, params.angular_accel_radps2,
                 params.frame_period_s}),
       memory_(params.near_memory),
+      arbiter_({params.max_linear_mps, params.max_angular_radps, params.request_max_hold_s}),
       map_(params.local_map, footprintOf(params.near_memory)) {}
 
 std::optional<OdometryView> Controller::odometryFresh(std::int64_t at_us) const {
@@ -123,6 +128,8 @@ VelocityCommand Controller::commandFor(const GridView& grid, const ValidityView&
   const GuardView view{map_, pose_, measured ? odometry_->linear_mps : limiter_.linear(),
                        measured ? odometry_->angular_radps : limiter_.angular(), blind};
 
+  if (params_.mode == ControlMode::kGuard) return followRequest(grid, view, now_us);
+
   RecoveryInputs stuck;
   stuck.now_us = now_us;
   stuck.since_s = since_s;
@@ -154,6 +161,42 @@ VelocityCommand Controller::commandFor(const GridView& grid, const ValidityView&
     return wanted;
   }
   return limiter_.limit(guarded(std::move(wanted), view, now_us), now_us);
+}
+
+VelocityCommand Controller::followRequest(const GridView& grid, const GuardView& view, std::int64_t now_us) {
+  const std::optional<MotionRequest> request = arbiter_.inForce(now_us);
+  if (!request) {
+    limiter_.stopNow(now_us);
+    VelocityCommand rest;
+    rest.reason = CommandReason::kStop;
+    rest.detail = "no request in force";
+    rest.utime = grid.utime;
+    rest.seq = grid.seq;
+    return rest;
+  }
+  VelocityCommand safe = guardRequest(request->linear_mps, request->angular_radps, view, params_.guard, params_.motion_check);
+  addDetail(safe, "request of " + request->source);
+  safe.utime = grid.utime;
+  safe.seq = grid.seq;
+  if (safe.reason == CommandReason::kGuardStop && safe.still()) {
+    limiter_.stopNow(now_us);  // the base brakes at its own limit: nothing to ramp
+    return safe;
+  }
+  return limiter_.limit(std::move(safe), now_us);
+}
+
+std::optional<VelocityCommand> Controller::stopIfRequestLapsed(std::int64_t now_us) {
+  if (params_.mode != ControlMode::kGuard || (limiter_.linear() == 0.0 && limiter_.angular() == 0.0)) return std::nullopt;
+  if (arbiter_.inForce(now_us)) return std::nullopt;
+  limiter_.stopNow(now_us);
+  VelocityCommand rest;
+  rest.reason = CommandReason::kStop;
+  rest.detail = "the request lapsed (its source stopped sending)";
+  if (const auto& grid = inputs_.latestGrid()) {
+    rest.utime = grid->utime;
+    rest.seq = grid->seq;
+  }
+  return rest;
 }
 
 GridView Controller::rememberedForLaw(const GridView& grid) const {

@@ -122,6 +122,22 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     k.linear_decel_mps2 = m.getInRange("linear_decel_mps2", k.linear_decel_mps2, 0.05, 20.0);
     m.finish();
   }
+  p.mode = r.getChoice<ControlMode>("mode", p.mode, {{"wander", ControlMode::kWander}, {"guard", ControlMode::kGuard}});
+  {
+    ConfigReader g = r.child("guard");
+    auto& z = p.guard;
+    z.stop_m = g.getInRange("stop_m", z.stop_m, 0.0, 2.0);
+    z.slowdown_m = g.getInRange("slowdown_m", z.slowdown_m, 0.0, 5.0);
+    z.slowdown_share = g.getInRange("slowdown_share", z.slowdown_share, 0.0, 1.0);
+    z.time_to_collision_s = g.getInRange("time_to_collision_s", z.time_to_collision_s, 0.1, 10.0);
+    z.look_ahead_m = g.getInRange("look_ahead_m", z.look_ahead_m, 0.1, 5.0);
+    z.steer_max_radps = g.getInRange("steer_max_radps", z.steer_max_radps, 0.0, 5.0);
+    p.request_max_hold_s = g.getInRange("request_max_hold_s", p.request_max_hold_s, 0.02, 2.0);
+    if (z.slowdown_m < z.stop_m) g.fail("slowdown_m", "must be at least stop_m");
+    g.finish();
+  }
+  if (p.mode == ControlMode::kGuard && !(p.use_local_map && p.guard_sweep))
+    r.fail("mode", "guard needs the local map and the guard's sweep (local_map.enabled and guard_sweep true)");
   p.trapped_after_s = r.getInRange("trapped_after_s", p.trapped_after_s, 0.0, 60.0);
   p.in_place_turn_discount = r.getInRange("in_place_turn_discount", p.in_place_turn_discount, 0.0, 5.0);
   p.straight_creep_min_share = r.getInRange("straight_creep_min_share", p.straight_creep_min_share, 0.0, 1.0);

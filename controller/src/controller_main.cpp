@@ -19,11 +19,12 @@ int main(int argc, char** argv) {
         config_path.empty() ? ConfigReader::fromString("{}") : ConfigReader::fromFile(config_path), profile);
     if (!lcm_url.empty()) config.lcm_url = lcm_url;
     if (!key_file.empty()) config.auth.key_file = key_file;
-    auth::Signer signer(auth::readKeyFile(config.auth.resolvedKeyPath()), "controller", wallClockMicros());
-    spdlog::info("profile {}: {:.2f} m/s, {:.2f} rad/s", config.profile, config.law.max_linear_mps,
+    const auth::Key key = auth::readKeyFile(config.auth.resolvedKeyPath());
+    auth::Signer signer(key, "controller", wallClockMicros());
+    spdlog::info("mode {}, profile {}: {:.2f} m/s, {:.2f} rad/s", config.law.mode == ControlMode::kGuard ? "guard" : "wander", config.profile, config.law.max_linear_mps,
                  config.law.max_angular_radps);
     LcmBus bus(config.lcm_url);
-    ControllerProcess controller(config, std::move(signer));
+    ControllerProcess controller(config, std::move(signer), {}, auth::Verifier(key, config.auth.window));
     return runProcess("controller", controller, bus, config.status_period_s);
   });
 }

@@ -53,7 +53,11 @@ velocity_command_t commandToMessage(const VelocityCommand& c) {
                 int(CommandReason::kBlindTurn) == velocity_command_t::REASON_BLIND_TURN &&
                 int(CommandReason::kStale) == velocity_command_t::REASON_STALE &&
                 int(CommandReason::kStop) == velocity_command_t::REASON_STOP &&
-                int(CommandReason::kRecover) == velocity_command_t::REASON_RECOVER);
+                int(CommandReason::kRecover) == velocity_command_t::REASON_RECOVER &&
+                int(CommandReason::kRequested) == velocity_command_t::REASON_REQUESTED &&
+                int(CommandReason::kGuardSlow) == velocity_command_t::REASON_GUARD_SLOW &&
+                int(CommandReason::kGuardAround) == velocity_command_t::REASON_GUARD_AROUND &&
+                int(CommandReason::kGuardStop) == velocity_command_t::REASON_GUARD_STOP);
   return msg;
 }
 

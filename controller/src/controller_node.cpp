@@ -90,8 +90,27 @@ void ControllerNode::onBaseState(const void* data, int size, std::int64_t now_us
   controller_.onSonar(std::move(sonar));
 }
 
+void ControllerNode::onRequest(const void* data, int size, std::int64_t now_us, std::string* problem) {
+  ++counters_.received;
+  velocity_request_t msg;
+  if (!decodeMessage(msg, data, size)) {
+    ++counters_.rejected;
+    *problem = "VELOCITY_REQUEST message of " + std::to_string(size) + " bytes does not decode";
+    return;
+  }
+  const MotionRequest request{msg.source, msg.priority, msg.utime, msg.linear_mps, msg.angular_radps, msg.hold_s};
+  if (std::string why = controller_.onRequest(request, now(now_us)); !why.empty()) {
+    ++counters_.rejected;
+    *problem = "VELOCITY_REQUEST " + std::to_string(msg.seq) + " of '" + msg.source + "' refused: " + why;
+  }
+}
+
 std::optional<velocity_command_t> ControllerNode::poll(std::int64_t wall_us) {
   const std::int64_t now_us = now(wall_us);
+  if (auto stop = controller_.stopIfRequestLapsed(now_us)) {
+    ++counters_.published;
+    return commandToMessage(*stop);
+  }
   if (controller_.newFrameReady() && !controller_.staleness(now_us)) {
     last_stale_publish_us_.reset();
     ++counters_.published;

@@ -4,14 +4,17 @@
 #include <memory>
 
 #include "poleguard/common/channels.hpp"
+#include "poleguard/common/message_checks.hpp"
 #include "poleguard/common/process_shell.hpp"
 
 namespace poleguard {
 
-ControllerProcess::ControllerProcess(const ControllerConfig& config, auth::Signer signer, ProblemReport report)
+ControllerProcess::ControllerProcess(const ControllerConfig& config, auth::Signer signer, ProblemReport report,
+                                     std::optional<auth::Verifier> request_verifier)
     : node_(config),
       signer_(std::move(signer)),
       report_(std::move(report)),
+      request_verifier_(std::move(request_verifier)),
       tick_period_ms_(std::max(1, static_cast<int>(config.stale_check_period_s * 1000))) {
   if (!report_) {
     auto limiter = std::make_shared<WarningLimiter>();
@@ -24,6 +27,30 @@ void ControllerProcess::attach(Bus& bus) {
   bus.subscribe(channels::kObstacleGrid, [this](const void* d, int n) { take(&ControllerNode::onGrid, d, n); });
   bus.subscribe(channels::kDepthValidity, [this](const void* d, int n) { take(&ControllerNode::onValidity, d, n); });
   bus.subscribe(channels::kBaseState, [this](const void* d, int n) { take(&ControllerNode::onBaseState, d, n); });
+  if (request_verifier_)
+    bus.subscribe(channels::kVelocityRequest, [this](const void* d, int n) { onRequest(d, n); });
+}
+
+void ControllerProcess::onRequest(const void* data, int size) {
+  velocity_request_t msg;
+  if (decodeMessage(msg, data, size)) {
+    // Signed on the sender's clock; checked on the node's (the simulated one in lockstep).
+    const auth::Check check = request_verifier_->verify(msg, data, size, node_.now(bus_->now()));
+    lost_ += check.lost;
+    if (!check.authentic()) {
+      ++unauthenticated_;
+      return report_("VELOCITY_REQUEST of '" + msg.source + "' refused: it " + check.why);
+    }
+  }
+  take(&ControllerNode::onRequest, data, size);
+}
+
+ProcessCounters ControllerProcess::counters() const {
+  ProcessCounters out = node_.counters();
+  out.lost += lost_;
+  out.received += unauthenticated_;
+  out.rejected += unauthenticated_;
+  return out;
 }
 
 void ControllerProcess::take(Input input, const void* data, int size) {

@@ -6,6 +6,7 @@ inline constexpr const char* kGroundPlane = "GROUND_PLANE";
 inline constexpr const char* kObstacleGrid = "OBSTACLE_GRID";
 inline constexpr const char* kDepthValidity = "DEPTH_VALIDITY";
 inline constexpr const char* kVelocityCommand = "VELOCITY_COMMAND";
+inline constexpr const char* kVelocityRequest = "VELOCITY_REQUEST";
 inline constexpr const char* kBaseState = "BASE_STATE";
 inline constexpr const char* kLocalMap = "LOCAL_MAP";
 inline constexpr const char* kSimTruth = "SIM_TRUTH";

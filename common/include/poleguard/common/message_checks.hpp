@@ -12,6 +12,7 @@
 #include "poleguard/ground_plane_t.hpp"
 #include "poleguard/local_map_t.hpp"
 #include "poleguard/obstacle_grid_t.hpp"
+#include "poleguard/velocity_request_t.hpp"
 #include "poleguard/process_status_t.hpp"
 #include "poleguard/sim_truth_t.hpp"
 #include "poleguard/sonar_reading_t.hpp"
@@ -101,6 +102,19 @@ inline bool plausibleLengths<velocity_command_t>(const void* data, int size) {
   }();
   int end = 0;
   return stringLengthFits(data, size, reason_text_at, &end) && authTagFits(data, size, end);
+}
+
+// velocity_request_t: utime, seq, the string source, four fixed fields, then its auth_tag_t.
+template <>
+inline bool plausibleLengths<velocity_request_t>(const void* data, int size) {
+  constexpr int kAfterSource = 4 * 4;  // priority, linear_mps, angular_radps, hold_s
+  static const int source_at = [] {
+    velocity_request_t empty{};
+    return empty.getEncodedSize() - emptyAuthTagBytes() - kAfterSource - 5;
+  }();
+  int end = 0;
+  return stringLengthFits(data, size, source_at, &end) && end + kAfterSource <= size &&
+         authTagFits(data, size, end + kAfterSource);
 }
 
 // ground_plane_t: fixed fields, then its auth_tag_t.

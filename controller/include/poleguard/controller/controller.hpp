@@ -6,6 +6,8 @@
 //   → PaperLaw (the wish: cruise, avoid, blind stop, blind turn)
 //   → the guard: MapGuard on the LocalMap (use_local_map) or guardByMemory on the NearMemory
 //   → RateLimiter.
+// In guard mode (issue 17) the request in force (RequestArbiter) stands in for the law's wish, and
+// guardRequest (the zones, the motion check, around or stop) for the guard.
 // No LCM, no clock: time comes in as an argument.
 #include <cstdint>
 #include <optional>
@@ -19,6 +21,8 @@
 #include "poleguard/controller/near_memory.hpp"
 #include "poleguard/controller/paper_law.hpp"
 #include "poleguard/controller/rate_limiter.hpp"
+#include "poleguard/controller/request_arbiter.hpp"
+#include "poleguard/controller/request_guard.hpp"
 #include "poleguard/controller/stuck_recovery.hpp"
 
 namespace poleguard {
@@ -37,6 +41,12 @@ class Controller {
   void onOdometry(const OdometryView& odometry) { odometry_ = odometry; }
   // The base's sonar: heard into the local map at the next update, placed by their odometry.
   void onSonar(SonarView sonar);
+  // A VELOCITY_REQUEST's wish (guard mode follows the one in force); "" when taken, else why not.
+  std::string onRequest(const MotionRequest& request, std::int64_t now_us) { return arbiter_.offer(request, now_us); }
+  std::optional<MotionRequest> requestInForce(std::int64_t now_us) const { return arbiter_.inForce(now_us); }
+  // Guard mode, between frames: a stop at once when the robot was commanded to move and no request
+  // is in force any more (its source stopped sending); nothing otherwise.
+  std::optional<VelocityCommand> stopIfRequestLapsed(std::int64_t now_us);
   // The command for now: the chain on the newest frame whose grid and validity ratio have both
   // arrived, if that was within stale_after_s; otherwise a zero command with reason kStale.
   VelocityCommand update(std::int64_t now_us);
@@ -56,6 +66,8 @@ class Controller {
   GridView rememberedForLaw(const GridView& grid) const;
   // The wanted command, or the nearest one whose sweep touches nothing remembered.
   VelocityCommand guarded(VelocityCommand wanted, const GuardView& view, std::int64_t now_us);
+  // Guard mode's command: the request in force made safe, or rest when there is none.
+  VelocityCommand followRequest(const GridView& grid, const GuardView& view, std::int64_t now_us);
   // How the robot moved since the last update: by odometry when it is fresh, else by the commands.
   Motion motionSinceUpdate(std::int64_t frame_utime, std::int64_t now_us, double since_s);
   // The newest odometry if it was read within odometry_max_age_s before at_us.
@@ -68,6 +80,7 @@ class Controller {
   MapGuard map_guard_;
   RateLimiter limiter_;
   NearMemory memory_;
+  RequestArbiter arbiter_;
   LocalMap map_;
   Pose2 pose_;  // the robot's centre at the newest frame, odometry frame (by the commands without odometry)
   std::pair<std::int64_t, std::int64_t> mapped_frame_{0, 0};

@@ -13,6 +13,7 @@
 #include "poleguard/local_map_t.hpp"
 #include "poleguard/obstacle_grid_t.hpp"
 #include "poleguard/velocity_command_t.hpp"
+#include "poleguard/velocity_request_t.hpp"
 
 namespace poleguard {
 
@@ -45,6 +46,9 @@ class ControllerNode {
   void onValidity(const void* data, int size, std::int64_t now_us, std::string* problem);
   // BASE_STATE: the odometry, while the base's link is up.
   void onBaseState(const void* data, int size, std::int64_t now_us, std::string* problem);
+  // VELOCITY_REQUEST (its MAC already checked): offered to the arbiter; refused ones are counted
+  // and explained.
+  void onRequest(const void* data, int size, std::int64_t now_us, std::string* problem);
   // The command to publish now, if any: one per frame whose grid and validity have both arrived,
   // and, while the inputs are stale, a zero command every stale_check_period_s.
   std::optional<velocity_command_t> poll(std::int64_t now_us);

@@ -51,6 +51,10 @@ enum class CommandReason : std::int8_t {
   kStale = 4,      // inputs missing, old or from different frames
   kStop = 5,       // stopped on request or at shutdown
   kRecover = 6,    // stuck (commanded motion, none measured): backing off, then turning away
+  kRequested = 7,  // guard mode: the request in force, as asked
+  kGuardSlow = 8,  // guard mode: the request slowed (slowdown zone, or approach by time to collision)
+  kGuardAround = 9,  // guard mode: a nearby arc instead of the request's, which would touch something
+  kGuardStop = 10,   // guard mode: forward motion stopped (stop zone, blind, nothing near the request clear)
 };
 const char* toString(CommandReason reason);
 

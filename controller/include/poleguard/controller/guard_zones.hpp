@@ -1,0 +1,19 @@
+#pragma once
+// Guard mode's zones along a request's arc (request_guard.hpp; controller.yaml's guard section).
+#include <cstdint>
+
+namespace poleguard {
+
+struct GuardZones {
+  double stop_m = 0.10;               // clearance along the arc under which forward motion stops
+  double slowdown_m = 0.40;           // under which the request goes at slowdown_share of its speed
+  double slowdown_share = 0.5;
+  double time_to_collision_s = 1.5;   // never faster than reaching what is ahead in this long
+  double look_ahead_m = 2.5;          // the arc is followed this far (path length)
+  double steer_max_radps = 1.0;       // around: at most this much turn off the request
+};
+
+// What the controller follows: the paper's law (wander), or the request in force through the guard.
+enum class ControlMode : std::int8_t { kWander, kGuard };
+
+}  // namespace poleguard

@@ -1,0 +1,187 @@
+// Guard mode's safety layer on a request (request_guard.hpp): the zones along the requested arc,
+// around, stop; and the controller following the request in force. Maps built from hand-made grids:
+// the detector's 0.125 m cells from the sensor, whose floor point lies 0.22 m ahead of the robot's
+// centre, so grid row ix spans 0.22 + 0.125 ix to 0.345 + 0.125 ix m ahead of the centre. The
+// footprint is 0.5 x 0.5 m, grown by the check's 0.05 m margin: its front is 0.30 m ahead.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "poleguard/controller/controller.hpp"
+#include "poleguard/controller/controller_config.hpp"
+#include "poleguard/controller/request_guard.hpp"
+
+namespace poleguard {
+namespace {
+
+constexpr std::uint8_t kObstacle = 1, kFloor = 4;
+
+// 40 x 40 cells of 0.125 m, x from the sensor, y from -2.5 m: floor, with obstacles at (ix, iy).
+GridView floorWith(std::initializer_list<std::pair<int, int>> obstacles, std::int64_t seq = 1) {
+  GridView g;
+  g.num_x = g.num_y = 40;
+  g.cells.assign(1600, kFloor);
+  for (const auto& [ix, iy] : obstacles) g.cells[g.index(ix, iy)] = kObstacle;
+  g.seq = seq;
+  g.utime = seq * 33'333;
+  return g;
+}
+
+// A wall across the whole grid in row ix.
+GridView wallAtRow(int ix) {
+  GridView g = floorWith({});
+  for (int iy = 0; iy < g.num_y; ++iy) g.cells[g.index(ix, iy)] = kObstacle;
+  return g;
+}
+
+struct Mapped {
+  ControllerParams params;
+  LocalMap map{params.local_map, footprintOf(params.near_memory)};
+  explicit Mapped(const GridView& grid) { map.update(grid, {}, false); }
+  GuardView view(bool blind = false) const { return {map, {}, 0.0, 0.0, blind}; }
+};
+
+TEST(RequestGuard, ClearanceAlongTheArcIsTheDistanceTheGrownOutlineGoesBeforeTouching) {
+  // Row 10 begins 1.47 m ahead of the centre: the grown front (0.30 m) meets it after 1.17 m; in
+  // the map's 0.05 m cells (a grid cell's samples reach into its neighbours' map cells) and the
+  // arc's 0.025 m steps: 1.05 to 1.20 m.
+  const Mapped m(wallAtRow(10));
+  const ArcClearance ahead = clearanceAlong(m.map, {}, 0.2, 0.0, 0.05, 2.5);
+  EXPECT_GE(ahead.distance_m, 1.05);
+  EXPECT_LE(ahead.distance_m, 1.20);
+  EXPECT_EQ(ahead.what.blocker, Blocker::kOccupied);
+  // Backing, nothing behind within 2.5 m (the map holds nothing there: unknown does not end it).
+  const ArcClearance behind = clearanceAlong(m.map, {}, -0.1, 0.0, 0.05, 2.5);
+  EXPECT_DOUBLE_EQ(behind.distance_m, 2.5);
+  EXPECT_TRUE(behind.what.ok());
+  // A turn left of radius 1 m leaves the wall's row ahead later than going straight.
+  EXPECT_GT(clearanceAlong(m.map, {}, 0.2, 0.2, 0.05, 2.5).distance_m, ahead.distance_m);
+}
+
+TEST(RequestGuard, FarFromAnythingTheRequestIsFollowedAsAsked) {
+  const Mapped m(wallAtRow(10));
+  const VelocityCommand c = guardRequest(0.2, 0.1, m.view(), GuardZones{}, m.params.motion_check);
+  EXPECT_EQ(c.reason, CommandReason::kRequested) << c.detail;
+  EXPECT_DOUBLE_EQ(c.linear_mps, 0.2);
+  EXPECT_DOUBLE_EQ(c.angular_radps, 0.1);
+}
+
+TEST(RequestGuard, ApproachIsNeverFasterThanTheTimeToCollisionAllows) {
+  // 1.05-1.20 m to the wall along the arc, kept 1.5 s away: 0.70-0.80 m/s. At 0.8 m/s asked,
+  // slowed to that, the arc kept (the turn slowed alike).
+  const Mapped m(wallAtRow(10));
+  const VelocityCommand c = guardRequest(0.8, 0.4, m.view(), GuardZones{}, m.params.motion_check);
+  EXPECT_EQ(c.reason, CommandReason::kGuardSlow) << c.detail;
+  EXPECT_DOUBLE_EQ(c.linear_mps, clearanceAlong(m.map, {}, 0.8, 0.4, 0.05, 2.5).distance_m / 1.5);
+  EXPECT_LT(c.linear_mps, 0.8);
+  EXPECT_NEAR(c.angular_radps / c.linear_mps, 0.5, 1e-9);
+  EXPECT_NE(c.detail.find("approach"), std::string::npos) << c.detail;
+}
+
+TEST(RequestGuard, InTheSlowdownZoneAtHalfTheSpeed) {
+  // Row 2 begins 0.47 m ahead: 0.17 m (0.15-0.20) for the grown front, inside the 0.4 m zone, not the
+  // 0.1 m stop zone: half of 0.2 m/s (the approach allows 0.10-0.13 m/s: at least 0.1).
+  const Mapped m(wallAtRow(2));
+  const VelocityCommand c = guardRequest(0.2, 0.0, m.view(), GuardZones{}, m.params.motion_check);
+  EXPECT_EQ(c.reason, CommandReason::kGuardSlow) << c.detail;
+  EXPECT_NEAR(c.linear_mps, 0.1, 1e-9);
+  EXPECT_NE(c.detail.find("slowdown zone, occupied space at"), std::string::npos) << c.detail;
+}
+
+TEST(RequestGuard, InTheStopZoneForwardStopsAndATurnAskedForIsMadeInPlace) {
+  // Row 1 begins 0.345 m ahead: 0.045 m for the grown front, in the stop zone.
+  const Mapped m(wallAtRow(1));
+  VelocityCommand c = guardRequest(0.2, 0.0, m.view(), GuardZones{}, m.params.motion_check);
+  EXPECT_EQ(c.reason, CommandReason::kGuardStop) << c.detail;
+  EXPECT_TRUE(c.still());
+  EXPECT_NE(c.detail.find("stop zone"), std::string::npos) << c.detail;
+  // With the wall at row 2 (0.47 m), beyond the corners' circle, and the stop zone 0.2 m: the
+  // forward part stops and the turn asked for is made in place.
+  const Mapped farther(wallAtRow(2));
+  GuardZones wide;
+  wide.stop_m = 0.2;
+  c = guardRequest(0.2, 0.5, farther.view(), wide, farther.params.motion_check);
+  EXPECT_EQ(c.reason, CommandReason::kGuardStop) << c.detail;
+  EXPECT_EQ(c.linear_mps, 0.0);
+  EXPECT_DOUBLE_EQ(c.angular_radps, 0.5);
+}
+
+TEST(RequestGuard, SomethingSmallAheadIsGoneAroundOnTheSideAwayFromIt) {
+  // One cell at row 3 (0.595-0.72 m ahead), y 0 to 0.125 m (just left of the heading): 0.295 m to go
+  // straight on, inside the slowdown zone. An arc turning right keeps it beyond the zone.
+  const Mapped m(floorWith({{3, 20}}));
+  const VelocityCommand c = guardRequest(0.2, 0.0, m.view(), GuardZones{}, m.params.motion_check);
+  EXPECT_EQ(c.reason, CommandReason::kGuardAround) << c.detail;
+  EXPECT_LT(c.angular_radps, 0.0);
+  EXPECT_GE(c.angular_radps, -1.0);
+  EXPECT_GT(c.linear_mps, 0.0);
+  EXPECT_GE(clearanceAlong(m.map, {}, c.linear_mps, c.angular_radps, 0.05, 2.5).distance_m, GuardZones{}.slowdown_m);
+  // With no steering allowed it slows instead.
+  GuardZones straight;
+  straight.steer_max_radps = 0.0;
+  const VelocityCommand slowed = guardRequest(0.2, 0.0, m.view(), straight, m.params.motion_check);
+  EXPECT_EQ(slowed.reason, CommandReason::kGuardSlow) << slowed.detail;
+  EXPECT_EQ(slowed.angular_radps, 0.0);
+}
+
+TEST(RequestGuard, BlindForwardStopsButBackingIntoDrivenSpaceIsAllowed) {
+  Mapped m(wallAtRow(10));
+  VelocityCommand c = guardRequest(0.2, 0.0, m.view(true), GuardZones{}, m.params.motion_check);
+  EXPECT_EQ(c.reason, CommandReason::kGuardStop);
+  EXPECT_TRUE(c.still());
+  EXPECT_NE(c.detail.find("blind"), std::string::npos);
+  // Backing into space never driven through is refused by the motion check.
+  c = guardRequest(-0.1, 0.0, m.view(true), GuardZones{}, m.params.motion_check);
+  EXPECT_TRUE(c.still()) << c.detail;
+  EXPECT_NE(c.detail.find("not driven through"), std::string::npos) << c.detail;
+}
+
+// The controller in guard mode: the request in force drives; none, or one that lapsed, stops it.
+TEST(GuardMode, TheControllerFollowsTheRequestInForceAndStopsWhenItLapses) {
+  ControllerParams p;
+  p.mode = ControlMode::kGuard;
+  Controller controller(p);
+  auto frame = [&](std::int64_t seq) {
+    const GridView g = floorWith({}, seq);
+    controller.onGrid(g, g.utime);
+    controller.onValidity({0.0, g.utime, g.seq}, g.utime);
+    return controller.update(g.utime);
+  };
+  VelocityCommand c = frame(1);
+  EXPECT_EQ(c.reason, CommandReason::kStop);
+  EXPECT_EQ(c.detail, "no request in force");
+  EXPECT_TRUE(c.still());
+  // Teleop asks 0.3 m/s (over the profile's 0.2) for 0.2 s: ramped at 0.6 m/s^2 toward 0.2 m/s.
+  ASSERT_EQ(controller.onRequest({"teleop", 2, 66'666, 0.3, 0.0, 0.2}, 66'666), "");
+  c = frame(2);
+  EXPECT_EQ(c.reason, CommandReason::kRequested) << c.detail;
+  EXPECT_NEAR(c.linear_mps, 0.6 * 0.0333, 1e-3);
+  for (int seq = 3; seq <= 8; ++seq) {
+    ASSERT_EQ(controller.onRequest({"teleop", 2, seq * 33'333, 0.3, 0.0, 0.2}, seq * 33'333), "");
+    c = frame(seq);
+  }
+  EXPECT_LE(c.linear_mps, 0.2);
+  EXPECT_GT(c.linear_mps, 0.1);
+  EXPECT_NE(c.detail.find("request of teleop"), std::string::npos);
+  // Teleop stops sending after frame 8 (0.267 s): its request holds to 0.467 s. Between frames the
+  // controller stops the robot as soon as it lapses.
+  EXPECT_FALSE(controller.stopIfRequestLapsed(466'000));
+  const auto stop = controller.stopIfRequestLapsed(467'000);
+  ASSERT_TRUE(stop);
+  EXPECT_TRUE(stop->still());
+  EXPECT_EQ(stop->reason, CommandReason::kStop);
+  EXPECT_FALSE(controller.stopIfRequestLapsed(500'000));  // once: it is at rest
+  c = frame(15);
+  EXPECT_TRUE(c.still());
+  EXPECT_EQ(c.detail, "no request in force");
+}
+
+TEST(GuardMode, AConfigAsksForTheLocalMapAndTheZonesInOrder) {
+  EXPECT_THROW(loadControllerConfig(ConfigReader::fromString("mode: guard\nlocal_map: {enabled: false}")), ConfigError);
+  EXPECT_THROW(loadControllerConfig(ConfigReader::fromString("mode: steer")), ConfigError);
+  EXPECT_THROW(loadControllerConfig(ConfigReader::fromString("guard: {stop_m: 0.5, slowdown_m: 0.3}")), ConfigError);
+  EXPECT_EQ(loadControllerConfig(ConfigReader::fromString("mode: guard")).law.mode, ControlMode::kGuard);
+}
+
+}  // namespace
+}  // namespace poleguard
