@@ -67,6 +67,7 @@ add_subdirectory(sensor_driver)
 add_subdirectory(logplayer)
 add_subdirectory(viewer)
 add_subdirectory(launch)
+add_subdirectory(teleop)
 add_subdirectory(tools)
 
 if(POLEGUARD_BUILD_TESTS)

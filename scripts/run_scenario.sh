@@ -4,6 +4,7 @@
 #   scripts/run_scenario.sh --world worlds/open_room.yaml [--seed 1] [--profile normal|high_speed]
 #       [--duration-s 60] [--mode lockstep|realtime] [--out out/scenario/NAME] [--no-poles]
 #       [--no-blind-rule] [--no-drop-cells] [--drop-depth SHARE] [--bad-input RATE] [--controller shipped|paper]
+#       [--operator-script FILE (guard mode: the controller follows its requests)]
 #       [--snapshot-window FROM_S TO_S | --no-snapshots] [--row-csv FILE --row-prefix FIELDS]
 #       [report checks: --require-no-collisions --require-collisions --require-first-hit WHAT --min-distance-m X ...]
 # Expects a built tree (scripts/build.sh); POLEGUARD_BUILD_DIR chooses it. POLEGUARD_CONTROLLER_EXTRA
@@ -16,7 +17,7 @@ build=${POLEGUARD_BUILD_DIR:-$root/build}
 
 world="" seed=1 profile=normal duration=60 mode=lockstep out="" poles=true blind_ratio=0.4 drop=0 bad_rate=0
 drop_cells=""
-controller=shipped snapshot_from="" snapshot_to=""
+controller=shipped snapshot_from="" snapshot_to="" operator_script=""
 checks=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -33,11 +34,12 @@ while [ $# -gt 0 ]; do
     --drop-depth) drop=$2; shift 2 ;;
     --bad-input) bad_rate=$2; shift 2 ;;
     --controller) controller=$2; shift 2 ;;
+    --operator-script) operator_script=$(realpath "$2"); shift 2 ;;
     --snapshot-window) snapshot_from=$2; snapshot_to=$3; shift 3 ;;
     --no-snapshots) snapshot_from=none; shift ;;
     --row-csv|--row-prefix) checks+=("$1" "$2"); shift 2 ;;
     --require-no-collisions|--require-collisions|--require-pass-under) checks+=("$1"); shift ;;
-    --min-distance-m|--min-moving-share|--require-first-hit) checks+=("$1" "$2"); shift 2 ;;
+    --min-distance-m|--min-moving-share|--require-first-hit|--min-made-good-m|--max-made-good-m) checks+=("$1" "$2"); shift 2 ;;
     *) echo "run_scenario.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -75,8 +77,12 @@ YAML
 printf 'depth_lcm_url: "%s"\nsensor: {render_threads: %s}\n' "$depth_url" "${POLEGUARD_RENDER_THREADS:-2}" > "$out/simulator.yaml"
 clock=message
 [ "$mode" = lockstep ] || clock=wall
+control_mode=wander
+operator=()
+if [ -n "$operator_script" ]; then control_mode=guard; operator=(--operator-script "$operator_script"); fi
 cat > "$out/controller.yaml" <<YAML
 profile: $profile
+mode: $control_mode
 blind_invalid_ratio: $blind_ratio
 clock: $clock
 $paper_keys
@@ -96,7 +102,7 @@ stop_all() {
   rm -rf "$key_dir"
 }
 trap stop_all EXIT
-logged='SIM_TRUTH|VELOCITY_COMMAND|DEPTH_VALIDITY|OBSTACLE_GRID|PROCESS_STATUS'
+logged='SIM_TRUTH|VELOCITY_COMMAND|VELOCITY_REQUEST|DEPTH_VALIDITY|OBSTACLE_GRID|PROCESS_STATUS'
 [ "${POLEGUARD_LOG_LOCAL_MAP:-0}" = 1 ] && logged="$logged|LOCAL_MAP|BASE_STATE"
 lcm-logger -q -c "$logged" -f "$out/run.lcmlog" &
 pids+=($!)
@@ -121,7 +127,7 @@ elif [ -n "$snapshot_from" ]; then
   snapshots=(--snapshot-every-s 0.25 --snapshot-from-s "$snapshot_from" --snapshot-to-s "$snapshot_to")
 fi
 "$build/simulator/poleguard_simulator" -c "$out/simulator.yaml" --world "$world" --seed "$seed" --mode "$mode" \
-  --duration-s "$duration" --drop-depth "$drop" --snapshot-dir "$out/snapshots" "${snapshots[@]}" > "$out/simulator.log" 2>&1 || status=$?
+  --duration-s "$duration" --drop-depth "$drop" "${operator[@]}" --snapshot-dir "$out/snapshots" "${snapshots[@]}" > "$out/simulator.log" 2>&1 || status=$?
 sleep 0.3
 stop_all
 trap - EXIT

@@ -9,7 +9,8 @@ target_link_libraries(poleguard_simulator_core PUBLIC Eigen3::Eigen poleguard::c
 target_compile_options(poleguard_simulator_core PRIVATE -O3 -ffp-contract=off -fno-math-errno)
 
 # World files (yaml-cpp).
-add_library(poleguard_simulator_io src/world_file.cpp src/world_builder.cpp src/world_families.cpp src/simulator_config.cpp)
+add_library(poleguard_simulator_io src/world_file.cpp src/world_builder.cpp src/world_families.cpp src/simulator_config.cpp
+  src/operator_script.cpp)
 add_library(poleguard::simulator_io ALIAS poleguard_simulator_io)
 target_link_libraries(poleguard_simulator_io PUBLIC poleguard::simulator_core poleguard::common poleguard::message_auth)
 

@@ -8,6 +8,7 @@ add_executable(poleguard_unit_tests
   test_control_law.cpp
   test_request_arbiter.cpp
   test_request_guard.cpp
+  test_shared_control.cpp
   test_controller_chain.cpp
   test_depth_io.cpp
   test_local_map.cpp
@@ -26,7 +27,7 @@ add_executable(poleguard_unit_tests
   test_logplayer.cpp
   test_viewer.cpp)
 target_link_libraries(poleguard_unit_tests PRIVATE
-  poleguard::detector_process poleguard::controller_process poleguard::detector_node poleguard::simulator_io poleguard::common poleguard::base_driver_config poleguard::controller_node poleguard::sensor_driver_core poleguard::logplayer_core poleguard::viewer_core poleguard::launch_core poleguard::command_intake poleguard::process_shell poleguard::lcm_log GTest::gtest_main)
+  poleguard::detector_process poleguard::controller_process poleguard::detector_node poleguard::simulator_io poleguard::common poleguard::base_driver_config poleguard::controller_node poleguard::sensor_driver_core poleguard::logplayer_core poleguard::viewer_core poleguard::launch_core poleguard::teleop_core poleguard::command_intake poleguard::process_shell poleguard::lcm_log GTest::gtest_main)
 target_compile_definitions(poleguard_unit_tests PRIVATE
   POLEGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   POLEGUARD_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")

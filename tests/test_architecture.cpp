@@ -131,6 +131,7 @@ TEST(Architecture, TheCoresIncludeNoLcmAndOnlyWhatTheyMay) {
       {"poleguard_p2os", noLcmNor({"detector", "simulator", "controller", "viewer", "launch"})},
       {"poleguard_sensor_driver_core", noLcmNor({"detector", "simulator", "controller", "viewer", "launch"})},
       {"poleguard_logplayer_core", noLcmNor({"detector", "simulator", "controller", "viewer", "launch"})},
+      {"poleguard_teleop_core", noLcmNor({"detector", "simulator", "controller", "base_driver", "viewer", "launch"})},
   };
   for (const auto& [core, rule] : cores) {
     const auto found = libraries.find(core);

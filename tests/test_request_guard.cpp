@@ -60,7 +60,7 @@ TEST(RequestGuard, ClearanceAlongTheArcIsTheDistanceTheGrownOutlineGoesBeforeTou
 
 TEST(RequestGuard, FarFromAnythingTheRequestIsFollowedAsAsked) {
   const Mapped m(wallAtRow(10));
-  const VelocityCommand c = guardRequest(0.2, 0.1, m.view(), GuardZones{}, m.params.motion_check);
+  const VelocityCommand c = guardRequest(0.2, 0.1, m.view(), GuardZones{}, m.params.motion_check).command;
   EXPECT_EQ(c.reason, CommandReason::kRequested) << c.detail;
   EXPECT_DOUBLE_EQ(c.linear_mps, 0.2);
   EXPECT_DOUBLE_EQ(c.angular_radps, 0.1);
@@ -70,7 +70,7 @@ TEST(RequestGuard, ApproachIsNeverFasterThanTheTimeToCollisionAllows) {
   // 1.05-1.20 m to the wall along the arc, kept 1.5 s away: 0.70-0.80 m/s. At 0.8 m/s asked,
   // slowed to that, the arc kept (the turn slowed alike).
   const Mapped m(wallAtRow(10));
-  const VelocityCommand c = guardRequest(0.8, 0.4, m.view(), GuardZones{}, m.params.motion_check);
+  const VelocityCommand c = guardRequest(0.8, 0.4, m.view(), GuardZones{}, m.params.motion_check).command;
   EXPECT_EQ(c.reason, CommandReason::kGuardSlow) << c.detail;
   EXPECT_DOUBLE_EQ(c.linear_mps, clearanceAlong(m.map, {}, 0.8, 0.4, 0.05, 2.5).distance_m / 1.5);
   EXPECT_LT(c.linear_mps, 0.8);
@@ -82,7 +82,7 @@ TEST(RequestGuard, InTheSlowdownZoneAtHalfTheSpeed) {
   // Row 2 begins 0.47 m ahead: 0.17 m (0.15-0.20) for the grown front, inside the 0.4 m zone, not the
   // 0.1 m stop zone: half of 0.2 m/s (the approach allows 0.10-0.13 m/s: at least 0.1).
   const Mapped m(wallAtRow(2));
-  const VelocityCommand c = guardRequest(0.2, 0.0, m.view(), GuardZones{}, m.params.motion_check);
+  const VelocityCommand c = guardRequest(0.2, 0.0, m.view(), GuardZones{}, m.params.motion_check).command;
   EXPECT_EQ(c.reason, CommandReason::kGuardSlow) << c.detail;
   EXPECT_NEAR(c.linear_mps, 0.1, 1e-9);
   EXPECT_NE(c.detail.find("slowdown zone, occupied space at"), std::string::npos) << c.detail;
@@ -91,7 +91,7 @@ TEST(RequestGuard, InTheSlowdownZoneAtHalfTheSpeed) {
 TEST(RequestGuard, InTheStopZoneForwardStopsAndATurnAskedForIsMadeInPlace) {
   // Row 1 begins 0.345 m ahead: 0.045 m for the grown front, in the stop zone.
   const Mapped m(wallAtRow(1));
-  VelocityCommand c = guardRequest(0.2, 0.0, m.view(), GuardZones{}, m.params.motion_check);
+  VelocityCommand c = guardRequest(0.2, 0.0, m.view(), GuardZones{}, m.params.motion_check).command;
   EXPECT_EQ(c.reason, CommandReason::kGuardStop) << c.detail;
   EXPECT_TRUE(c.still());
   EXPECT_NE(c.detail.find("stop zone"), std::string::npos) << c.detail;
@@ -100,7 +100,7 @@ TEST(RequestGuard, InTheStopZoneForwardStopsAndATurnAskedForIsMadeInPlace) {
   const Mapped farther(wallAtRow(2));
   GuardZones wide;
   wide.stop_m = 0.2;
-  c = guardRequest(0.2, 0.5, farther.view(), wide, farther.params.motion_check);
+  c = guardRequest(0.2, 0.5, farther.view(), wide, farther.params.motion_check).command;
   EXPECT_EQ(c.reason, CommandReason::kGuardStop) << c.detail;
   EXPECT_EQ(c.linear_mps, 0.0);
   EXPECT_DOUBLE_EQ(c.angular_radps, 0.5);
@@ -110,7 +110,7 @@ TEST(RequestGuard, SomethingSmallAheadIsGoneAroundOnTheSideAwayFromIt) {
   // One cell at row 3 (0.595-0.72 m ahead), y 0 to 0.125 m (just left of the heading): 0.295 m to go
   // straight on, inside the slowdown zone. An arc turning right keeps it beyond the zone.
   const Mapped m(floorWith({{3, 20}}));
-  const VelocityCommand c = guardRequest(0.2, 0.0, m.view(), GuardZones{}, m.params.motion_check);
+  const VelocityCommand c = guardRequest(0.2, 0.0, m.view(), GuardZones{}, m.params.motion_check).command;
   EXPECT_EQ(c.reason, CommandReason::kGuardAround) << c.detail;
   EXPECT_LT(c.angular_radps, 0.0);
   EXPECT_GE(c.angular_radps, -1.0);
@@ -119,19 +119,19 @@ TEST(RequestGuard, SomethingSmallAheadIsGoneAroundOnTheSideAwayFromIt) {
   // With no steering allowed it slows instead.
   GuardZones straight;
   straight.steer_max_radps = 0.0;
-  const VelocityCommand slowed = guardRequest(0.2, 0.0, m.view(), straight, m.params.motion_check);
+  const VelocityCommand slowed = guardRequest(0.2, 0.0, m.view(), straight, m.params.motion_check).command;
   EXPECT_EQ(slowed.reason, CommandReason::kGuardSlow) << slowed.detail;
   EXPECT_EQ(slowed.angular_radps, 0.0);
 }
 
 TEST(RequestGuard, BlindForwardStopsButBackingIntoDrivenSpaceIsAllowed) {
   Mapped m(wallAtRow(10));
-  VelocityCommand c = guardRequest(0.2, 0.0, m.view(true), GuardZones{}, m.params.motion_check);
+  VelocityCommand c = guardRequest(0.2, 0.0, m.view(true), GuardZones{}, m.params.motion_check).command;
   EXPECT_EQ(c.reason, CommandReason::kGuardStop);
   EXPECT_TRUE(c.still());
   EXPECT_NE(c.detail.find("blind"), std::string::npos);
   // Backing into space never driven through is refused by the motion check.
-  c = guardRequest(-0.1, 0.0, m.view(true), GuardZones{}, m.params.motion_check);
+  c = guardRequest(-0.1, 0.0, m.view(true), GuardZones{}, m.params.motion_check).command;
   EXPECT_TRUE(c.still()) << c.detail;
   EXPECT_NE(c.detail.find("not driven through"), std::string::npos) << c.detail;
 }

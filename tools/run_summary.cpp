@@ -124,6 +124,8 @@ RunSummary summarise(const std::string& log_path, const World& world, const Robo
   s.falls = s.truth.back().falls_total;
   s.collisions = s.truth.back().collisions_total;
   s.distance_m = s.truth.back().distance_travelled_m;
+  const sim_truth_t &first = s.truth.front(), &last = s.truth.back();
+  s.made_good_m = (last.x_m - first.x_m) * std::cos(first.theta_rad) + (last.y_m - first.y_m) * std::sin(first.theta_rad);
   s.moving_share = double(moving) / s.frames;
   s.blind_share = commands ? double(blind) / commands : 0.0;
   return s;
@@ -135,6 +137,7 @@ std::string summaryText(const RunSummary& s, const std::string& world_name) {
                 "world %s: %.1f s simulated (%d frames)\n"
                 "  collisions        %d\n"
                 "  distance          %.2f m\n"
+                "  made good         %.2f m\n"
                 "  time moving       %.0f %%\n"
                 "  stops             %d\n"
                 "  minimum clearance %.3f m\n"
@@ -143,8 +146,8 @@ std::string summaryText(const RunSummary& s, const std::string& world_name) {
                 "  falls             %d\n"
                 "  ramps descended   %d\n"
                 "  thresholds driven %d\n",
-                world_name.c_str(), s.duration_s, s.frames, s.collisions, s.distance_m, s.moving_share * 100, s.stops,
-                s.min_clearance_m, s.passes_under, s.blind_share * 100, s.falls, s.ramps_descended, s.thresholds_crossed);
+                world_name.c_str(), s.duration_s, s.frames, s.collisions, s.distance_m, s.made_good_m, s.moving_share * 100,
+                s.stops, s.min_clearance_m, s.passes_under, s.blind_share * 100, s.falls, s.ramps_descended, s.thresholds_crossed);
   std::string out = text;
   for (const auto& hit : s.hits) out += "  hit at " + hit + "\n";
   return out;
@@ -197,6 +200,10 @@ std::vector<std::string> failedRequirements(const RunSummary& s, const RunRequir
                          required.first_hit);
   }
   if (required.pass_under && s.passes_under == 0) failures.push_back("never passed under anything");
+  if (s.made_good_m < required.min_made_good_m)
+    failures.push_back("made good " + std::to_string(s.made_good_m) + " m < " + std::to_string(required.min_made_good_m));
+  if (s.made_good_m > required.max_made_good_m)
+    failures.push_back("made good " + std::to_string(s.made_good_m) + " m > " + std::to_string(required.max_made_good_m));
   if (required.min_distance_m >= 0 && s.distance_m < required.min_distance_m)
     failures.push_back("travelled " + std::to_string(s.distance_m) + " m < " + std::to_string(required.min_distance_m));
   if (required.min_moving_share >= 0 && s.moving_share < required.min_moving_share)

@@ -22,6 +22,7 @@ struct RunSummary {
   double duration_s = 0.0;
   int collisions = 0;
   double distance_m = 0.0;
+  double made_good_m = 0.0;  // the centre's way from start to end along the start heading (a straight request's)
   double moving_share = 0.0;
   int stops = 0;
   double min_clearance_m = 1e9;
@@ -57,6 +58,7 @@ struct RunRequirements {
   bool no_collisions = false, collisions = false, pass_under = false;
   std::string first_hit;  // box, cylinder, person, mover, drop; "specular cylinder" for a specular one
   double min_distance_m = -1, min_moving_share = -1;
+  double min_made_good_m = -1e9, max_made_good_m = 1e9;
 };
 std::vector<std::string> failedRequirements(const RunSummary& s, const RunRequirements& required);
 

@@ -34,6 +34,8 @@ int report(int argc, char** argv) {
                  "'specular cylinder' for a specular one)");
   app.add_flag("--require-pass-under", required.pass_under, "the robot must pass under something at least once");
   app.add_option("--min-distance-m", required.min_distance_m);
+  app.add_option("--min-made-good-m", required.min_made_good_m, "the centre's way along the start heading at least this");
+  app.add_option("--max-made-good-m", required.max_made_good_m, "and at most this");
   app.add_option("--row-csv", row_csv,
                  "append the run's figures as one CSV row: collisions, distance_m, moving_pct, mean_speed_mps, stops, "
                  "min_clearance_m, passes_under, stuck_s, first_collision_s (empty without one), first_hit");

@@ -165,6 +165,17 @@ VelocityCommand Controller::commandFor(const GridView& grid, const ValidityView&
 
 VelocityCommand Controller::followRequest(const GridView& grid, const GuardView& view, std::int64_t now_us) {
   const std::optional<MotionRequest> request = arbiter_.inForce(now_us);
+  // The last command's turn off the request's, for as long as it was in force.
+  if (!following_.empty()) around_offset_rad_ += (limiter_.angular() - followed_w_) * limiter_.secondsSince(now_us);
+  if (!request || request->source != following_) {  // a new request: nothing of the last one's carries over
+    around_offset_rad_ = 0.0;
+    held_since_us_.reset();
+    looking_again_.reset();
+    looked_at_.reset();
+    still_there_.clear();
+  }
+  following_ = request ? request->source : "";
+  followed_w_ = request ? request->angular_radps : 0.0;
   if (!request) {
     limiter_.stopNow(now_us);
     VelocityCommand rest;
@@ -174,7 +185,9 @@ VelocityCommand Controller::followRequest(const GridView& grid, const GuardView&
     rest.seq = grid.seq;
     return rest;
   }
-  VelocityCommand safe = guardRequest(request->linear_mps, request->angular_radps, view, params_.guard, params_.motion_check);
+  VelocityCommand safe = lookAgainOr(
+      guardRequest(request->linear_mps, request->angular_radps, view, params_.guard, params_.motion_check, around_offset_rad_),
+      *request, view, now_us);
   addDetail(safe, "request of " + request->source);
   safe.utime = grid.utime;
   safe.seq = grid.seq;
@@ -183,6 +196,47 @@ VelocityCommand Controller::followRequest(const GridView& grid, const GuardView&
     return safe;
   }
   return limiter_.limit(std::move(safe), now_us);
+}
+
+VelocityCommand Controller::lookAgainOr(GuardedRequest guarded, const MotionRequest& request, const GuardView& view,
+                                        std::int64_t now_us) {
+  const GuardZones& z = params_.guard;
+  auto near = [](const SweepVerdict& a, const SweepVerdict& b) { return std::hypot(a.x - b.x, a.y - b.y) < 0.2; };
+  if (looking_again_) {
+    const double backed = std::hypot(pose_.x - looking_again_->from.x, pose_.y - looking_again_->from.y);
+    if (request.linear_mps > 0.0 && backed < z.look_back_m &&
+        sweepOf(view, params_.motion_check, -z.look_back_mps, 0.0).ok()) {
+      VelocityCommand back;
+      back.reason = CommandReason::kGuardStop;
+      back.linear_mps = -z.look_back_mps;
+      back.detail = "looking again: backing through driven space to see the " + describe(looking_again_->at, looking_again_->from);
+      return back;
+    }
+    looked_at_ = looking_again_->at;
+    looking_again_.reset();
+  }
+  const VelocityCommand& c = guarded.command;
+  const bool held = request.linear_mps > 0.0 && c.reason == CommandReason::kGuardStop && c.linear_mps == 0.0 &&
+                    !guarded.blocker.ok();
+  if (!held) {
+    held_since_us_.reset();
+    if (c.linear_mps > 0.0 && c.reason == CommandReason::kRequested) looked_at_.reset();  // passed
+    return std::move(guarded.command);
+  }
+  if (looked_at_) {
+    // Stopped again after looking: by the same thing, it is still there.
+    if (near(*looked_at_, guarded.blocker) && still_there_.size() < 32) still_there_.push_back(guarded.blocker);
+    looked_at_.reset();
+  }
+  if (!held_since_us_) held_since_us_ = now_us;
+  const bool known = std::any_of(still_there_.begin(), still_there_.end(),
+                                 [&](const SweepVerdict& v) { return near(v, guarded.blocker); });
+  if (z.look_again_after_s > 0.0 && !known &&
+      now_us - *held_since_us_ >= static_cast<std::int64_t>(z.look_again_after_s * 1e6)) {
+    looking_again_ = LookingAgain{pose_, guarded.blocker};
+    held_since_us_.reset();
+  }
+  return std::move(guarded.command);
 }
 
 std::optional<VelocityCommand> Controller::stopIfRequestLapsed(std::int64_t now_us) {

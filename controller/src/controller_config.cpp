@@ -108,6 +108,7 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     l.mover_window_m = m.getInRange("mover_window_m", l.mover_window_m, 0.1, 4.0);
     l.sonar_use_within_m = m.getInRange("sonar_use_within_m", l.sonar_use_within_m, 0.0, 5.0);
     l.sonar_min_bearing_rad = m.getInRange("sonar_min_bearing_deg", l.sonar_min_bearing_rad * 180.0 / M_PI, 0.0, 180.0) * M_PI / 180.0;
+    l.poles_when_blind = m.get<bool>("poles_when_blind", l.poles_when_blind);
     l.floor_behind_obstacle_share = m.getInRange("floor_behind_obstacle_share", l.floor_behind_obstacle_share, 0.0, 1.0);
     p.law_sees_map = m.get<bool>("law_sees_map", p.law_sees_map);
     if (l.recentre_after_m > l.resolution_m * l.size_cells / 4) m.fail("recentre_after_m", "must be at most a quarter of the window's side");
@@ -132,6 +133,10 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     z.time_to_collision_s = g.getInRange("time_to_collision_s", z.time_to_collision_s, 0.1, 10.0);
     z.look_ahead_m = g.getInRange("look_ahead_m", z.look_ahead_m, 0.1, 5.0);
     z.steer_max_radps = g.getInRange("steer_max_radps", z.steer_max_radps, 0.0, 5.0);
+    z.around_max_rad = g.getInRange("around_max_deg", z.around_max_rad * 180.0 / M_PI, 0.0, 180.0) * M_PI / 180.0;
+    z.look_again_after_s = g.getInRange("look_again_after_s", z.look_again_after_s, 0.0, 60.0);
+    z.look_back_m = g.getInRange("look_back_m", z.look_back_m, 0.0, 2.0);
+    z.look_back_mps = g.getInRange("look_back_mps", z.look_back_mps, 0.01, 0.5);
     p.request_max_hold_s = g.getInRange("request_max_hold_s", p.request_max_hold_s, 0.02, 2.0);
     if (z.slowdown_m < z.stop_m) g.fail("slowdown_m", "must be at least stop_m");
     g.finish();

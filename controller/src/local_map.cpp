@@ -321,6 +321,9 @@ void LocalMap::update(const GridView& seen_grid, const Pose2& centre, bool blind
     for (int iy = 0; iy < grid.num_y; ++iy) {
       const std::uint8_t flags = grid.cells[grid.index(ix, iy)];
       if (!(flags & kCellOccupied)) continue;
+      // A blind frame's poles are what fills the view, just ahead (the 40 % rule's), not a specular
+      // object where the invalid pixels meet the floor.
+      if (blind && !params_.poles_when_blind && !(flags & (kCellObstacle | kCellDrop))) continue;
       const MapCell kind = (flags & kCellObstacle) ? MapCell::kObstacle
                            : (flags & kCellDrop)   ? MapCell::kDrop
                                                    : MapCell::kPole;

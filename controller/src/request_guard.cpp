@@ -56,9 +56,13 @@ ArcClearance clearanceAlong(const LocalMap& map, const Pose2& pose, double v, do
   return {look_ahead_m, {}};
 }
 
-VelocityCommand guardRequest(double request_v, double request_w, const GuardView& view, const GuardZones& zones,
-                             const MotionCheckParams& check) {
+GuardedRequest guardRequest(double request_v, double request_w, const GuardView& view, const GuardZones& zones,
+                            const MotionCheckParams& check, double around_offset_rad) {
+  // Which ways around are left: turning more left while the heading is not yet around_max_rad
+  // left of the request's, more right likewise.
+  auto mayTurn = [&](double side) { return side * around_offset_rad < zones.around_max_rad; };
   VelocityCommand out;
+  SweepVerdict blocker;
   out.reason = CommandReason::kRequested;
   double v = request_v, w = request_w;
   auto stopForward = [&](const std::string& why) {
@@ -75,6 +79,7 @@ VelocityCommand guardRequest(double request_v, double request_w, const GuardView
       for (double off = 0.25; off <= zones.steer_max_radps + 1e-9; off += 0.25) {
         std::optional<std::pair<double, ArcClearance>> best;
         for (double side : {1.0, -1.0}) {
+          if (!mayTurn(side)) continue;
           const ArcClearance c = clearanceAlong(view.map, view.pose, v, w + side * off, check.margin_m, zones.look_ahead_m);
           if (c.distance_m >= zones.slowdown_m && (!best || c.distance_m > best->second.distance_m))
             best = {w + side * off, c};
@@ -89,6 +94,7 @@ VelocityCommand guardRequest(double request_v, double request_w, const GuardView
       }
     }
     const std::string where = ahead.what.ok() ? "" : describe(ahead.what, view.pose);
+    if (ahead.distance_m < zones.slowdown_m || ahead.distance_m / zones.time_to_collision_s < std::abs(v)) blocker = ahead.what;
     double share = 1.0;
     if (ahead.distance_m < zones.stop_m) {
       stopForward("stop zone, " + where);
@@ -114,7 +120,7 @@ VelocityCommand guardRequest(double request_v, double request_w, const GuardView
   if (verdict.ok()) {
     out.linear_mps = v;
     out.angular_radps = w;
-    return out;
+    return {out, blocker};
   }
   const std::string refused = describe(verdict, view.pose);
   // The motion check refuses it (unseen floor near, someone who may have walked there): as fast or
@@ -123,7 +129,8 @@ VelocityCommand guardRequest(double request_v, double request_w, const GuardView
     std::vector<Candidate> around;
     for (double share : {1.0, 0.7, 0.4})
       for (double off = 0.25; off <= zones.steer_max_radps + 1e-9; off += 0.25)
-        for (double side : {1.0, -1.0}) around.push_back({v * share, w + side * off});
+        for (double side : {1.0, -1.0})
+          if (mayTurn(side)) around.push_back({v * share, w + side * off});
     std::stable_sort(around.begin(), around.end(), [&](const Candidate& a, const Candidate& b) {
       const auto cost = [&](const Candidate& c) { return 2.0 * (v - c.linear_mps) / v + std::abs(c.angular_radps - w); };
       return cost(a) < cost(b);
@@ -134,7 +141,7 @@ VelocityCommand guardRequest(double request_v, double request_w, const GuardView
       addDetail(out, "around: the request meets " + refused);
       out.linear_mps = c.linear_mps;
       out.angular_radps = c.angular_radps;
-      return out;
+      return {out, verdict};
     }
   }
   out.reason = CommandReason::kGuardStop;
@@ -143,7 +150,7 @@ VelocityCommand guardRequest(double request_v, double request_w, const GuardView
     out.angular_radps = request_w;
     addDetail(out, "turning in place as asked");
   }
-  return out;
+  return {out, verdict};
 }
 
 }  // namespace poleguard

@@ -20,6 +20,9 @@ void addRunOptions(CLI::App& app, SimulatorRun& run, std::string& mode) {
                "real time: render and publish no DEPTH (another process is the sensor, e.g. sensor_driver under fakenect)");
   app.add_option("--p2os-tcp", run.p2os_tcp,
                  "real time: be the robot's side of P2OS on 127.0.0.1:PORT for base_driver (instead of VELOCITY_COMMAND)");
+  app.add_option("--operator-script", run.operator_script,
+                 "publish this scripted operator's VELOCITY_REQUEST before each frame (the controller in guard mode follows it)")
+      ->check(CLI::ExistingFile);
   app.add_option("--snapshot-every-s", run.snapshot_every_s, "simulated seconds between snapshots")->check(CLI::PositiveNumber);
   app.add_option("--snapshot-from-s", run.snapshot_from_s, "no snapshot before this simulated time")->check(CLI::NonNegativeNumber);
   app.add_option("--snapshot-to-s", run.snapshot_to_s, "no snapshot after this simulated time")->check(CLI::NonNegativeNumber);

@@ -19,6 +19,7 @@
 #include "poleguard/detector/calibration.hpp"
 #include "poleguard/detector/plane_file.hpp"
 #include "poleguard/sim_truth_t.hpp"
+#include "poleguard/velocity_request_t.hpp"
 
 namespace poleguard {
 
@@ -189,8 +190,16 @@ SimulatorProcess::SimulatorProcess(const World& world, const SimulatorConfig& co
       drop_random_(run.seed ^ 0x5DEECE66Dull) {
   // The simulated base takes VELOCITY_COMMAND only when no base_driver is in the loop, and then only
   // signed with the bus key: without it the simulator does not start.
-  const auth::Key key = run_.p2os_tcp.empty() ? auth::readKeyFile(config.auth.resolvedKeyPath()) : auth::Key{};
+  const bool needs_key = run_.p2os_tcp.empty() || !run_.operator_script.empty();
+  const auth::Key key = needs_key ? auth::readKeyFile(config.auth.resolvedKeyPath()) : auth::Key{};
   command_ = std::make_unique<Command>(key, intakeParamsFor(config.command_timeout_s, config.auth));
+  if (!run_.operator_script.empty()) {
+    operator_ = loadOperatorScript(run_.operator_script);
+    // Lockstep: the same session every run, so that the same run gives the same bytes.
+    operator_signer_.emplace(key, "operator_script", run_.lockstep ? kLockstepStartUtime : wallClockMicros());
+    spdlog::info("scripted operator {}: {} steps as '{}' (priority {}), to {:.1f} s", run_.operator_script,
+                 operator_->steps.size(), operator_->source, operator_->priority, operator_->steps.back().until_s);
+  }
   if (!run_.snapshot_dir.empty()) std::filesystem::create_directories(run_.snapshot_dir);
   if (!run_.p2os_tcp.empty()) {
     p2os::EmulatorParams params;
@@ -252,6 +261,7 @@ void SimulatorProcess::publishFrame() {
   frame_utime_ = run_.lockstep ? kLockstepStartUtime + seq_ * period_us_ : bus_->now();
   frame_.utime = frame_utime_;
   frame_.seq = seq_;  // a frozen camera still counts its frames
+  if (operator_) publishOperatorRequest();
   if (!pioneer_) {
     // The base's odometry as of this frame, before the frame: the controller has it when the
     // frame's grid arrives (with base_driver in the loop, base_driver publishes it).
@@ -280,6 +290,22 @@ void SimulatorProcess::publishFrame() {
     writeSnapshot(run_.snapshot_dir, frame_);
     next_snapshot_s_ += run_.snapshot_every_s;
   }
+}
+
+void SimulatorProcess::publishOperatorRequest() {
+  const std::optional<RequestStep> step = operator_->at(sim_.timeS());
+  if (!step) return;  // the operator has let go
+  velocity_request_t msg{};
+  msg.utime = frame_utime_;
+  msg.seq = operator_seq_++;
+  msg.source = operator_->source;
+  msg.priority = operator_->priority;
+  msg.linear_mps = static_cast<float>(step->linear_mps);
+  msg.angular_radps = static_cast<float>(step->angular_radps);
+  msg.hold_s = static_cast<float>(operator_->hold_s);
+  operator_signer_->sign(msg, frame_utime_);
+  bus_->publish(channels::kVelocityRequest, msg);
+  ++published_;
 }
 
 void SimulatorProcess::endFrame(double linear, double angular) {

@@ -81,6 +81,24 @@ class Controller {
   RateLimiter limiter_;
   NearMemory memory_;
   RequestArbiter arbiter_;
+  // How far the guard has turned the robot off the request's heading (left positive), by the
+  // commands since the request in force began (its source's first, or after none was in force).
+  double around_offset_rad_ = 0.0;
+  std::string following_;  // the source of the request followed at the last command ("" none)
+  double followed_w_ = 0.0;  // and its turn rate
+  // Looking again (GuardZones::look_again_after_s): since when the stop zone has held the robot,
+  // the backing under way (from where, to see what), and what was looked at again and still there.
+  std::optional<std::int64_t> held_since_us_;
+  struct LookingAgain {
+    Pose2 from;
+    SweepVerdict at;
+  };
+  std::optional<LookingAgain> looking_again_;
+  std::optional<SweepVerdict> looked_at_;        // the last looked at again, until stopped again or passed
+  std::vector<SweepVerdict> still_there_;        // looked at again and stopped by again: not again
+  // Guard mode's command for the request in force: looking again, or the guarded request.
+  VelocityCommand lookAgainOr(GuardedRequest guarded, const MotionRequest& request, const GuardView& view,
+                              std::int64_t now_us);
   LocalMap map_;
   Pose2 pose_;  // the robot's centre at the newest frame, odometry frame (by the commands without odometry)
   std::pair<std::int64_t, std::int64_t> mapped_frame_{0, 0};

@@ -30,8 +30,14 @@ ArcClearance clearanceAlong(const LocalMap& map, const Pose2& pose, double v, do
 
 // The command for a request (speeds already within the profile) as the robot is seen now. The
 // reason is kRequested (as asked), kGuardSlow (slowdown zone or approach), kGuardAround or
-// kGuardStop, with the detail saying what is where.
-VelocityCommand guardRequest(double request_v, double request_w, const GuardView& view, const GuardZones& zones,
-                             const MotionCheckParams& check);
+// kGuardStop, with the detail saying what is where. `around_offset_rad`: how far the guard has
+// turned the robot off the request's heading so far (left positive); going around turns it no
+// farther than zones.around_max_rad either way (a wall is not followed: the robot stops at it).
+struct GuardedRequest {
+  VelocityCommand command;
+  SweepVerdict blocker;  // what stopped or slowed it, where (kNone: nothing)
+};
+GuardedRequest guardRequest(double request_v, double request_w, const GuardView& view, const GuardZones& zones,
+                            const MotionCheckParams& check, double around_offset_rad = 0.0);
 
 }  // namespace poleguard

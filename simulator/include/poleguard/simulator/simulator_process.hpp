@@ -6,12 +6,15 @@
 // latest command.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 
 #include "poleguard/common/depth_image.hpp"
+#include "poleguard/common/message_auth.hpp"
 #include "poleguard/common/process_node.hpp"
 #include "poleguard/depth_image_t.hpp"
+#include "poleguard/simulator/operator_script.hpp"
 #include "poleguard/simulator/simulation.hpp"
 #include "poleguard/simulator/simulator_config.hpp"
 
@@ -28,6 +31,7 @@ struct SimulatorRun {
   std::string p2os_tcp;              // real time: the robot's P2OS side on 127.0.0.1:PORT
   std::string snapshot_dir;          // a 16-bit PNG of the depth every snapshot_every_s
   double snapshot_every_s = 5.0, snapshot_from_s = 0.0, snapshot_to_s = -1.0;
+  std::string operator_script;       // publish this scripted operator's VELOCITY_REQUEST before each frame
 };
 
 // The time lockstep runs start at, whatever the date.
@@ -61,6 +65,7 @@ class SimulatorProcess : public ProcessNode {
   struct Command;
   class PioneerLink;
   void publishFrame();
+  void publishOperatorRequest();
   void endFrame(double linear, double angular);
   void watchPioneer();
 
@@ -69,6 +74,9 @@ class SimulatorProcess : public ProcessNode {
   Simulation sim_;
   std::unique_ptr<Command> command_;
   std::unique_ptr<PioneerLink> pioneer_;
+  std::optional<OperatorScript> operator_;
+  std::optional<auth::Signer> operator_signer_;
+  std::int64_t operator_seq_ = 0;
   Bus* bus_ = nullptr;
   Phase phase_ = Phase::kFrameDue;
   std::string state_ = "starting";
