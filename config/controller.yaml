@@ -9,6 +9,7 @@ guard:                         # guard mode: zones along the requested arc, from
   look_ahead_m: 2.5            # the arc is followed this far
   steer_max_radps: 1.0         # the request's arc would touch something: a nearby one turning at most this much more or less (around), else stop
   around_max_deg: 34           # around turns the heading at most this far off the request's, all told (a wall is not followed)
+  heading_back_per_s: 1.0      # gone around and clear: back toward the request's heading at this rate per radian off (0: stay)
   look_again_after_s: 1.0      # held by the stop zone this long: back off through driven space to see there again (0: never);
   look_back_m: 0.45            #   this far (the camera sees the floor from 0.6 m), at look_back_mps; what is still there is not looked at again
   look_back_mps: 0.1

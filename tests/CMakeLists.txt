@@ -260,6 +260,41 @@ foreach(family random corridor office clutter alcoves glossy crowd mixed drops)
   endforeach()
 endforeach()
 
+# Guard mode (issue 17): a scripted operator asks straight on (0.2 m/s at normal, 0.5 at high_speed,
+# for 28 s of the 30); the controller follows through its safety layer. No contact anywhere, and the
+# way made good along the request: in the clear hall all of it (a clear run makes 5.61 m and 14.04
+# m); at least 80 % of the clear run's where the way is open (the corridor, entered 4 deg off its
+# axis; the person who steps in and walks back), counting only what the room leaves (the corridor
+# 10.0 m, the room after the person 8.6 m at high_speed); at a wall, stopped short: at least 80 % of
+# the 3.25 m to touching it, never there; at the specular table, stopped short of the first leg
+# (1.37 m to touching it) or gone around.
+set(guard_runs
+  "guard_clear normal 5.5 99" "guard_clear high_speed 13.7 99"
+  "guard_corridor normal 4.49 99" "guard_corridor high_speed 8.0 99"
+  "guard_person normal 4.49 99" "guard_person high_speed 6.9 99"
+  "guard_wall normal 2.6 3.25" "guard_wall high_speed 2.6 3.25"
+  "specular_table normal 0.95 99" "specular_table high_speed 0.95 99")
+foreach(run IN LISTS guard_runs)
+  separate_arguments(run)
+  list(GET run 0 world)
+  list(GET run 1 profile)
+  list(GET run 2 min_made_good)
+  list(GET run 3 max_made_good)
+  set(script straight_0.2)
+  if(profile STREQUAL "high_speed")
+    set(script straight_0.5)
+  endif()
+  add_test(NAME scenario.guard.${world}.${profile}
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_scenario.sh --world ${PROJECT_SOURCE_DIR}/worlds/${world}.yaml
+            --profile ${profile} --duration-s 30 --operator-script ${PROJECT_SOURCE_DIR}/worlds/operator/${script}.yaml
+            --out ${CMAKE_BINARY_DIR}/scenarios/guard-${world}-${profile} --no-snapshots
+            --require-no-collisions --min-made-good-m ${min_made_good} --max-made-good-m ${max_made_good})
+  set_tests_properties(scenario.guard.${world}.${profile} PROPERTIES TIMEOUT 300
+    ENVIRONMENT POLEGUARD_BUILD_DIR=${CMAKE_BINARY_DIR})
+endforeach()
+add_test(NAME system.teleop_dies_the_robot_stops COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/teleop_dies_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(system.teleop_dies_the_robot_stops PROPERTIES TIMEOUT 120)
+
 # Every system test makes a fresh bus key for its private bus with this (tests/system/lib.sh).
 get_property(poleguard_process_tests DIRECTORY PROPERTY TESTS)
 set_property(TEST ${poleguard_process_tests} APPEND PROPERTY ENVIRONMENT "POLEGUARD_KEYGEN=$<TARGET_FILE:poleguard_keygen>")

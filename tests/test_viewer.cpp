@@ -101,6 +101,25 @@ TEST(ViewerPicture, TheLocalMapIsDrawnAroundTheRobotHeadingUp) {
   EXPECT_EQ(pixel(m, viewerMapPoint(in, 0.2, 0.0)), viewer_colours::kRobot);
 }
 
+// Guard mode: while a request holds, the zones ahead of the grown footprint (front 0.30 m ahead,
+// sides 0.30 m out): the slowdown zone's band to 0.70 m ahead in orange, the stop zone's to 0.40 m
+// in red, over it. Their left edges at 0.30 m left; nothing there without a request.
+TEST(ViewerPicture, GuardModesZonesAreDrawnWhileARequestHolds) {
+  ViewerInputs in;
+  ViewerLocalMap map;
+  map.origin_x_m = map.origin_y_m = -2.0;
+  map.num_x = map.num_y = 80;
+  map.cells.assign(80 * 80, std::uint8_t(ViewerMapCell::kFree));
+  in.local_map = map;
+  namespace c = picture_colours;
+  EXPECT_EQ(pixel(viewerPicture(in), viewerMapPoint(in, 0.55, 0.30)), c::kFloorCell);
+  in.request = ViewerRequest{"teleop", 0.2, 0.0};
+  const cv::Mat m = viewerPicture(in);
+  EXPECT_EQ(pixel(m, viewerMapPoint(in, 0.55, 0.30)), viewer_colours::kSlowdownZone);
+  EXPECT_EQ(pixel(m, viewerMapPoint(in, 0.35, 0.30)), viewer_colours::kStopZone);
+  EXPECT_EQ(pixel(m, viewerMapPoint(in, 0.85, 0.30)), c::kFloorCell);  // beyond the zones
+}
+
 TEST(ViewerPicture, WithoutInputsItStillDrawsAndSaysSo) {
   const cv::Mat m = viewerPicture(ViewerInputs{});
   EXPECT_EQ(m.rows, 480 + kViewerTextHeight);

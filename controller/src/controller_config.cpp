@@ -24,7 +24,8 @@ ControllerParams speedProfile(const std::string& name) {
   throw std::invalid_argument("unknown speed profile '" + name + "' (normal, high_speed)");
 }
 
-ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile_override) {
+ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile_override,
+                                      const std::string& mode_override) {
   ControllerConfig c;
   c.profile = r.get<std::string>("profile", c.profile);
   if (!profile_override.empty()) c.profile = profile_override;
@@ -123,7 +124,11 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     k.linear_decel_mps2 = m.getInRange("linear_decel_mps2", k.linear_decel_mps2, 0.05, 20.0);
     m.finish();
   }
-  p.mode = r.getChoice<ControlMode>("mode", p.mode, {{"wander", ControlMode::kWander}, {"guard", ControlMode::kGuard}});
+  const std::vector<std::pair<std::string, ControlMode>> modes = {{"wander", ControlMode::kWander},
+                                                                   {"guard", ControlMode::kGuard}};
+  p.mode = r.getChoice<ControlMode>("mode", p.mode, modes);
+  for (const auto& [name, mode] : modes)
+    if (name == mode_override) p.mode = mode;
   {
     ConfigReader g = r.child("guard");
     auto& z = p.guard;
@@ -134,6 +139,7 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     z.look_ahead_m = g.getInRange("look_ahead_m", z.look_ahead_m, 0.1, 5.0);
     z.steer_max_radps = g.getInRange("steer_max_radps", z.steer_max_radps, 0.0, 5.0);
     z.around_max_rad = g.getInRange("around_max_deg", z.around_max_rad * 180.0 / M_PI, 0.0, 180.0) * M_PI / 180.0;
+    z.heading_back_per_s = g.getInRange("heading_back_per_s", z.heading_back_per_s, 0.0, 10.0);
     z.look_again_after_s = g.getInRange("look_again_after_s", z.look_again_after_s, 0.0, 60.0);
     z.look_back_m = g.getInRange("look_back_m", z.look_back_m, 0.0, 2.0);
     z.look_back_mps = g.getInRange("look_back_mps", z.look_back_mps, 0.01, 0.5);

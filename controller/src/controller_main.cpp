@@ -8,15 +8,17 @@
 int main(int argc, char** argv) {
   using namespace poleguard;
   CLI::App app{"poleguard controller: obstacle grids and validity ratios to velocity commands"};
-  std::string config_path, lcm_url, profile, key_file;
+  std::string config_path, lcm_url, profile, key_file, mode;
   app.add_option("-c,--config", config_path, "controller YAML config")->check(CLI::ExistingFile);
   app.add_option("--profile", profile, "speed profile: normal or high_speed (overrides the config's)");
+  app.add_option("--mode", mode, "wander (the paper's law drives) or guard (VELOCITY_REQUEST drives, made safe); overrides the config's")
+      ->check(CLI::IsMember({"wander", "guard"}));
   app.add_option("--lcm-url", lcm_url, "LCM URL (overrides the config and LCM_DEFAULT_URL)");
   app.add_option("--key-file", key_file, "bus key (overrides the config; default $POLEGUARD_KEY_FILE, else ~/.config/poleguard/bus.key)");
   CLI11_PARSE(app, argc, argv);
   return exitCodeOf([&] {
     ControllerConfig config = loadControllerConfig(
-        config_path.empty() ? ConfigReader::fromString("{}") : ConfigReader::fromFile(config_path), profile);
+        config_path.empty() ? ConfigReader::fromString("{}") : ConfigReader::fromFile(config_path), profile, mode);
     if (!lcm_url.empty()) config.lcm_url = lcm_url;
     if (!key_file.empty()) config.auth.key_file = key_file;
     const auth::Key key = auth::readKeyFile(config.auth.resolvedKeyPath());

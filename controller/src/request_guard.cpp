@@ -92,6 +92,17 @@ GuardedRequest guardRequest(double request_v, double request_w, const GuardView&
         ahead = best->second;
         break;
       }
+    } else if (v > 0.0 && std::abs(around_offset_rad) > zones.heading_back_within_rad) {
+      // Clear as asked, having gone around: back toward the request's heading, if that way is clear too.
+      const double back = std::clamp(-around_offset_rad * zones.heading_back_per_s, -zones.steer_max_radps,
+                                     zones.steer_max_radps);
+      const ArcClearance c = clearanceAlong(view.map, view.pose, v, w + back, check.margin_m, zones.look_ahead_m);
+      if (c.distance_m >= std::min(ahead.distance_m, zones.look_ahead_m) - 1e-9 || c.distance_m >= zones.slowdown_m * 2) {
+        out.reason = CommandReason::kGuardAround;
+        addDetail(out, "around: back toward the request's heading, " + number(around_offset_rad * 180.0 / M_PI, "deg") + " off");
+        w += back;
+        ahead = c;
+      }
     }
     const std::string where = ahead.what.ok() ? "" : describe(ahead.what, view.pose);
     if (ahead.distance_m < zones.slowdown_m || ahead.distance_m / zones.time_to_collision_s < std::abs(v)) blocker = ahead.what;

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # lcm-spy, with poleguard's types, under Xvfb, and the viewer (headless, PNG snapshots) watching a live run: the simulator (real time, the
-# robot's side of P2OS), base_driver, the detector, the controller and GROUND_PLANE from a log, on a
-# private bus. Writes the screenshot to OUT_PNG and checks that lcm-spy found all 11 types, that all 9
-# channels were live while it watched, and that the picture is a window, not a blank screen.
+# robot's side of P2OS), base_driver, the detector, the controller, poleguard_teleop (its keys on a
+# pipe: requests at rest) and GROUND_PLANE from a log, on a private bus. Writes the screenshot to
+# OUT_PNG and checks that lcm-spy found all 12 types, that all 10 channels were live while it
+# watched, and that the picture is a window, not a blank screen.
 #   lcm_spy_screenshot_test.sh BUILD_DIR FIXTURES OUT_PNG
 set -euo pipefail
 source "$(dirname "$0")/../../scripts/private_bus.sh" "$@"
@@ -22,6 +23,9 @@ sleep 0.5
 "$build/detector/poleguard_detector" --plane "$work/plane.yaml" > "$work/detector.log" 2>&1 &
 printf 'local_map: {enabled: true}\n' > "$work/controller.yaml"  # so that LOCAL_MAP is live too
 "$build/controller/poleguard_controller" --config "$work/controller.yaml" > "$work/controller.log" 2>&1 &
+mkfifo "$work/keys"
+"$build/teleop/poleguard_teleop" < "$work/keys" > "$work/teleop.log" 2>&1 &
+exec 3> "$work/keys"
 # The log's lone GROUND_PLANE, once each time round (every 0.8 s).
 "$build/logplayer/poleguard_logplayer" -q --loop 0 --channels GROUND_PLANE "$fixtures/detector_replay_input.lcmlog" \
   > "$work/logplayer.log" 2>&1 &
@@ -48,12 +52,13 @@ grep -q "viewer: a window" "$work/viewer_window.log" || fail "the viewer did not
 window_colours=$(pngtopnm "$(dirname "$out_png")/viewer_window.png" | ppmhist -noheader | wc -l)
 [ "$window_colours" -gt 20 ] || fail "the viewer's window shows $window_colours colours: nothing drawn"
 cat "$work/spy.log" "$work/viewer.log"
-grep -q "Found 11 LCM types" "$work/spy.log" || fail "lcm-spy did not find poleguard's 11 types (9 channels', auth_tag_t and sonar_reading_t)"
+grep -q "Found 12 LCM types" "$work/spy.log" || fail "lcm-spy did not find poleguard's 12 types (10 channels', auth_tag_t and sonar_reading_t)"
 # Every message on the bus while lcm-spy watched, decoded by lcm-spy's own type lookup and our jar:
 # every channel live, none with an undecodable message.
 javac -d "$work/java" -cp /usr/share/java/lcm.jar "$root/tests/SpyDecodes.java"
 java -cp "/usr/share/java/lcm.jar:$build/lcmtypes/poleguard_lcmtypes_java.jar:$work/java" SpyDecodes "$work/live.lcmlog" \
-  DEPTH GROUND_PLANE OBSTACLE_GRID DEPTH_VALIDITY VELOCITY_COMMAND BASE_STATE SIM_TRUTH PROCESS_STATUS LOCAL_MAP ||
+  DEPTH GROUND_PLANE OBSTACLE_GRID DEPTH_VALIDITY VELOCITY_COMMAND VELOCITY_REQUEST BASE_STATE SIM_TRUTH PROCESS_STATUS \
+  LOCAL_MAP ||
   fail "a channel was not live, or lcm-spy could not decode all of it"
 colours=$(pngtopnm "$out_png" | ppmhist -noheader | wc -l)
 [ "$colours" -gt 20 ] || fail "the screenshot has $colours colours: no window"
@@ -67,4 +72,4 @@ size=$(pnmfile "$work/snapshot.pnm" | grep -o '[0-9]* by [0-9]*')
 centre=$(pamcut -left 1376 -top 240 -width 1 -height 1 "$work/snapshot.pnm" | pnmtoplainpnm | tail -n 1 | xargs)
 [ "$centre" = "255 255 255" ] || fail "the map panel's centre is '$centre', not the robot (white)"
 cp "${snapshots[-1]}" "$(dirname "$out_png")/viewer.png"
-echo "lcm-spy screenshot: $out_png ($colours colours), 11 types, 9 live channels; viewer: ${#snapshots[@]} snapshots"
+echo "lcm-spy screenshot: $out_png ($colours colours), 12 types, 10 live channels; viewer: ${#snapshots[@]} snapshots"

@@ -93,6 +93,20 @@ cv::Point viewerCellCentre(const ViewerInputs& in, int ix, int iy) {
   return {kDepthWidth + kGap + (g.numY() - 1 - iy) * p + p / 2, (g.numX() - 1 - ix) * p + p / 2};
 }
 
+namespace {
+// Guard mode's zones on the map panel (robot at its centre, facing up): the band of each zone ahead
+// of the grown footprint's front, as wide as it.
+void drawZones(cv::Mat& panel, const ViewerZones& z) {
+  const double c = kViewerMapPanel / 2.0, k = kViewerMapPixelsPerMetre;
+  auto row = [&](double ahead) { return static_cast<int>(std::lround(c - ahead * k)); };
+  const int left = static_cast<int>(std::lround(c - z.half_width_m * k)), right = static_cast<int>(std::lround(c + z.half_width_m * k));
+  cv::rectangle(panel, {left, row(z.half_length_m + z.slowdown_m)}, {right, row(z.half_length_m)},
+                cv::Scalar(viewer_colours::kSlowdownZone), 1);
+  cv::rectangle(panel, {left, row(z.half_length_m + z.stop_m)}, {right, row(z.half_length_m)},
+                cv::Scalar(viewer_colours::kStopZone), 2);
+}
+}  // namespace
+
 cv::Mat viewerPicture(const ViewerInputs& in) {
   const GridGeometry g = gridOf(in);
   const int p = gridPixelsPerCell(g);
@@ -107,7 +121,8 @@ cv::Mat viewerPicture(const ViewerInputs& in) {
                 cv::Scalar(viewer_colours::kControlBox), 2);
 
   const cv::Mat depth = depthPanel(in);
-  const cv::Mat map = in.local_map ? mapPanel(*in.local_map) : cv::Mat();
+  cv::Mat map = in.local_map ? mapPanel(*in.local_map) : cv::Mat();
+  if (!map.empty() && in.request) drawZones(map, in.zones);
   const int height = std::max({depth.rows, grid.rows, map.rows}) + kViewerTextHeight;
   const int width = depth.cols + kGap + grid.cols + (map.empty() ? 0 : kGap + map.cols);
   cv::Mat out(height, width, CV_8UC3, cv::Scalar(0, 0, 0));
@@ -115,12 +130,15 @@ cv::Mat viewerPicture(const ViewerInputs& in) {
   grid.copyTo(out(cv::Rect(depth.cols + kGap, 0, grid.cols, grid.rows)));
   if (!map.empty()) map.copyTo(out(cv::Rect(depth.cols + kGap + grid.cols + kGap, 0, map.cols, map.rows)));
 
-  char line[256];
-  char velocity[64] = "no command yet", ratio[48] = "no validity yet";
+  char line[384];
+  char velocity[64] = "no command yet", ratio[48] = "no validity yet", request[96] = "";
   if (in.linear_mps && in.angular_radps)
     std::snprintf(velocity, sizeof velocity, "v %+.2f m/s  w %+.2f rad/s", *in.linear_mps, *in.angular_radps);
   if (in.invalid_ratio) std::snprintf(ratio, sizeof ratio, "invalid %.0f %%", *in.invalid_ratio * 100);
-  std::snprintf(line, sizeof line, "%s  %s  |  %s", velocity, in.command_reason.c_str(), ratio);
+  if (in.request)
+    std::snprintf(request, sizeof request, "asked by %.24s %+.2f m/s %+.2f rad/s  |  ", in.request->source.c_str(),
+                  in.request->linear_mps, in.request->angular_radps);
+  std::snprintf(line, sizeof line, "%s%s  %s  |  %s", request, velocity, in.command_reason.c_str(), ratio);
   cv::putText(out, line, {6, height - 9}, cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(viewer_colours::kText), 1,
               cv::LINE_AA);
   return out;

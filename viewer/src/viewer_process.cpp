@@ -17,6 +17,7 @@
 #include "poleguard/local_map_t.hpp"
 #include "poleguard/obstacle_grid_t.hpp"
 #include "poleguard/velocity_command_t.hpp"
+#include "poleguard/velocity_request_t.hpp"
 
 namespace poleguard {
 
@@ -38,6 +39,7 @@ ViewerProcess::ViewerProcess(const ViewerOptions& options, std::optional<Calibra
 ViewerProcess::~ViewerProcess() = default;
 
 void ViewerProcess::attach(Bus& bus) {
+  bus_ = &bus;
   auto on = [this](void (ViewerProcess::*handler)(const void*, int)) {
     return [this, handler](const void* data, int size) {
       ++counters_.received;
@@ -50,6 +52,18 @@ void ViewerProcess::attach(Bus& bus) {
   bus.subscribe(channels::kDepthValidity, on(&ViewerProcess::onValidity));
   bus.subscribe(channels::kVelocityCommand, on(&ViewerProcess::onCommand));
   bus.subscribe(channels::kLocalMap, on(&ViewerProcess::onLocalMap));
+  bus.subscribe(channels::kVelocityRequest, on(&ViewerProcess::onRequest));
+}
+
+void ViewerProcess::onRequest(const void* data, int size) {
+  velocity_request_t msg{};
+  if (!decodeMessage(msg, data, size) || !std::isfinite(msg.linear_mps) || !std::isfinite(msg.angular_radps) ||
+      !std::isfinite(msg.hold_s) || !(msg.hold_s > 0.0f) || msg.hold_s > 2.0f)
+    return reject("VELOCITY_REQUEST");
+  // Shown as the newest heard; which one the controller follows its command's reason says.
+  inputs_.request = ViewerRequest{msg.source, msg.linear_mps, msg.angular_radps};
+  request_until_us_ = bus_->now() + static_cast<std::int64_t>(msg.hold_s * 1e6);
+  changed_ = true;
 }
 
 void ViewerProcess::reject(const char* channel) {
@@ -143,7 +157,11 @@ void ViewerProcess::onLocalMap(const void* data, int size) {
   changed_ = true;
 }
 
-void ViewerProcess::tick(std::int64_t) {
+void ViewerProcess::tick(std::int64_t bus_now_us) {
+  if (inputs_.request && bus_now_us > request_until_us_) {  // lapsed: nobody asks any more
+    inputs_.request.reset();
+    changed_ = true;
+  }
   const std::int64_t now = steadyClockMicros();
   if (start_us_ < 0) start_us_ = next_snapshot_us_ = now;
   if (options_.duration_s != 0.0 && now - start_us_ >= options_.duration_s * 1e6) {

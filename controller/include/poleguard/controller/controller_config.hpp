@@ -24,8 +24,10 @@ struct ControllerConfig {
 
 ControllerParams speedProfile(const std::string& name);  // throws std::invalid_argument for an unknown name
 // Throws ConfigError naming the key. A non-empty `profile_override` (the command line's) replaces
-// the file's profile; keys in the file still override the profile's values.
-ControllerConfig loadControllerConfig(ConfigReader reader, const std::string& profile_override = "");
+// the file's profile; keys in the file still override the profile's values. A non-empty
+// `mode_override` ("wander" or "guard") replaces the file's mode.
+ControllerConfig loadControllerConfig(ConfigReader reader, const std::string& profile_override = "",
+                                      const std::string& mode_override = "");
 ControllerConfig loadControllerConfigFile(const std::string& path);
 
 }  // namespace poleguard

@@ -12,6 +12,10 @@ struct GuardZones {
   double look_ahead_m = 2.5;          // the arc is followed this far (path length)
   double steer_max_radps = 1.0;       // around: at most this much turn off the request
   double around_max_rad = 0.6;        // and the heading at most this far off the request's, all told
+  // Gone around and clear again: turned back toward the request's heading at this rate a radian off
+  // (at most steer_max_radps), until within heading_back_within_rad, where that way is as clear.
+  double heading_back_per_s = 1.0;
+  double heading_back_within_rad = 0.05;
   // Looking again: held in the stop zone this long by something the camera cannot see from where
   // the robot stands (nearer than its floor: someone who stepped in front and has gone leaves cells
   // only the camera clears), it backs off through space it drove, look_back_m at look_back_mps, to

@@ -2,7 +2,8 @@
 // What the viewer shows, as one picture: the depth image (invalid black, floor tinted, poles
 // marked), the bird's-eye grid (obstacle and pole cells in their colours) with the control box,
 // once the controller publishes one the local map around the robot (heading up, as the grid), and
-// a line with the commanded velocities, the command's reason and the validity ratio.
+// a line with the commanded velocities, the command's reason and the validity ratio; with a request
+// in force (guard mode), the request on that line and guard mode's zones on the map panel.
 #include <opencv2/core.hpp>
 
 #include <optional>
@@ -20,6 +21,8 @@ inline const cv::Vec3b kText{255, 255, 255};
 inline const cv::Vec3b kDriven{200, 150, 60};  // BGR: the map's cells the footprint has been over
 inline const cv::Vec3b kRobot{255, 255, 255};
 inline const cv::Vec3b kHeard{200, 60, 200};  // BGR purple: a sonar echo the camera does not hold
+inline const cv::Vec3b kStopZone{40, 40, 230};      // BGR red: guard mode's stop zone
+inline const cv::Vec3b kSlowdownZone{0, 150, 255};  // BGR orange: its slowdown zone
 }  // namespace viewer_colours
 
 // A LOCAL_MAP cell, by local_map_t's CELL_* values (viewer_main checks that they agree).
@@ -33,6 +36,18 @@ struct ViewerLocalMap {
   std::vector<std::uint8_t> cells;  // ViewerMapCell values, index i * num_y + j
 };
 
+// The request in force (VELOCITY_REQUEST) and guard mode's zones ahead of the footprint (the shipped
+// controller's: its footprint 0.5 x 0.5 m with the turning centre 0.22 m behind the sensor, grown by
+// the 0.05 m margin; stop zone 0.10 m and slowdown zone 0.40 m beyond it), drawn straight ahead.
+struct ViewerRequest {
+  std::string source;
+  double linear_mps = 0.0, angular_radps = 0.0;
+};
+struct ViewerZones {
+  double half_length_m = 0.30, half_width_m = 0.30;  // the grown footprint about the centre
+  double stop_m = 0.10, slowdown_m = 0.40;
+};
+
 struct ViewerInputs {
   std::optional<DepthImage> depth;
   std::vector<PixelClass> classes;  // per depth pixel; empty: grey depth, invalid black
@@ -43,6 +58,8 @@ struct ViewerInputs {
   std::string command_reason;
   std::optional<double> invalid_ratio;
   std::optional<ViewerLocalMap> local_map;
+  std::optional<ViewerRequest> request;  // while one holds
+  ViewerZones zones;
 };
 
 // The grid's panel is drawn at gridPixelsPerCell (detection_pictures.hpp): 96 pixels to the metre.

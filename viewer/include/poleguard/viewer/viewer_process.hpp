@@ -1,6 +1,7 @@
 #pragma once
 // poleguard_viewer as a node on a bus (process_node.hpp): watches DEPTH (classified with the plane),
-// GROUND_PLANE, OBSTACLE_GRID with the control box, LOCAL_MAP, VELOCITY_COMMAND and DEPTH_VALIDITY,
+// GROUND_PLANE, OBSTACLE_GRID with the control box, LOCAL_MAP, VELOCITY_COMMAND, VELOCITY_REQUEST
+// (the newest, while it holds: who asked what; guard mode's zones) and DEPTH_VALIDITY,
 // and shows them in a window, or writes PNG snapshots.
 #include <array>
 #include <cstdint>
@@ -47,6 +48,7 @@ class ViewerProcess : public ProcessNode {
   void onValidity(const void* data, int size);
   void onCommand(const void* data, int size);
   void onLocalMap(const void* data, int size);
+  void onRequest(const void* data, int size);
   void reject(const char* channel);
 
   ViewerOptions options_;
@@ -58,6 +60,8 @@ class ViewerProcess : public ProcessNode {
   ProcessCounters counters_;
   std::unique_ptr<WarningLimiter> log_limit_;
   std::int64_t start_us_ = -1, next_snapshot_us_ = 0;
+  std::int64_t request_until_us_ = 0;  // the shown request holds until then (the viewer's clock)
+  Bus* bus_ = nullptr;
 };
 
 }  // namespace poleguard

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Shared control in real time (issue 17): the stack under poleguard_launch (simulator over P2OS,
+# base_driver, detector, the controller in guard mode) on a private bus, and poleguard_teleop fed
+# keys on a pipe: four presses of w ask 0.2 m/s. The robot holds still before anyone asks, then
+# drives as asked; teleop is killed (SIGKILL: no last word) and the robot must get a zero command
+# within 300 ms (the request lapses 0.15 s after teleop's last) and come to rest after braking,
+# and stay there. Timing from SIM_TRUTH's wall-clock utime.
+#   teleop_dies_test.sh BUILD_DIR
+set -euo pipefail
+source "$(dirname "$0")/../../scripts/private_bus.sh" "$@"
+source "$(dirname "$0")/lib.sh"
+build=$1
+root=$(cd "$(dirname "$0")/../.." && pwd)
+write_stack_launch "$build" "$root/worlds/guard_wall.yaml" 8119 1.0 "SIM_TRUTH|VELOCITY_COMMAND|VELOCITY_REQUEST"
+sed -i 's|poleguard_controller\]|poleguard_controller, --mode, guard]|' "$work/launch.yaml"
+grep -q -- "--mode, guard" "$work/launch.yaml" || fail "could not put the controller in guard mode"
+"$build/launch/poleguard_launch" "$work/launch.yaml" > "$work/launch.log" 2>&1 &
+launch_pid=$!
+wait_for_launch_line "controller started" || fail "the controller did not start"
+sleep 4
+asked_from=$(date +%s%6N)
+# Keys on a pipe that this script holds open: teleop reads them as a terminal's.
+mkfifo "$work/keys"
+"$build/teleop/poleguard_teleop" < "$work/keys" > "$work/teleop.log" 2>&1 &
+teleop_pid=$!
+exec 3> "$work/keys"
+printf 'wwww' >&3
+sleep 4
+killed_at=$(date +%s%6N)
+kill -KILL "$teleop_pid"
+exec 3>&-
+sleep 3
+kill -INT "$launch_pid"
+wait "$launch_pid" || { cat "$work/launch.log"; fail "poleguard_launch exited with an error"; }
+cat "$work/teleop.log" | tail -n 5
+grep -q "as requested: request of teleop" "$work/teleop.log" || fail "teleop's verdict line never showed its request followed"
+grep -q "command +0.20 m/s" "$work/teleop.log" || fail "the robot was never commanded the 0.2 m/s asked"
+"$build/tests/poleguard_check_fault_stop" "$work/bus.lcmlog" "$killed_at" 0.75 0 0.3 ||
+  fail "after teleop was killed the robot did not stop in time, or moved again"
+echo "teleop test: driven as asked, at rest after teleop died (requests from $asked_from, killed at $killed_at)"
