@@ -1,6 +1,7 @@
 # poleguard_controller. Every key is optional; these are the defaults (the paper's normal speeds).
 profile: normal                # normal: 0.2 m/s, 2.8 rad/s; high_speed: 0.8 m/s, 5.6 rad/s
-mode: wander                   # wander: the paper's law drives; guard: the request in force (VELOCITY_REQUEST) drives, made safe
+mode: wander                   # wander: the paper's law drives; guard: the request in force (VELOCITY_REQUEST) drives, made safe;
+                               # goal: to GOAL's point by the local map, through the same guard, how it goes on GOAL_STATUS
 guard:                         # guard mode: zones along the requested arc, from the footprint grown by motion_check.margin_m
   stop_m: 0.10                 # something this near on the arc: forward motion stops (a turn in place asked for is kept if clear)
   slowdown_m: 0.40             # this near: at slowdown_share of the request's speed
@@ -14,6 +15,19 @@ guard:                         # guard mode: zones along the requested arc, from
   look_back_m: 0.45            #   this far (the camera sees the floor from 0.6 m), at look_back_mps; what is still there is not looked at again
   look_back_mps: 0.1
   request_max_hold_s: 0.5      # a request asking to hold longer than this is refused (a dead source must stop the robot soon)
+goal:                          # goal mode: the cheapest way through the local map for the robot's centre
+  tolerance_m: 0.25            # reached within this (a GOAL may ask for its own)
+  heading_tolerance_deg: 8.6   # and turned to its heading within this, if it has one
+  inflate_m: 0.45              # the centre keeps this far from anything the map holds (half the width, margin, stop zone, 5 cm)
+  keep_off_m: 0.8              # and prefers this far: nearer costs up to near_cost more a metre
+  near_cost: 3.0
+  unknown_cost: 1.5            # a metre through unseen floor counts this many
+  lookahead_m: 0.6             # the wish turns toward the way this far on
+  speed_share: 1.0             # of the profile's top speed
+  turn_in_place_deg: 51.6      # the way this far off the heading: turn in place first
+  turn_gain_per_s: 2.0
+  blocked_after_s: 15.0        # the way no shorter by 0.1 m this long: blocked (said why on GOAL_STATUS), at rest
+  goal_closed_after_s: 2.0     # the goal itself in or next to something held this long: blocked
 box:                           # the box looked at, ground frame (x forward, y left)
   x_min_m: 0.0
   x_max_m: 1.0
@@ -63,6 +77,7 @@ local_map:                     # what was seen around the robot, in the odometry
   mover_fresh_s: 0.3           # within reach, floor seen since a sighting holds nobody for this long after (>= memory_s: for good)
   sonar_use_within_m: 1.2      # BASE_STATE's sonar: an echo nearer than this is kept out of until heard clear or seen; 0: off
   sonar_min_bearing_deg: 0     # transducers pointing less than this off ahead are not used (ahead is the camera's)
+  poles_when_blind: false      # a blind frame's poles are what fills the view just ahead (the 40 % rule's), not mapped
   floor_behind_obstacle_share: 0.12 # floor this share of its range behind an obstacle on the line of sight is not seen (a face's bottom tau is floor to the detector: tau / sensor height); 0: off
 motion_check:                  # a command's sweep: as now for the latency, the command for commit_s, then braking
   margin_m: 0.05

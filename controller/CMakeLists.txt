@@ -1,6 +1,7 @@
 # The controller's core: the standard library only.
 add_library(poleguard_controller_core
   src/controller.cpp
+  src/controller_goal.cpp
   src/frame_inputs.cpp
   src/stuck_recovery.cpp
   src/paper_law.cpp
@@ -9,6 +10,7 @@ add_library(poleguard_controller_core
   src/rate_limiter.cpp
   src/request_arbiter.cpp
   src/request_guard.cpp
+  src/goal_planner.cpp
   src/local_map.cpp
   src/motion_check.cpp
   src/open_side.cpp

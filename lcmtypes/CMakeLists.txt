@@ -13,7 +13,9 @@ poleguard_add_lcmtypes(poleguard_lcmtypes
     sim_truth_t.lcm
     sonar_reading_t.lcm
     velocity_command_t.lcm
-    velocity_request_t.lcm)
+    velocity_request_t.lcm
+    goal_t.lcm
+    goal_status_t.lcm)
 add_library(poleguard::lcmtypes ALIAS poleguard_lcmtypes)
 # lcm-gen 1.3.1's C++ decodes doubles and floats by writing them through int64_t* and int32_t*
 # (__double_decode_array casts), which breaks strict aliasing: with -O3 a value-initialised message

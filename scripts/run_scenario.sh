@@ -4,7 +4,7 @@
 #   scripts/run_scenario.sh --world worlds/open_room.yaml [--seed 1] [--profile normal|high_speed]
 #       [--duration-s 60] [--mode lockstep|realtime] [--out out/scenario/NAME] [--no-poles]
 #       [--no-blind-rule] [--no-drop-cells] [--drop-depth SHARE] [--bad-input RATE] [--controller shipped|paper]
-#       [--operator-script FILE (guard mode: the controller follows its requests)]
+#       [--operator-script FILE (guard mode: the controller follows its requests; with a goal, goal mode)]
 #       [--snapshot-window FROM_S TO_S | --no-snapshots] [--row-csv FILE --row-prefix FIELDS]
 #       [report checks: --require-no-collisions --require-collisions --require-first-hit WHAT --min-distance-m X ...]
 # Expects a built tree (scripts/build.sh); POLEGUARD_BUILD_DIR chooses it. POLEGUARD_CONTROLLER_EXTRA
@@ -39,7 +39,7 @@ while [ $# -gt 0 ]; do
     --no-snapshots) snapshot_from=none; shift ;;
     --row-csv|--row-prefix) checks+=("$1" "$2"); shift 2 ;;
     --require-no-collisions|--require-collisions|--require-pass-under) checks+=("$1"); shift ;;
-    --min-distance-m|--min-moving-share|--require-first-hit|--min-made-good-m|--max-made-good-m) checks+=("$1" "$2"); shift 2 ;;
+    --min-distance-m|--min-moving-share|--require-first-hit|--min-made-good-m|--max-made-good-m|--require-goal|--goal-within-s) checks+=("$1" "$2"); shift 2 ;;
     *) echo "run_scenario.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -79,7 +79,11 @@ clock=message
 [ "$mode" = lockstep ] || clock=wall
 control_mode=wander
 operator=()
-if [ -n "$operator_script" ]; then control_mode=guard; operator=(--operator-script "$operator_script"); fi
+if [ -n "$operator_script" ]; then
+  control_mode=guard
+  grep -q '^goal:' "$operator_script" && control_mode=goal
+  operator=(--operator-script "$operator_script")
+fi
 cat > "$out/controller.yaml" <<YAML
 profile: $profile
 mode: $control_mode
@@ -102,7 +106,7 @@ stop_all() {
   rm -rf "$key_dir"
 }
 trap stop_all EXIT
-logged='SIM_TRUTH|VELOCITY_COMMAND|VELOCITY_REQUEST|DEPTH_VALIDITY|OBSTACLE_GRID|PROCESS_STATUS'
+logged='SIM_TRUTH|VELOCITY_COMMAND|VELOCITY_REQUEST|GOAL|GOAL_STATUS|DEPTH_VALIDITY|OBSTACLE_GRID|PROCESS_STATUS'
 [ "${POLEGUARD_LOG_LOCAL_MAP:-0}" = 1 ] && logged="$logged|LOCAL_MAP|BASE_STATE"
 lcm-logger -q -c "$logged" -f "$out/run.lcmlog" &
 pids+=($!)

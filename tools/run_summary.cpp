@@ -35,6 +35,16 @@ RunSummary summarise(const std::string& log_path, const World& world, const Robo
       velocity_command_t c;
       if (!decodeMessage(c, e.data, e.datalen)) ++s.rejected_commands;
       else if (c.utime != 0) s.commands[c.seq] = c;  // checked against the frames' utime below
+    } else if (e.channel == channels::kGoalStatus) {
+      goal_status_t g;
+      if (!decodeMessage(g, e.data, e.datalen)) return;
+      // The first word of an end (reached or blocked) counts: the time it took and why.
+      if (s.goal_state != goal_status_t::STATE_REACHED && s.goal_state != goal_status_t::STATE_BLOCKED) {
+        s.goal_state = g.state;
+        s.goal_elapsed_s = g.elapsed_s;
+        s.goal_reason = g.reason;
+        s.goal_distance_m = g.distance_m;
+      }
     }
   });
   // A republished frame (lockstep) repeats its truth: keep one per sequence number.
@@ -149,6 +159,13 @@ std::string summaryText(const RunSummary& s, const std::string& world_name) {
                 world_name.c_str(), s.duration_s, s.frames, s.collisions, s.distance_m, s.made_good_m, s.moving_share * 100,
                 s.stops, s.min_clearance_m, s.passes_under, s.blind_share * 100, s.falls, s.ramps_descended, s.thresholds_crossed);
   std::string out = text;
+  if (s.goal_state >= 0) {
+    static const char* kStates[] = {"none", "active", "reached", "blocked"};
+    char goal[160];
+    std::snprintf(goal, sizeof goal, "  goal              %s after %.1f s, %.2f m from it: ",
+                  s.goal_state <= 3 ? kStates[s.goal_state] : "?", s.goal_elapsed_s, s.goal_distance_m);
+    out += goal + s.goal_reason + "\n";
+  }
   for (const auto& hit : s.hits) out += "  hit at " + hit + "\n";
   return out;
 }
@@ -200,6 +217,14 @@ std::vector<std::string> failedRequirements(const RunSummary& s, const RunRequir
                          required.first_hit);
   }
   if (required.pass_under && s.passes_under == 0) failures.push_back("never passed under anything");
+  if (!required.goal.empty()) {
+    const bool reached = s.goal_state == goal_status_t::STATE_REACHED, blocked = s.goal_state == goal_status_t::STATE_BLOCKED;
+    if (!(reached || (required.goal == "reached_or_blocked" && blocked && !s.goal_reason.empty())))
+      failures.push_back("the goal was not " + required.goal + " (state " + std::to_string(s.goal_state) + ": " + s.goal_reason + ")");
+    else if (reached && s.goal_elapsed_s > required.goal_within_s)
+      failures.push_back("the goal was reached after " + std::to_string(s.goal_elapsed_s) + " s > " +
+                         std::to_string(required.goal_within_s));
+  }
   if (s.made_good_m < required.min_made_good_m)
     failures.push_back("made good " + std::to_string(s.made_good_m) + " m < " + std::to_string(required.min_made_good_m));
   if (s.made_good_m > required.max_made_good_m)

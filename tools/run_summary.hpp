@@ -38,6 +38,10 @@ struct RunSummary {
   double first_collision_s = -1.0;
   double stuck_s = 0.0;  // time spent pushing against something (in contact, blocked)
   int rejected_truth = 0, rejected_commands = 0;  // bad input on the bus, recorded with the run
+  // Goal mode (GOAL_STATUS): its first end, reached or blocked, or the last status (-1: none).
+  int goal_state = -1;
+  double goal_elapsed_s = 0.0, goal_distance_m = 0.0;
+  std::string goal_reason;
 };
 
 // Reads the log (std::runtime_error if it cannot, or it holds no SIM_TRUTH). Truth that is not the
@@ -59,6 +63,8 @@ struct RunRequirements {
   std::string first_hit;  // box, cylinder, person, mover, drop; "specular cylinder" for a specular one
   double min_distance_m = -1, min_moving_share = -1;
   double min_made_good_m = -1e9, max_made_good_m = 1e9;
+  std::string goal;  // "reached", or "reached_or_blocked" (blocked with a reason); empty: not checked
+  double goal_within_s = 1e9;  // reached no later than this
 };
 std::vector<std::string> failedRequirements(const RunSummary& s, const RunRequirements& required);
 

@@ -36,6 +36,9 @@ int report(int argc, char** argv) {
   app.add_option("--min-distance-m", required.min_distance_m);
   app.add_option("--min-made-good-m", required.min_made_good_m, "the centre's way along the start heading at least this");
   app.add_option("--max-made-good-m", required.max_made_good_m, "and at most this");
+  app.add_option("--require-goal", required.goal, "goal mode: the goal reached, or reached or blocked with a reason")
+      ->check(CLI::IsMember({"reached", "reached_or_blocked"}));
+  app.add_option("--goal-within-s", required.goal_within_s, "goal mode: reached no later than this");
   app.add_option("--row-csv", row_csv,
                  "append the run's figures as one CSV row: collisions, distance_m, moving_pct, mean_speed_mps, stops, "
                  "min_clearance_m, passes_under, stuck_s, first_collision_s (empty without one), first_hit");

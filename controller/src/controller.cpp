@@ -129,6 +129,7 @@ VelocityCommand Controller::commandFor(const GridView& grid, const ValidityView&
                        measured ? odometry_->angular_radps : limiter_.angular(), blind};
 
   if (params_.mode == ControlMode::kGuard) return followRequest(grid, view, now_us);
+  if (params_.mode == ControlMode::kGoal) return followGoal(grid, view, now_us);
 
   RecoveryInputs stuck;
   stuck.now_us = now_us;

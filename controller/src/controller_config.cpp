@@ -125,7 +125,8 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     m.finish();
   }
   const std::vector<std::pair<std::string, ControlMode>> modes = {{"wander", ControlMode::kWander},
-                                                                   {"guard", ControlMode::kGuard}};
+                                                                   {"guard", ControlMode::kGuard},
+                                                                   {"goal", ControlMode::kGoal}};
   p.mode = r.getChoice<ControlMode>("mode", p.mode, modes);
   for (const auto& [name, mode] : modes)
     if (name == mode_override) p.mode = mode;
@@ -147,8 +148,25 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     if (z.slowdown_m < z.stop_m) g.fail("slowdown_m", "must be at least stop_m");
     g.finish();
   }
-  if (p.mode == ControlMode::kGuard && !(p.use_local_map && p.guard_sweep))
-    r.fail("mode", "guard needs the local map and the guard's sweep (local_map.enabled and guard_sweep true)");
+  {
+    ConfigReader g = r.child("goal");
+    auto& q = p.goal;
+    q.tolerance_m = g.getInRange("tolerance_m", q.tolerance_m, 0.05, 2.0);
+    q.heading_tolerance_rad = g.getInRange("heading_tolerance_deg", q.heading_tolerance_rad * 180.0 / M_PI, 1.0, 90.0) * M_PI / 180.0;
+    q.inflate_m = g.getInRange("inflate_m", q.inflate_m, 0.0, 2.0);
+    q.keep_off_m = g.getInRange("keep_off_m", q.keep_off_m, q.inflate_m, 3.0);
+    q.near_cost = g.getInRange("near_cost", q.near_cost, 0.0, 100.0);
+    q.unknown_cost = g.getInRange("unknown_cost", q.unknown_cost, 1.0, 100.0);
+    q.lookahead_m = g.getInRange("lookahead_m", q.lookahead_m, 0.1, 3.0);
+    q.speed_share = g.getInRange("speed_share", q.speed_share, 0.05, 1.0);
+    q.turn_in_place_rad = g.getInRange("turn_in_place_deg", q.turn_in_place_rad * 180.0 / M_PI, 5.0, 180.0) * M_PI / 180.0;
+    q.turn_gain_per_s = g.getInRange("turn_gain_per_s", q.turn_gain_per_s, 0.1, 20.0);
+    q.blocked_after_s = g.getInRange("blocked_after_s", q.blocked_after_s, 1.0, 600.0);
+    q.goal_closed_after_s = g.getInRange("goal_closed_after_s", q.goal_closed_after_s, 0.0, 60.0);
+    g.finish();
+  }
+  if (p.mode != ControlMode::kWander && !(p.use_local_map && p.guard_sweep))
+    r.fail("mode", "guard and goal need the local map and the guard's sweep (local_map.enabled and guard_sweep true)");
   p.trapped_after_s = r.getInRange("trapped_after_s", p.trapped_after_s, 0.0, 60.0);
   p.in_place_turn_discount = r.getInRange("in_place_turn_discount", p.in_place_turn_discount, 0.0, 5.0);
   p.straight_creep_min_share = r.getInRange("straight_creep_min_share", p.straight_creep_min_share, 0.0, 1.0);

@@ -11,8 +11,10 @@ int main(int argc, char** argv) {
   std::string config_path, lcm_url, profile, key_file, mode;
   app.add_option("-c,--config", config_path, "controller YAML config")->check(CLI::ExistingFile);
   app.add_option("--profile", profile, "speed profile: normal or high_speed (overrides the config's)");
-  app.add_option("--mode", mode, "wander (the paper's law drives) or guard (VELOCITY_REQUEST drives, made safe); overrides the config's")
-      ->check(CLI::IsMember({"wander", "guard"}));
+  app.add_option("--mode", mode,
+                 "wander (the paper's law drives), guard (VELOCITY_REQUEST drives, made safe) or goal (to GOAL's point, "
+                 "status on GOAL_STATUS); overrides the config's")
+      ->check(CLI::IsMember({"wander", "guard", "goal"}));
   app.add_option("--lcm-url", lcm_url, "LCM URL (overrides the config and LCM_DEFAULT_URL)");
   app.add_option("--key-file", key_file, "bus key (overrides the config; default $POLEGUARD_KEY_FILE, else ~/.config/poleguard/bus.key)");
   CLI11_PARSE(app, argc, argv);
@@ -23,7 +25,7 @@ int main(int argc, char** argv) {
     if (!key_file.empty()) config.auth.key_file = key_file;
     const auth::Key key = auth::readKeyFile(config.auth.resolvedKeyPath());
     auth::Signer signer(key, "controller", wallClockMicros());
-    spdlog::info("mode {}, profile {}: {:.2f} m/s, {:.2f} rad/s", config.law.mode == ControlMode::kGuard ? "guard" : "wander", config.profile, config.law.max_linear_mps,
+    spdlog::info("mode {}, profile {}: {:.2f} m/s, {:.2f} rad/s", config.law.mode == ControlMode::kGuard ? "guard" : config.law.mode == ControlMode::kGoal ? "goal" : "wander", config.profile, config.law.max_linear_mps,
                  config.law.max_angular_radps);
     LcmBus bus(config.lcm_url);
     ControllerProcess controller(config, std::move(signer), {}, auth::Verifier(key, config.auth.window));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "poleguard/common/message_checks.hpp"
 #include "poleguard/common/sonar_message.hpp"
@@ -105,6 +106,44 @@ void ControllerNode::onRequest(const void* data, int size, std::int64_t now_us, 
   }
 }
 
+void ControllerNode::onGoal(const void* data, int size, std::int64_t now_us, std::string* problem) {
+  ++counters_.received;
+  goal_t msg;
+  if (!decodeMessage(msg, data, size)) {
+    ++counters_.rejected;
+    *problem = "GOAL message of " + std::to_string(size) + " bytes does not decode";
+    return;
+  }
+  GoalSpec goal{msg.source, msg.seq, msg.x_m, msg.y_m, std::nullopt, msg.tolerance_m};
+  if (msg.has_heading) goal.heading_rad = msg.heading_rad;
+  if (std::string why = controller_.onGoal(goal, now(now_us)); !why.empty()) {
+    ++counters_.rejected;
+    *problem = "GOAL " + std::to_string(msg.seq) + " of '" + msg.source + "' refused: " + why;
+  }
+}
+
+std::optional<goal_status_t> ControllerNode::goalStatusDue() {
+  if (config_.law.mode != ControlMode::kGoal || !std::exchange(status_due_, false)) return std::nullopt;
+  const GoalStatus& s = controller_.goalStatus();
+  goal_status_t msg{};
+  msg.utime = controller_.mappedFrame().first;
+  msg.goal_seq = s.goal.seq;
+  msg.source = s.goal.source;
+  msg.state = static_cast<std::int8_t>(s.state);
+  msg.goal_x_m = s.goal.x_m;
+  msg.goal_y_m = s.goal.y_m;
+  msg.distance_m = static_cast<float>(s.distance_m);
+  msg.path_m = static_cast<float>(s.path_m);
+  msg.progress = static_cast<float>(s.progress);
+  msg.elapsed_s = static_cast<float>(s.elapsed_s);
+  msg.reason = s.reason;
+  static_assert(int(GoalStatus::State::kNone) == goal_status_t::STATE_NONE &&
+                int(GoalStatus::State::kActive) == goal_status_t::STATE_ACTIVE &&
+                int(GoalStatus::State::kReached) == goal_status_t::STATE_REACHED &&
+                int(GoalStatus::State::kBlocked) == goal_status_t::STATE_BLOCKED);
+  return msg;
+}
+
 std::optional<velocity_command_t> ControllerNode::poll(std::int64_t wall_us) {
   const std::int64_t now_us = now(wall_us);
   if (auto stop = controller_.stopIfRequestLapsed(now_us)) {
@@ -114,6 +153,7 @@ std::optional<velocity_command_t> ControllerNode::poll(std::int64_t wall_us) {
   if (controller_.newFrameReady() && !controller_.staleness(now_us)) {
     last_stale_publish_us_.reset();
     ++counters_.published;
+    status_due_ = true;
     return commandToMessage(controller_.update(now_us));
   }
   if (!controller_.staleness(now_us)) return std::nullopt;

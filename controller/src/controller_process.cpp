@@ -27,22 +27,28 @@ void ControllerProcess::attach(Bus& bus) {
   bus.subscribe(channels::kObstacleGrid, [this](const void* d, int n) { take(&ControllerNode::onGrid, d, n); });
   bus.subscribe(channels::kDepthValidity, [this](const void* d, int n) { take(&ControllerNode::onValidity, d, n); });
   bus.subscribe(channels::kBaseState, [this](const void* d, int n) { take(&ControllerNode::onBaseState, d, n); });
-  if (request_verifier_)
-    bus.subscribe(channels::kVelocityRequest, [this](const void* d, int n) { onRequest(d, n); });
+  if (request_verifier_) {
+    bus.subscribe(channels::kVelocityRequest, [this](const void* d, int n) {
+      takeSigned<velocity_request_t>(channels::kVelocityRequest, &ControllerNode::onRequest, d, n);
+    });
+    bus.subscribe(channels::kGoal,
+                  [this](const void* d, int n) { takeSigned<goal_t>(channels::kGoal, &ControllerNode::onGoal, d, n); });
+  }
 }
 
-void ControllerProcess::onRequest(const void* data, int size) {
-  velocity_request_t msg;
+template <typename Message>
+void ControllerProcess::takeSigned(const char* channel, Input input, const void* data, int size) {
+  Message msg;
   if (decodeMessage(msg, data, size)) {
     // Signed on the sender's clock; checked on the node's (the simulated one in lockstep).
     const auth::Check check = request_verifier_->verify(msg, data, size, node_.now(bus_->now()));
     lost_ += check.lost;
     if (!check.authentic()) {
       ++unauthenticated_;
-      return report_("VELOCITY_REQUEST of '" + msg.source + "' refused: it " + check.why);
+      return report_(std::string(channel) + " of '" + msg.source + "' refused: it " + check.why);
     }
   }
-  take(&ControllerNode::onRequest, data, size);
+  take(input, data, size);
 }
 
 ProcessCounters ControllerProcess::counters() const {
@@ -61,6 +67,7 @@ void ControllerProcess::take(Input input, const void* data, int size) {
 
 void ControllerProcess::tick(std::int64_t now_us) {
   if (auto command = node_.poll(now_us)) publishCommand(*command, now_us);
+  if (auto status = node_.goalStatusDue()) bus_->publish(channels::kGoalStatus, *status);
   if (auto map = node_.localMapDue(now_us)) bus_->publish(channels::kLocalMap, *map);
 }
 

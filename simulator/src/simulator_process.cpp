@@ -19,6 +19,7 @@
 #include "poleguard/detector/calibration.hpp"
 #include "poleguard/detector/plane_file.hpp"
 #include "poleguard/sim_truth_t.hpp"
+#include "poleguard/goal_t.hpp"
 #include "poleguard/velocity_request_t.hpp"
 
 namespace poleguard {
@@ -197,8 +198,8 @@ SimulatorProcess::SimulatorProcess(const World& world, const SimulatorConfig& co
     operator_ = loadOperatorScript(run_.operator_script);
     // Lockstep: the same session every run, so that the same run gives the same bytes.
     operator_signer_.emplace(key, "operator_script", run_.lockstep ? kLockstepStartUtime : wallClockMicros());
-    spdlog::info("scripted operator {}: {} steps as '{}' (priority {}), to {:.1f} s", run_.operator_script,
-                 operator_->steps.size(), operator_->source, operator_->priority, operator_->steps.back().until_s);
+    spdlog::info("scripted operator {}: {} steps as '{}' (priority {}){}", run_.operator_script, operator_->steps.size(),
+                 operator_->source, operator_->priority, operator_->goal ? ", a goal" : "");
   }
   if (!run_.snapshot_dir.empty()) std::filesystem::create_directories(run_.snapshot_dir);
   if (!run_.p2os_tcp.empty()) {
@@ -293,6 +294,20 @@ void SimulatorProcess::publishFrame() {
 }
 
 void SimulatorProcess::publishOperatorRequest() {
+  if (const auto& g = operator_->goal) {
+    goal_t msg{};
+    msg.utime = frame_utime_;
+    msg.seq = 1;
+    msg.source = operator_->source;
+    msg.x_m = g->x_m;
+    msg.y_m = g->y_m;
+    msg.has_heading = g->heading_rad.has_value();
+    msg.heading_rad = static_cast<float>(g->heading_rad.value_or(0.0));
+    msg.tolerance_m = static_cast<float>(g->tolerance_m);
+    operator_signer_->sign(msg, frame_utime_);
+    bus_->publish(channels::kGoal, msg);
+    ++published_;
+  }
   const std::optional<RequestStep> step = operator_->at(sim_.timeS());
   if (!step) return;  // the operator has let go
   velocity_request_t msg{};

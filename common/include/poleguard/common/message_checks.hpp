@@ -9,6 +9,8 @@
 #include "poleguard/depth_validity_t.hpp"
 #include "poleguard/common/message_bytes.hpp"
 #include "poleguard/depth_image_t.hpp"
+#include "poleguard/goal_status_t.hpp"
+#include "poleguard/goal_t.hpp"
 #include "poleguard/ground_plane_t.hpp"
 #include "poleguard/local_map_t.hpp"
 #include "poleguard/obstacle_grid_t.hpp"
@@ -115,6 +117,32 @@ inline bool plausibleLengths<velocity_request_t>(const void* data, int size) {
   int end = 0;
   return stringLengthFits(data, size, source_at, &end) && end + kAfterSource <= size &&
          authTagFits(data, size, end + kAfterSource);
+}
+
+// goal_t: utime, seq, the string source, five fixed fields, then its auth_tag_t.
+template <>
+inline bool plausibleLengths<goal_t>(const void* data, int size) {
+  constexpr int kAfterSource = 8 + 8 + 1 + 4 + 4;  // x_m, y_m, has_heading, heading_rad, tolerance_m
+  static const int source_at = [] {
+    goal_t empty{};
+    return empty.getEncodedSize() - emptyAuthTagBytes() - kAfterSource - 5;
+  }();
+  int end = 0;
+  return stringLengthFits(data, size, source_at, &end) && end + kAfterSource <= size &&
+         authTagFits(data, size, end + kAfterSource);
+}
+
+// goal_status_t: utime, goal_seq, the string source, seven fixed fields, the string reason last.
+template <>
+inline bool plausibleLengths<goal_status_t>(const void* data, int size) {
+  constexpr int kAfterSource = 1 + 8 + 8 + 4 * 4;  // state, goal_x_m, goal_y_m, four floats
+  static const int source_at = [] {
+    goal_status_t empty{};
+    return empty.getEncodedSize() - 5 - kAfterSource - 5;
+  }();
+  int end = 0, reason_end = 0;
+  return stringLengthFits(data, size, source_at, &end) && stringLengthFits(data, size, end + kAfterSource, &reason_end) &&
+         reason_end == size;
 }
 
 // ground_plane_t: fixed fields, then its auth_tag_t.

@@ -16,6 +16,7 @@
 #include "poleguard/controller/controller_params.hpp"
 #include "poleguard/controller/controller_views.hpp"
 #include "poleguard/controller/frame_inputs.hpp"
+#include "poleguard/controller/goal_planner.hpp"
 #include "poleguard/controller/local_map.hpp"
 #include "poleguard/controller/map_guard.hpp"
 #include "poleguard/controller/near_memory.hpp"
@@ -26,6 +27,23 @@
 #include "poleguard/controller/stuck_recovery.hpp"
 
 namespace poleguard {
+
+// A goal (GOAL's fields): a point in the odometry frame, optionally a heading there.
+struct GoalSpec {
+  std::string source;
+  std::int64_t seq = 0;
+  double x_m = 0.0, y_m = 0.0;
+  std::optional<double> heading_rad;
+  double tolerance_m = 0.0;  // 0: GoalParams::tolerance_m
+};
+
+// How the goal goes (GOAL_STATUS's fields).
+struct GoalStatus {
+  enum class State : std::int8_t { kNone = 0, kActive = 1, kReached = 2, kBlocked = 3 } state = State::kNone;
+  GoalSpec goal;
+  double distance_m = 0.0, path_m = -1.0, progress = 0.0, elapsed_s = 0.0;
+  std::string reason;
+};
 
 class Controller {
  public:
@@ -47,6 +65,10 @@ class Controller {
   // Guard mode, between frames: a stop at once when the robot was commanded to move and no request
   // is in force any more (its source stopped sending); nothing otherwise.
   std::optional<VelocityCommand> stopIfRequestLapsed(std::int64_t now_us);
+  // A GOAL (goal mode drives to it): "" when taken (or the same again, which changes nothing), else
+  // why not.
+  std::string onGoal(const GoalSpec& goal, std::int64_t now_us);
+  const GoalStatus& goalStatus() const { return goal_status_; }
   // The command for now: the chain on the newest frame whose grid and validity ratio have both
   // arrived, if that was within stale_after_s; otherwise a zero command with reason kStale.
   VelocityCommand update(std::int64_t now_us);
@@ -96,7 +118,14 @@ class Controller {
   std::optional<LookingAgain> looking_again_;
   std::optional<SweepVerdict> looked_at_;        // the last looked at again, until stopped again or passed
   std::vector<SweepVerdict> still_there_;        // looked at again and stopped by again: not again
+  GoalStatus goal_status_;
+  std::int64_t goal_since_us_ = 0, best_path_at_us_ = 0;
+  double start_distance_m_ = 0.0, best_path_m_ = 0.0;
+  std::optional<std::int64_t> goal_closed_since_us_;
   // Guard mode's command for the request in force: looking again, or the guarded request.
+  // Goal mode's command: toward the goal by the planner, through the guard; rest when there is none,
+  // it is reached or blocked.
+  VelocityCommand followGoal(const GridView& grid, const GuardView& view, std::int64_t now_us);
   VelocityCommand lookAgainOr(GuardedRequest guarded, const MotionRequest& request, const GuardView& view,
                               std::int64_t now_us);
   LocalMap map_;

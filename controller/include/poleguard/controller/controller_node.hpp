@@ -13,6 +13,8 @@
 #include "poleguard/local_map_t.hpp"
 #include "poleguard/obstacle_grid_t.hpp"
 #include "poleguard/velocity_command_t.hpp"
+#include "poleguard/goal_status_t.hpp"
+#include "poleguard/goal_t.hpp"
 #include "poleguard/velocity_request_t.hpp"
 
 namespace poleguard {
@@ -49,6 +51,10 @@ class ControllerNode {
   // VELOCITY_REQUEST (its MAC already checked): offered to the arbiter; refused ones are counted
   // and explained.
   void onRequest(const void* data, int size, std::int64_t now_us, std::string* problem);
+  // GOAL (its MAC already checked): goal mode drives to it.
+  void onGoal(const void* data, int size, std::int64_t now_us, std::string* problem);
+  // GOAL_STATUS in goal mode, with each command published.
+  std::optional<goal_status_t> goalStatusDue();
   // The command to publish now, if any: one per frame whose grid and validity have both arrived,
   // and, while the inputs are stale, a zero command every stale_check_period_s.
   std::optional<velocity_command_t> poll(std::int64_t now_us);
@@ -66,6 +72,7 @@ class ControllerNode {
   Controller controller_;
   ControllerCounters counters_;
   std::optional<std::int64_t> last_stale_publish_us_;
+  bool status_due_ = false;
   std::optional<std::int64_t> last_map_publish_us_;
   std::int64_t latest_input_utime_ = 0;
   InputOrder grid_order_, validity_order_, base_order_;

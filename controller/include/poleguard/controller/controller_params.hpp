@@ -2,6 +2,7 @@
 // Every parameter of the controller's chain (controller.yaml's keys, controller_config.cpp): the
 // paper's law, the guard (near memory or local map with the motion check), the stuck recovery and
 // the rate limits.
+#include "poleguard/controller/goal_planner.hpp"
 #include "poleguard/controller/guard_zones.hpp"
 #include "poleguard/controller/local_map.hpp"
 #include "poleguard/controller/motion_check.hpp"
@@ -15,6 +16,7 @@ struct ControllerParams {
   // holding for its hold time) drives, through the zones and the motion check; none in force: rest.
   ControlMode mode = ControlMode::kWander;
   GuardZones guard;
+  GoalParams goal;
   double request_max_hold_s = 0.5;  // a request asking to hold longer is refused
   // The box looked at, ground frame (x forward, y left), metres.
   // The paper's box is y in [-0.25, 0.25]: exactly the robot's width, so that an object just beside

@@ -15,7 +15,8 @@ class ControllerProcess : public ProcessNode {
  public:
   // What a malformed or dropped input is reported to; by default a rate-limited warning.
   using ProblemReport = std::function<void(const std::string&)>;
-  // With `request_verifier`, VELOCITY_REQUEST is heard (guard mode follows it) when its MAC is right.
+  // With `request_verifier`, VELOCITY_REQUEST and GOAL are heard (guard and goal mode follow them)
+  // when their MAC is right.
   ControllerProcess(const ControllerConfig& config, auth::Signer signer, ProblemReport report = {},
                     std::optional<auth::Verifier> request_verifier = std::nullopt);
 
@@ -31,7 +32,9 @@ class ControllerProcess : public ProcessNode {
  private:
   using Input = void (ControllerNode::*)(const void*, int, std::int64_t, std::string*);
   void take(Input input, const void* data, int size);
-  void onRequest(const void* data, int size);
+  // VELOCITY_REQUEST and GOAL: taken by the node only when their MAC is right.
+  template <typename Message>
+  void takeSigned(const char* channel, Input input, const void* data, int size);
   // Signed on the node's clock (the simulated one in lockstep), which the base checks it against.
   void publishCommand(velocity_command_t& command, std::int64_t bus_now_us);
 

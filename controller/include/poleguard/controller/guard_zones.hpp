@@ -26,6 +26,7 @@ struct GuardZones {
 };
 
 // What the controller follows: the paper's law (wander), or the request in force through the guard.
-enum class ControlMode : std::int8_t { kWander, kGuard };
+// goal: to a point (GOAL) by the goal planner, its wish through the same guard.
+enum class ControlMode : std::int8_t { kWander, kGuard, kGoal };
 
 }  // namespace poleguard

@@ -102,11 +102,13 @@ struct LocalMapParams {
   // ahead are not used (ahead is the camera's). sonar_use_within_m 0 turns sonar off.
   double sonar_use_within_m = 1.2;
   double sonar_min_bearing_rad = 0.0;
-  // Poles of a blind frame (over blind_invalid_ratio invalid) are mapped (true), or not (false):
-  // then its invalid pixels are taken for what fills the view just ahead, which the 40 % rule
-  // answers for, not a specular object where they meet the floor. Mapped, they stay where someone
-  // who stepped in front of the robot stood, nearer than the camera's floor, after they have gone.
-  bool poles_when_blind = true;
+  // Poles of a blind frame (over blind_invalid_ratio invalid) are mapped (true), or not (false, the
+  // default): then its invalid pixels are taken for what fills the view just ahead, which the 40 %
+  // rule answers for, not a specular object where they meet the floor. Mapped, they stayed where
+  // someone who stepped in front of the robot stood, nearer than the camera's floor, after they had
+  // gone, and guard mode stood before them for good. Wander mode on seeds 2000-2009 of the nine
+  // families, both profiles: 2 of 180 runs differ, no contact either way, the same mean speed.
+  bool poles_when_blind = false;
   // Floor the grid reports just behind an obstacle, along the line of sight from the sensor, is no
   // evidence. The detector takes a pixel within tau of the floor for floor and puts it where its ray
   // meets the floor: the bottom tau of an obstacle's face lands up to tau / sensor height of its range

@@ -8,6 +8,8 @@
 //   hold_s: 0.2           # each request holds this long (it is renewed every frame)
 //   steps:                # in order; after the last, nothing is asked (the operator lets go)
 //     - {until_s: 25, linear_mps: 0.2, angular_radps: 0.0}
+//   goal: {x_m: 4.0, y_m: 1.0, heading_deg: 90, tolerance_m: 0.25}   # or instead: GOAL, in the
+//                         # odometry frame (the start pose's: x ahead, y left), sent every frame
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,16 +21,23 @@ struct RequestStep {
   double linear_mps = 0.0, angular_radps = 0.0;
 };
 
+struct ScriptedGoal {
+  double x_m = 0.0, y_m = 0.0;
+  std::optional<double> heading_rad;
+  double tolerance_m = 0.0;  // 0: the controller's
+};
+
 struct OperatorScript {
   std::string source = "script";
   int priority = 1;
   double hold_s = 0.2;
   std::vector<RequestStep> steps;
+  std::optional<ScriptedGoal> goal;
   // The wish at t seconds into the run; none after the last step.
   std::optional<RequestStep> at(double t_s) const;
 };
 
-// Throws ConfigError naming the file and the key: steps missing or empty, until_s not increasing,
+// Throws ConfigError naming the file and the key: neither steps nor a goal, until_s not increasing,
 // speeds not finite or over 2 m/s and 10 rad/s, hold_s outside (0, 2] s.
 OperatorScript loadOperatorScript(const std::string& path);
 

@@ -1,0 +1,108 @@
+// Goal mode (issue 17): the controller's way to a goal, its status, and when it is blocked.
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "poleguard/controller/controller.hpp"
+
+namespace poleguard {
+namespace {
+std::string metres(double d) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f m", d);
+  return text;
+}
+}  // namespace
+
+std::string Controller::onGoal(const GoalSpec& goal, std::int64_t now_us) {
+  if (goal.source.empty()) return "no source name";
+  if (!std::isfinite(goal.x_m) || !std::isfinite(goal.y_m) || (goal.heading_rad && !std::isfinite(*goal.heading_rad)))
+    return "the goal is not finite";
+  if (!(goal.tolerance_m >= 0.0 && goal.tolerance_m <= 2.0)) return "tolerance " + std::to_string(goal.tolerance_m) + " m is not in [0, 2]";
+  if (std::hypot(goal.x_m - pose_.x, goal.y_m - pose_.y) > 100.0) return "the goal lies over 100 m away";
+  const GoalSpec& now = goal_status_.goal;
+  if (goal_status_.state != GoalStatus::State::kNone && goal.source == now.source && goal.seq == now.seq) return "";
+  goal_status_ = {};
+  goal_status_.state = GoalStatus::State::kActive;
+  goal_status_.goal = goal;
+  if (goal_status_.goal.tolerance_m == 0.0) goal_status_.goal.tolerance_m = params_.goal.tolerance_m;
+  goal_since_us_ = best_path_at_us_ = now_us;
+  start_distance_m_ = std::hypot(goal.x_m - pose_.x, goal.y_m - pose_.y);
+  best_path_m_ = std::numeric_limits<double>::infinity();
+  goal_closed_since_us_.reset();
+  goal_status_.reason = "taken";
+  return "";
+}
+
+VelocityCommand Controller::followGoal(const GridView& grid, const GuardView& view, std::int64_t now_us) {
+  GoalStatus& s = goal_status_;
+  const GoalParams& p = params_.goal;
+  auto rest = [&](const std::string& why) {
+    limiter_.stopNow(now_us);
+    VelocityCommand c;
+    c.reason = CommandReason::kStop;
+    c.detail = why;
+    c.utime = grid.utime;
+    c.seq = grid.seq;
+    return c;
+  };
+  if (s.state == GoalStatus::State::kNone) return rest("no goal");
+  if (s.state == GoalStatus::State::kReached) return rest("goal reached");
+  if (s.state == GoalStatus::State::kBlocked) return rest("goal blocked: " + s.reason);
+  auto block = [&](const std::string& why) {
+    s.state = GoalStatus::State::kBlocked;
+    s.reason = why;
+    return rest("goal blocked: " + why);
+  };
+  const GoalSpec& g = s.goal;
+  s.elapsed_s = (now_us - goal_since_us_) * 1e-6;
+  s.distance_m = std::hypot(g.x_m - pose_.x, g.y_m - pose_.y);
+  s.progress = start_distance_m_ > 0.0 ? std::clamp(1.0 - s.distance_m / start_distance_m_, 0.0, 1.0) : 1.0;
+  GoalWish wish;
+  if (s.distance_m <= g.tolerance_m) {
+    s.path_m = s.distance_m;
+    const double off = g.heading_rad ? std::remainder(*g.heading_rad - pose_.theta, 2 * M_PI) : 0.0;
+    if (std::abs(off) <= p.heading_tolerance_rad) {
+      s.state = GoalStatus::State::kReached;
+      s.progress = 1.0;
+      s.reason = "reached in " + std::to_string(static_cast<int>(std::lround(s.elapsed_s))) + " s, " + metres(s.distance_m) + " from it";
+      return rest("goal reached");
+    }
+    wish.angular_radps = std::clamp(p.turn_gain_per_s * off, -params_.max_angular_radps, params_.max_angular_radps);
+  } else {
+    if (goalClosed(map_, g.x_m, g.y_m, p)) {
+      if (!goal_closed_since_us_) goal_closed_since_us_ = now_us;
+      if (now_us - *goal_closed_since_us_ >= static_cast<std::int64_t>(p.goal_closed_after_s * 1e6))
+        return block("the goal is in or within " + metres(p.inflate_m) + " of something the map holds");
+    } else {
+      goal_closed_since_us_.reset();
+    }
+    const std::optional<GoalPath> path = planToGoal(map_, pose_, g.x_m, g.y_m, p);
+    if (!path) return block("walled in: no way out of where the robot stands");
+    s.path_m = path->reaches_goal ? path->length_m : -1.0;
+    const double to_go = path->length_m + (path->reaches_goal ? 0.0 : std::hypot(g.x_m - path->points.back().first,
+                                                                              g.y_m - path->points.back().second));
+    if (to_go < best_path_m_ - 0.1) {
+      best_path_m_ = to_go;
+      best_path_at_us_ = now_us;
+    } else if (now_us - best_path_at_us_ >= static_cast<std::int64_t>(p.blocked_after_s * 1e6)) {
+      return block("no way found shorter than " + metres(best_path_m_) + " for " +
+                   std::to_string(static_cast<int>(p.blocked_after_s)) + " s; last: " + s.reason);
+    }
+    wish = followPath(*path, pose_, g.x_m, g.y_m, params_.max_linear_mps, params_.max_angular_radps, p);
+  }
+  const MotionRequest request{"goal", 0, now_us, wish.linear_mps, wish.angular_radps, 0.0};
+  VelocityCommand safe = lookAgainOr(
+      guardRequest(wish.linear_mps, wish.angular_radps, view, params_.guard, params_.motion_check, 0.0), request, view, now_us);
+  addDetail(safe, "goal " + metres(s.distance_m) + " away");
+  s.reason = toString(safe.reason) + std::string(": ") + safe.detail;
+  safe.utime = grid.utime;
+  safe.seq = grid.seq;
+  if (safe.reason == CommandReason::kGuardStop && safe.still()) {
+    limiter_.stopNow(now_us);
+    return safe;
+  }
+  return limiter_.limit(std::move(safe), now_us);
+}
+
+}  // namespace poleguard
