@@ -19,15 +19,18 @@ goal:                          # goal mode: the cheapest way through the local m
   tolerance_m: 0.25            # reached within this (a GOAL may ask for its own)
   heading_tolerance_deg: 8.6   # and turned to its heading within this, if it has one
   inflate_m: 0.45              # the centre keeps this far from anything the map holds (half the width, margin, stop zone, 5 cm)
+  goal_inflate_m: 0.30         # near the goal only this (the half width and margin): a goal beside a wall is reached
   keep_off_m: 0.8              # and prefers this far: nearer costs up to near_cost more a metre
   near_cost: 3.0
   unknown_cost: 1.5            # a metre through unseen floor counts this many
+  unknown_closed_within_m: 1.0 # and unseen floor this near the robot is closed (the guard keeps out of it; farther, it is seen on the way)
   lookahead_m: 0.6             # the wish turns toward the way this far on
   speed_share: 1.0             # of the profile's top speed
   turn_in_place_deg: 51.6      # the way this far off the heading: turn in place first
   turn_gain_per_s: 2.0
   blocked_after_s: 15.0        # the way no shorter by 0.1 m this long: blocked (said why on GOAL_STATUS), at rest
-  goal_closed_after_s: 2.0     # the goal itself in or next to something held this long: blocked
+  goal_closed_after_s: 2.0     # the goal itself in or next to something held this long: blocked...
+  goal_judged_within_m: 2.0    # ...judged only from this near (far off, the camera's noise makes cells that are not there)
 box:                           # the box looked at, ground frame (x forward, y left)
   x_min_m: 0.0
   x_max_m: 1.0

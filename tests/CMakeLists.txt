@@ -292,6 +292,34 @@ foreach(run IN LISTS guard_runs)
   set_tests_properties(scenario.guard.${world}.${profile} PROPERTIES TIMEOUT 300
     ENVIRONMENT POLEGUARD_BUILD_DIR=${CMAKE_BINARY_DIR})
 endforeach()
+# Goal mode (issue 17): goals a way of 3 to 6 m off in cluttered rooms of four families (tuning seeds
+# 2000-2002): never a contact; each reached or said blocked with its reason. And in named worlds:
+# reached around the specular table's legs... or not: the wall across guard_wall's room leaves no
+# way, which must be said.
+add_test(NAME scenario.goal.sample.normal
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_goal_sweep.sh --family clutter,office,random,mixed --seeds 2000-2002
+          --profile normal --duration-s 60 --out ${CMAKE_BINARY_DIR}/scenarios/goal-sample-normal)
+set_tests_properties(scenario.goal.sample.normal PROPERTIES TIMEOUT 600 ENVIRONMENT POLEGUARD_BUILD_DIR=${CMAKE_BINARY_DIR})
+foreach(goal_run "clutter_2001 reached 40" "office_2001 reached 45" "random_2002 reached 45" "guard_wall reached_or_blocked 60")
+  separate_arguments(goal_run)
+  list(GET goal_run 0 world)
+  list(GET goal_run 1 expect)
+  list(GET goal_run 2 within)
+  string(REPLACE "_" ":" spec ${world})
+  string(REGEX REPLACE "^.*_" "" seed ${world})
+  if(world STREQUAL "guard_wall")
+    set(seed 1)
+    set(spec ${PROJECT_SOURCE_DIR}/worlds/guard_wall.yaml)
+    set(script ${PROJECT_SOURCE_DIR}/worlds/operator/goal_beyond_the_wall.yaml)
+  else()
+    set(script ${PROJECT_SOURCE_DIR}/worlds/operator/goal_${world}.yaml)
+  endif()
+  add_test(NAME scenario.goal.${world}.normal
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/run_scenario.sh --world ${spec} --seed ${seed} --profile normal --duration-s 60
+            --operator-script ${script} --out ${CMAKE_BINARY_DIR}/scenarios/goal-${world} --no-snapshots
+            --require-no-collisions --require-goal ${expect} --goal-within-s ${within})
+  set_tests_properties(scenario.goal.${world}.normal PROPERTIES TIMEOUT 300 ENVIRONMENT POLEGUARD_BUILD_DIR=${CMAKE_BINARY_DIR})
+endforeach()
 add_test(NAME system.teleop_dies_the_robot_stops COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/teleop_dies_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(system.teleop_dies_the_robot_stops PROPERTIES TIMEOUT 120)
 

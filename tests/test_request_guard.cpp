@@ -185,3 +185,91 @@ TEST(GuardMode, AConfigAsksForTheLocalMapAndTheZonesInOrder) {
 
 }  // namespace
 }  // namespace poleguard
+
+namespace poleguard {
+namespace {
+
+// Goal mode's planner on maps from hand-made grids (the grid covers 0.22-5.22 m ahead of the
+// centre, 2.5 m either side; behind the robot the map is unseen).
+TEST(GoalPlanner, OnSeenFloorTheWayIsStraightAndReachesTheGoal) {
+  const Mapped m(floorWith({}));
+  const GoalParams p;
+  const auto path = planToGoal(m.map, {}, 3.0, 0.0, p);
+  ASSERT_TRUE(path);
+  EXPECT_TRUE(path->reaches_goal);
+  EXPECT_NEAR(path->length_m, 3.0, 0.06);
+  EXPECT_DOUBLE_EQ(path->points.back().first, 3.0);
+  // Toward the way 0.6 m on (its cells' centres 2.5 cm left of the robot's): at nearly full speed.
+  const GoalWish wish = followPath(*path, {}, 3.0, 0.0, 0.2, 2.8, p);
+  EXPECT_GT(wish.linear_mps, 0.19);
+  EXPECT_LT(std::abs(wish.angular_radps), 0.1);
+}
+
+TEST(GoalPlanner, AWallAcrossIsGoneAroundKeepingTheInflationOff) {
+  // A wall 1.3 m wide across the way in rows 10-11 (1.47-1.72 m ahead), y -0.625 to 0.625.
+  GridView g = floorWith({});
+  for (int ix = 10; ix <= 11; ++ix)
+    for (int iy = 15; iy < 25; ++iy) g.cells[g.index(ix, iy)] = kObstacle;
+  const Mapped m(g);
+  const GoalParams p;
+  const auto path = planToGoal(m.map, {}, 3.0, 0.0, p);
+  ASSERT_TRUE(path);
+  EXPECT_TRUE(path->reaches_goal);
+  EXPECT_GT(path->length_m, 3.3);  // around a 1.25 m wall's end plus 0.45 m, and back
+  for (const auto& [x, y] : path->points) {
+    const bool beside_wall = x > 1.47 - p.inflate_m && x < 1.72 + p.inflate_m;
+    if (beside_wall) EXPECT_GT(std::abs(y), 0.625 + p.inflate_m - 0.08) << x << " " << y;  // a cell's rounding
+  }
+  EXPECT_FALSE(goalClosed(m.map, 3.0, 0.0, p));
+  EXPECT_TRUE(goalClosed(m.map, 1.6, 0.0, p));   // in the wall
+  // A goal may lie as near as the footprint's half width and the margin (0.30 m) to what is held.
+  EXPECT_TRUE(goalClosed(m.map, 1.25, 0.0, p));   // 0.22 m before it
+  EXPECT_FALSE(goalClosed(m.map, 1.05, 0.0, p));  // 0.42 m before it
+  const auto beside = planToGoal(m.map, {}, 1.05, 0.0, p);
+  ASSERT_TRUE(beside);
+  EXPECT_TRUE(beside->reaches_goal);
+}
+
+TEST(GoalPlanner, UnseenFloorNearTheRobotIsClosedAndFarOnOnlyDearer) {
+  // Seen floor only in a strip 0.5 m wide straight ahead (rows 0-39, columns 18-21); the rest unseen.
+  GridView g = floorWith({});
+  for (int ix = 0; ix < g.num_x; ++ix)
+    for (int iy = 0; iy < g.num_y; ++iy)
+      if (iy < 18 || iy > 21) g.cells[g.index(ix, iy)] = 0;
+  const Mapped m(g);
+  GoalParams p;
+  const auto path = planToGoal(m.map, {}, 2.0, 2.0, p);
+  ASSERT_TRUE(path);
+  // Out of the footprint's circle, the way keeps to seen floor (the strip, and what the map takes
+  // as free in view near the sensor) until 1 m from the centre.
+  int near_points = 0;
+  for (const auto& [x, y] : path->points)
+    if (std::hypot(x, y) < p.unknown_closed_within_m && std::hypot(x, y) > 0.36) {
+      ++near_points;
+      EXPECT_NE(m.map.at(x, y), MapCell::kUnknown) << x << " " << y;
+    }
+  EXPECT_GT(near_points, 5);
+  p.unknown_closed_within_m = 0.0;
+  const auto direct = planToGoal(m.map, {}, 2.0, 2.0, p);
+  ASSERT_TRUE(direct);
+  EXPECT_LT(direct->length_m, path->length_m);
+}
+
+TEST(GoalPlanner, WalledInThereIsNoWay) {
+  ControllerParams params;
+  LocalMap map(params.local_map, footprintOf(params.near_memory));
+  // Obstacles all round at 0.6 m: the start disc inside, nothing else seen.
+  GridView g = floorWith({});
+  for (int ix = 0; ix < g.num_x; ++ix)
+    for (int iy = 0; iy < g.num_y; ++iy) g.cells[g.index(ix, iy)] = ix <= 2 ? kFloor : kObstacle;
+  map.update(g, {}, false);
+  GoalParams p;
+  p.unknown_closed_within_m = 5.0;  // behind the robot, unseen: closed too
+  const auto path = planToGoal(map, {}, 3.0, 0.0, p);
+  ASSERT_TRUE(path);  // a way to the cell nearest the goal it can reach
+  EXPECT_FALSE(path->reaches_goal);
+  EXPECT_LT(path->length_m, 0.6);
+}
+
+}  // namespace
+}  // namespace poleguard

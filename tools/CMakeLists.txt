@@ -41,3 +41,6 @@ target_link_libraries(poleguard_draw_world PRIVATE poleguard::simulator_io poleg
 
 add_executable(poleguard_sweep_report sweep_report.cpp)
 target_link_libraries(poleguard_sweep_report PRIVATE CLI11::CLI11)
+
+add_executable(poleguard_pick_goal pick_goal.cpp)
+target_link_libraries(poleguard_pick_goal PRIVATE poleguard::simulator_io CLI11::CLI11)

@@ -154,14 +154,17 @@ ControllerConfig loadControllerConfig(ConfigReader r, const std::string& profile
     q.tolerance_m = g.getInRange("tolerance_m", q.tolerance_m, 0.05, 2.0);
     q.heading_tolerance_rad = g.getInRange("heading_tolerance_deg", q.heading_tolerance_rad * 180.0 / M_PI, 1.0, 90.0) * M_PI / 180.0;
     q.inflate_m = g.getInRange("inflate_m", q.inflate_m, 0.0, 2.0);
+    q.goal_inflate_m = g.getInRange("goal_inflate_m", q.goal_inflate_m, 0.0, q.inflate_m);
     q.keep_off_m = g.getInRange("keep_off_m", q.keep_off_m, q.inflate_m, 3.0);
     q.near_cost = g.getInRange("near_cost", q.near_cost, 0.0, 100.0);
     q.unknown_cost = g.getInRange("unknown_cost", q.unknown_cost, 1.0, 100.0);
+    q.unknown_closed_within_m = g.getInRange("unknown_closed_within_m", q.unknown_closed_within_m, 0.0, 5.0);
     q.lookahead_m = g.getInRange("lookahead_m", q.lookahead_m, 0.1, 3.0);
     q.speed_share = g.getInRange("speed_share", q.speed_share, 0.05, 1.0);
     q.turn_in_place_rad = g.getInRange("turn_in_place_deg", q.turn_in_place_rad * 180.0 / M_PI, 5.0, 180.0) * M_PI / 180.0;
     q.turn_gain_per_s = g.getInRange("turn_gain_per_s", q.turn_gain_per_s, 0.1, 20.0);
     q.blocked_after_s = g.getInRange("blocked_after_s", q.blocked_after_s, 1.0, 600.0);
+    q.goal_judged_within_m = g.getInRange("goal_judged_within_m", q.goal_judged_within_m, 0.5, 10.0);
     q.goal_closed_after_s = g.getInRange("goal_closed_after_s", q.goal_closed_after_s, 0.0, 60.0);
     g.finish();
   }

@@ -34,6 +34,34 @@ std::string Controller::onGoal(const GoalSpec& goal, std::int64_t now_us) {
   return "";
 }
 
+std::optional<GuardedRequest> Controller::admissibleTowardTarget(const GuardView& view, const GoalWish& wish) const {
+  // The way's wish cannot be had (the camera's narrow view leaves the floor beside the front corners
+  // unseen, and the guard keeps out of unseen floor): of the motions it can have, the one that
+  // brings the robot nearest the way's point in a second, turning toward it when none does.
+  const double top = params_.max_linear_mps * params_.goal.speed_share;
+  const double turn = std::min(params_.max_angular_radps, 1.0);
+  auto gap = [&](const Pose2& at) {
+    const double off = std::remainder(std::atan2(wish.target_y - at.y, wish.target_x - at.x) - at.theta, 2 * M_PI);
+    return std::hypot(wish.target_x - at.x, wish.target_y - at.y) + 0.2 * std::abs(off);
+  };
+  const double now_gap = gap(pose_);
+  std::optional<GuardedRequest> best;
+  double best_gap = now_gap - 0.02;  // at least 2 cm better than standing still
+  for (double share : {1.0, 0.6, 0.3, 0.0})
+    for (double w = -turn; w <= turn + 1e-9; w += turn / 4) {
+      const double v = top * share;
+      if (v == 0.0 && w == 0.0) continue;
+      const double after = gap(compose(pose_, arcMotion(v, w, 1.0)));
+      if (after >= best_gap) continue;
+      GuardedRequest c = guardRequest(v, w, view, params_.guard, params_.motion_check, 0.0);
+      if (c.command.still() || c.command.linear_mps < v - 1e-9 || c.command.angular_radps != w) continue;
+      addDetail(c.command, "goal: the way's wish cannot be had, the nearest of what can");
+      best_gap = after;
+      best = std::move(c);
+    }
+  return best;
+}
+
 VelocityCommand Controller::followGoal(const GridView& grid, const GuardView& view, std::int64_t now_us) {
   GoalStatus& s = goal_status_;
   const GoalParams& p = params_.goal;
@@ -70,10 +98,12 @@ VelocityCommand Controller::followGoal(const GridView& grid, const GuardView& vi
     }
     wish.angular_radps = std::clamp(p.turn_gain_per_s * off, -params_.max_angular_radps, params_.max_angular_radps);
   } else {
-    if (goalClosed(map_, g.x_m, g.y_m, p)) {
+    // Judged only from near enough for the camera to be sure: from afar its noise makes obstacle
+    // cells that are not there.
+    if (s.distance_m <= p.goal_judged_within_m && goalClosed(map_, g.x_m, g.y_m, p)) {
       if (!goal_closed_since_us_) goal_closed_since_us_ = now_us;
       if (now_us - *goal_closed_since_us_ >= static_cast<std::int64_t>(p.goal_closed_after_s * 1e6))
-        return block("the goal is in or within " + metres(p.inflate_m) + " of something the map holds");
+        return block("the goal is in or within " + metres(p.goal_inflate_m) + " of something the map holds");
     } else {
       goal_closed_since_us_.reset();
     }
@@ -82,7 +112,9 @@ VelocityCommand Controller::followGoal(const GridView& grid, const GuardView& vi
     s.path_m = path->reaches_goal ? path->length_m : -1.0;
     const double to_go = path->length_m + (path->reaches_goal ? 0.0 : std::hypot(g.x_m - path->points.back().first,
                                                                               g.y_m - path->points.back().second));
-    if (to_go < best_path_m_ - 0.1) {
+    // Progress: the way shorter by 0.1 m than the best so far; a way much longer than that (the map
+    // showed what stands on the old one) is a new way, its progress counted from now.
+    if (to_go < best_path_m_ - 0.1 || to_go > best_path_m_ + 0.5) {
       best_path_m_ = to_go;
       best_path_at_us_ = now_us;
     } else if (now_us - best_path_at_us_ >= static_cast<std::int64_t>(p.blocked_after_s * 1e6)) {
@@ -91,9 +123,11 @@ VelocityCommand Controller::followGoal(const GridView& grid, const GuardView& vi
     }
     wish = followPath(*path, pose_, g.x_m, g.y_m, params_.max_linear_mps, params_.max_angular_radps, p);
   }
+  GuardedRequest guarded = guardRequest(wish.linear_mps, wish.angular_radps, view, params_.guard, params_.motion_check, 0.0);
+  if (guarded.command.still() && !view.blind && s.distance_m > g.tolerance_m)
+    if (auto instead = admissibleTowardTarget(view, wish)) guarded = std::move(*instead);
   const MotionRequest request{"goal", 0, now_us, wish.linear_mps, wish.angular_radps, 0.0};
-  VelocityCommand safe = lookAgainOr(
-      guardRequest(wish.linear_mps, wish.angular_radps, view, params_.guard, params_.motion_check, 0.0), request, view, now_us);
+  VelocityCommand safe = lookAgainOr(std::move(guarded), request, view, now_us);
   addDetail(safe, "goal " + metres(s.distance_m) + " away");
   s.reason = toString(safe.reason) + std::string(": ") + safe.detail;
   safe.utime = grid.utime;

@@ -55,10 +55,11 @@ bool goalClosed(const LocalMap& map, double gx, double gy, const GoalParams& p) 
   const Window w{map, map.params().resolution_m, map.size()};
   const long gi = w.rowOf(gx), gj = w.colOf(gy);
   if (!w.inside(gi, gj)) return false;
-  const int r = static_cast<int>(std::ceil(p.inflate_m / w.res));
+  const double near = p.goal_inflate_m;
+  const int r = static_cast<int>(std::ceil(near / w.res));
   for (int di = -r; di <= r; ++di)
     for (int dj = -r; dj <= r; ++dj)
-      if ((di * di + dj * dj) * w.res * w.res <= p.inflate_m * p.inflate_m && w.inside(gi + di, gj + dj) &&
+      if ((di * di + dj * dj) * w.res * w.res <= near * near && w.inside(gi + di, gj + dj) &&
           holds(map, static_cast<std::size_t>((gi + di) * w.n + gj + dj)))
         return true;
   return false;
@@ -92,7 +93,15 @@ std::optional<GoalPath> planToGoal(const LocalMap& map, const Pose2& from, doubl
         if ((di == 0 && dj == 0) || !w.inside(i + di, j + dj)) continue;
         const auto m = static_cast<std::int32_t>((i + di) * w.n + (j + dj));
         const bool near_start = std::hypot(w.x(i + di) - from.x, w.y(j + dj) - from.y) <= footprint_r;
-        if (clearance[m] < p.inflate_m && !near_start) continue;
+        // Near the goal the centre may come as near as the footprint's half width and the margin:
+        // a goal beside a wall or a desk is reached, not refused.
+        const bool near_goal = std::hypot(w.x(i + di) - gx, w.y(j + dj) - gy) <= p.inflate_m + w.res;
+        if (clearance[m] < (near_goal ? p.goal_inflate_m : p.inflate_m) && !near_start) continue;
+        // Unseen floor near the robot is not to be driven into: the guard keeps out of it, and the
+        // camera sees no floor nearer than about 0.6 m; farther on it will be seen on the way.
+        if (map.cells()[m] == MapCell::kUnknown && !near_start &&
+            std::hypot(w.x(i + di) - from.x, w.y(j + dj) - from.y) < p.unknown_closed_within_m)
+          continue;
         const double step = (di != 0 && dj != 0 ? M_SQRT2 : 1.0) * w.res;
         double weight = map.cells()[m] == MapCell::kUnknown ? p.unknown_cost : 1.0;
         // Nearer than keep_off_m to something held: dearer, the nearer the dearer.
@@ -149,8 +158,13 @@ GoalWish followPath(const GoalPath& path, const Pose2& robot, double gx, double 
       }
     }
   }
+  // A way that ends where the robot stands (nothing seen to drive on toward the goal): face the
+  // goal, so that the camera sees that way.
+  if (std::hypot(tx - robot.x, ty - robot.y) < 0.2) tx = gx, ty = gy;
   const double off = std::remainder(std::atan2(ty - robot.y, tx - robot.x) - robot.theta, 2 * M_PI);
   GoalWish wish;
+  wish.target_x = tx;
+  wish.target_y = ty;
   wish.angular_radps = std::clamp(p.turn_gain_per_s * off, -max_angular_radps, max_angular_radps);
   if (std::abs(off) >= p.turn_in_place_rad) return wish;  // turn toward the way first
   const double top = max_linear_mps * p.speed_share;

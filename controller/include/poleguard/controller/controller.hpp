@@ -126,6 +126,7 @@ class Controller {
   // Goal mode's command: toward the goal by the planner, through the guard; rest when there is none,
   // it is reached or blocked.
   VelocityCommand followGoal(const GridView& grid, const GuardView& view, std::int64_t now_us);
+  std::optional<GuardedRequest> admissibleTowardTarget(const GuardView& view, const GoalWish& wish) const;
   VelocityCommand lookAgainOr(GuardedRequest guarded, const MotionRequest& request, const GuardView& view,
                               std::int64_t now_us);
   LocalMap map_;
