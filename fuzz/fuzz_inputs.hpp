@@ -5,6 +5,8 @@
 #include <cstdint>
 
 #include "poleguard/common/message_auth.hpp"
+#include "poleguard/depth_validity_t.hpp"
+#include "poleguard/obstacle_grid_t.hpp"
 
 namespace poleguard::fuzz {
 
@@ -23,7 +25,40 @@ enum class MessageKind : std::uint8_t {
   kSmallFrame = 8,
   kControllerSequence = 9,
   kCommandSequence = 10,
+  kRequest = 11,     // VELOCITY_REQUEST into a guard-mode controller, then a frame
+  kGoal = 12,        // GOAL into a goal-mode controller, then a frame
+  kGoalStatus = 13,  // GOAL_STATUS decoded
 };
+inline constexpr int kMessageKinds = 14;
+
+// A frame's grid (floor, one obstacle and one pole cell near the robot) and its validity ratio.
+inline obstacle_grid_t gridMessage(std::int64_t utime, std::int64_t seq) {
+  obstacle_grid_t g{};
+  g.utime = utime;
+  g.seq = seq;
+  g.cell_size_m = 0.125f;
+  g.x_min_m = 0.0f;
+  g.y_min_m = -2.5f;
+  g.num_x = 40;
+  g.num_y = 40;
+  g.num_cells = 1600;
+  g.cells.assign(1600, obstacle_grid_t::CELL_FLOOR);
+  g.cells[5 * 40 + 20] = obstacle_grid_t::CELL_OBSTACLE;
+  g.cells[6 * 40 + 18] = obstacle_grid_t::CELL_POLE;
+  g.num_obstacle_cells = 1;
+  g.num_pole_cells = 1;
+  return g;
+}
+
+inline depth_validity_t validityMessage(std::int64_t utime, std::int64_t seq, float ratio) {
+  depth_validity_t v{};
+  v.utime = utime;
+  v.seq = seq;
+  v.invalid_ratio = v.invalid_ratio_unmasked = ratio;
+  v.num_pixels = 307200;
+  v.num_invalid = static_cast<std::int32_t>(ratio * 307200);
+  return v;
+}
 
 inline auth::Key fuzzKey() {
   auth::Key key;

@@ -27,6 +27,7 @@
 #include "poleguard/controller/controller_node.hpp"
 #include "poleguard/detector/detector_messages.hpp"
 #include "poleguard/detector/detector_node.hpp"
+#include "poleguard/goal_status_t.hpp"
 #include "poleguard/process_status_t.hpp"
 #include "poleguard/sim_truth_t.hpp"
 
@@ -72,7 +73,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::int64_t now = fuzz::kNowUs;
   std::string problem;
   using Kind = fuzz::MessageKind;
-  switch (static_cast<Kind>(kind % 11)) {
+  switch (static_cast<Kind>(kind % fuzz::kMessageKinds)) {
     case Kind::kDepth: {
       depth_image_t depth;
       DepthImage frame;
@@ -135,6 +136,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       });
       break;
     }
+    case Kind::kRequest:
+    case Kind::kGoal: {
+      // Into a controller in guard (goal) mode, then one frame of floor, so that what it took drives
+      // the command.
+      ControllerConfig config = controllerConfig();
+      config.law.mode = static_cast<Kind>(kind % fuzz::kMessageKinds) == Kind::kRequest ? ControlMode::kGuard : ControlMode::kGoal;
+      ControllerNode node(config);
+      if (config.law.mode == ControlMode::kGuard) node.onRequest(payload, n, now, &problem);
+      else node.onGoal(payload, n, now, &problem);
+      const std::vector<std::uint8_t> grid = encodeMessage(fuzz::gridMessage(now - 20'000, 1));
+      const std::vector<std::uint8_t> validity = encodeMessage(fuzz::validityMessage(now - 20'000, 1, 0.1f));
+      node.onGrid(grid.data(), static_cast<int>(grid.size()), now, &problem);
+      node.onValidity(validity.data(), static_cast<int>(validity.size()), now, &problem);
+      node.poll(now);
+      node.goalStatusDue();
+      break;
+    }
+    case Kind::kGoalStatus: decodeOnly<goal_status_t>(payload, n); break;
     case Kind::kCommandSequence: {
       CommandIntake intake(fuzz::fuzzKey(), CommandIntakeParams{});
       std::int64_t t = now;

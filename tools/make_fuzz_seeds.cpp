@@ -21,7 +21,10 @@
 #include "poleguard/process_status_t.hpp"
 #include "poleguard/sim_truth_t.hpp"
 #include "poleguard/simulator/fixture_scene.hpp"
+#include "poleguard/goal_status_t.hpp"
+#include "poleguard/goal_t.hpp"
 #include "poleguard/velocity_command_t.hpp"
+#include "poleguard/velocity_request_t.hpp"
 
 namespace {
 using namespace poleguard;
@@ -65,33 +68,6 @@ DepthImage smallFrame(std::int64_t utime) {
   return f;
 }
 
-obstacle_grid_t grid(std::int64_t utime, std::int64_t seq) {
-  obstacle_grid_t g{};
-  g.utime = utime;
-  g.seq = seq;
-  g.cell_size_m = 0.125f;
-  g.x_min_m = 0.0f;
-  g.y_min_m = -2.5f;
-  g.num_x = 40;
-  g.num_y = 40;
-  g.num_cells = 1600;
-  g.cells.assign(1600, obstacle_grid_t::CELL_FLOOR);
-  g.cells[5 * 40 + 20] = obstacle_grid_t::CELL_OBSTACLE;
-  g.cells[6 * 40 + 18] = obstacle_grid_t::CELL_POLE;
-  g.num_obstacle_cells = 1;
-  g.num_pole_cells = 1;
-  return g;
-}
-
-depth_validity_t validity(std::int64_t utime, std::int64_t seq, float ratio) {
-  depth_validity_t v{};
-  v.utime = utime;
-  v.seq = seq;
-  v.invalid_ratio = v.invalid_ratio_unmasked = ratio;
-  v.num_pixels = 307200;
-  v.num_invalid = static_cast<std::int32_t>(ratio * 307200);
-  return v;
-}
 
 void messageSeeds(const fs::path& dir) {
   const std::int64_t now = fuzz::kNowUs;
@@ -99,8 +75,8 @@ void messageSeeds(const fs::path& dir) {
   write(dir, "depth_raw", withKind(Kind::kDepth, encodeMessage(depthToMessage(frame))));
   write(dir, "depth_zstd", withKind(Kind::kDepth, encodeMessage(depthToMessage(frame, depth_image_t::COMPRESSION_ZSTD))));
   write(dir, "small_frame", withKind(Kind::kSmallFrame, encodeMessage(depthToMessage(frame))));
-  write(dir, "grid", withKind(Kind::kGrid, encodeMessage(grid(now - 20'000, 1))));
-  write(dir, "validity", withKind(Kind::kValidity, encodeMessage(validity(now - 20'000, 1, 0.1f))));
+  write(dir, "grid", withKind(Kind::kGrid, encodeMessage(fuzz::gridMessage(now - 20'000, 1))));
+  write(dir, "validity", withKind(Kind::kValidity, encodeMessage(fuzz::validityMessage(now - 20'000, 1, 0.1f))));
   Bytes controller{static_cast<std::uint8_t>(Kind::kControllerSequence)};
   for (int i = 0; i < 4; ++i) {
     const std::int64_t utime = now - 20'000 + i * 33'333;
@@ -113,8 +89,8 @@ void messageSeeds(const fs::path& dir) {
     base.sonar_min_range_m = 0.15f;
     base.sonar_max_range_m = 5.0f;
     appendPiece(controller, encodeMessage(base), 2);
-    appendPiece(controller, encodeMessage(grid(utime, i + 1)), 0);
-    appendPiece(controller, encodeMessage(validity(utime, i + 1, i == 3 ? 0.6f : 0.1f)), 1);
+    appendPiece(controller, encodeMessage(fuzz::gridMessage(utime, i + 1)), 0);
+    appendPiece(controller, encodeMessage(fuzz::validityMessage(utime, i + 1, i == 3 ? 0.6f : 0.1f)), 1);
   }
   write(dir, "controller_sequence", controller);
 
@@ -170,6 +146,33 @@ void messageSeeds(const fs::path& dir) {
   status.name = "detector";
   status.state = "running";
   write(dir, "process_status", withKind(Kind::kProcessStatus, encodeMessage(status)));
+  velocity_request_t request{};  // teleop's, forward, held 0.15 s (the controller takes it past its MAC check)
+  request.utime = now - 20'000;
+  request.seq = 1;
+  request.source = "teleop";
+  request.priority = 10;
+  request.linear_mps = 0.2f;
+  request.angular_radps = 0.1f;
+  request.hold_s = 0.15f;
+  auth::Signer(fuzz::fuzzKey(), "teleop", 1).sign(request, now - 20'000);
+  write(dir, "request", withKind(Kind::kRequest, encodeMessage(request)));
+  goal_t goal{};  // 2 m ahead, 0.5 m left, turned left there
+  goal.utime = now - 20'000;
+  goal.seq = 1;
+  goal.source = "planner";
+  goal.x_m = 2.0;
+  goal.y_m = 0.5;
+  goal.has_heading = 1;
+  goal.heading_rad = 1.57f;
+  goal.tolerance_m = 0.25f;
+  auth::Signer(fuzz::fuzzKey(), "planner", 1).sign(goal, now - 20'000);
+  write(dir, "goal", withKind(Kind::kGoal, encodeMessage(goal)));
+  goal_status_t goal_status{};
+  goal_status.goal_seq = 1;
+  goal_status.source = "planner";
+  goal_status.state = goal_status_t::STATE_BLOCKED;
+  goal_status.reason = "no way found shorter than 4.50 m for 15 s";
+  write(dir, "goal_status", withKind(Kind::kGoalStatus, encodeMessage(goal_status)));
 }
 
 // Both ends of a session between BaseLink and the emulated Pioneer: handshake, CONFIG, SIPs, motion.

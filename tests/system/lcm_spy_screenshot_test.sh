@@ -2,7 +2,8 @@
 # lcm-spy, with poleguard's types, under Xvfb, and the viewer (headless, PNG snapshots) watching a live run: the simulator (real time, the
 # robot's side of P2OS), base_driver, the detector, the controller, poleguard_teleop (its keys on a
 # pipe: requests at rest) and GROUND_PLANE from a log, on a private bus. Writes the screenshot to
-# OUT_PNG and checks that lcm-spy found all 12 types, that all 10 channels were live while it
+# OUT_PNG and checks that lcm-spy found all 14 types (GOAL and GOAL_STATUS are not live: no
+# controller in goal mode), that all 10 channels were live while it
 # watched, and that the picture is a window, not a blank screen.
 #   lcm_spy_screenshot_test.sh BUILD_DIR FIXTURES OUT_PNG
 set -euo pipefail
@@ -52,7 +53,7 @@ grep -q "viewer: a window" "$work/viewer_window.log" || fail "the viewer did not
 window_colours=$(pngtopnm "$(dirname "$out_png")/viewer_window.png" | ppmhist -noheader | wc -l)
 [ "$window_colours" -gt 20 ] || fail "the viewer's window shows $window_colours colours: nothing drawn"
 cat "$work/spy.log" "$work/viewer.log"
-grep -q "Found 12 LCM types" "$work/spy.log" || fail "lcm-spy did not find poleguard's 12 types (10 channels', auth_tag_t and sonar_reading_t)"
+grep -q "Found 14 LCM types" "$work/spy.log" || fail "lcm-spy did not find poleguard's 14 types (12 channels', auth_tag_t and sonar_reading_t)"
 # Every message on the bus while lcm-spy watched, decoded by lcm-spy's own type lookup and our jar:
 # every channel live, none with an undecodable message.
 javac -d "$work/java" -cp /usr/share/java/lcm.jar "$root/tests/SpyDecodes.java"
@@ -72,4 +73,4 @@ size=$(pnmfile "$work/snapshot.pnm" | grep -o '[0-9]* by [0-9]*')
 centre=$(pamcut -left 1376 -top 240 -width 1 -height 1 "$work/snapshot.pnm" | pnmtoplainpnm | tail -n 1 | xargs)
 [ "$centre" = "255 255 255" ] || fail "the map panel's centre is '$centre', not the robot (white)"
 cp "${snapshots[-1]}" "$(dirname "$out_png")/viewer.png"
-echo "lcm-spy screenshot: $out_png ($colours colours), 12 types, 10 live channels; viewer: ${#snapshots[@]} snapshots"
+echo "lcm-spy screenshot: $out_png ($colours colours), 14 types, 10 live channels; viewer: ${#snapshots[@]} snapshots"
