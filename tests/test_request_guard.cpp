@@ -116,6 +116,11 @@ TEST(RequestGuard, SomethingSmallAheadIsGoneAroundOnTheSideAwayFromIt) {
   EXPECT_GE(c.angular_radps, -1.0);
   EXPECT_GT(c.linear_mps, 0.0);
   EXPECT_GE(clearanceAlong(m.map, {}, c.linear_mps, c.angular_radps, 0.05, 2.5).distance_m, GuardZones{}.slowdown_m);
+  // Already turned 0.6 rad (34 deg) right of the request by going around: no farther right; left,
+  // toward the thing, is not clear of the slowdown zone either: it slows.
+  const VelocityCommand budget_spent =
+      guardRequest(0.2, 0.0, m.view(), GuardZones{}, m.params.motion_check, -0.6).command;
+  EXPECT_GE(budget_spent.angular_radps, 0.0) << budget_spent.detail;
   // With no steering allowed it slows instead.
   GuardZones straight;
   straight.steer_max_radps = 0.0;
@@ -124,7 +129,20 @@ TEST(RequestGuard, SomethingSmallAheadIsGoneAroundOnTheSideAwayFromIt) {
   EXPECT_EQ(slowed.angular_radps, 0.0);
 }
 
-TEST(RequestGuard, BlindForwardStopsButBackingIntoDrivenSpaceIsAllowed) {
+TEST(RequestGuard, ClearAgainItTurnsBackTowardTheRequestsHeading) {
+  // Nothing near: 0.3 rad right of the request's heading after going around, it turns left at
+  // 0.3 rad/s (heading_back_per_s 1.0 a radian off); within 0.05 rad it goes as asked.
+  const Mapped m(floorWith({}));
+  const VelocityCommand back = guardRequest(0.2, 0.0, m.view(), GuardZones{}, m.params.motion_check, -0.3).command;
+  EXPECT_EQ(back.reason, CommandReason::kGuardAround) << back.detail;
+  EXPECT_NEAR(back.angular_radps, 0.3, 1e-9);
+  EXPECT_NE(back.detail.find("back toward the request's heading"), std::string::npos) << back.detail;
+  const VelocityCommand on = guardRequest(0.2, 0.0, m.view(), GuardZones{}, m.params.motion_check, -0.04).command;
+  EXPECT_EQ(on.reason, CommandReason::kRequested);
+  EXPECT_EQ(on.angular_radps, 0.0);
+}
+
+TEST(RequestGuard, BlindForwardStopsAndBackingGoesOnlyThroughDrivenSpace) {
   Mapped m(wallAtRow(10));
   VelocityCommand c = guardRequest(0.2, 0.0, m.view(true), GuardZones{}, m.params.motion_check).command;
   EXPECT_EQ(c.reason, CommandReason::kGuardStop);
