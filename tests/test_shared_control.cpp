@@ -114,5 +114,16 @@ TEST(OperatorScript, StepsInOrderThenNothingAndMistakesNamed) {
   EXPECT_NE(failure("hold_s: 0\nsteps:\n  - {until_s: 2}\n").find("hold_s"), std::string::npos);
 }
 
+TEST(OperatorScript, EveryShippedScriptLoads) {
+  int loaded = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(POLEGUARD_SOURCE_DIR) / "worlds/operator")) {
+    SCOPED_TRACE(e.path().string());
+    const OperatorScript s = loadOperatorScript(e.path().string());
+    EXPECT_TRUE(s.goal || !s.steps.empty());
+    ++loaded;
+  }
+  EXPECT_EQ(loaded, 6);  // two straight requests, four goals
+}
+
 }  // namespace
 }  // namespace poleguard

@@ -435,7 +435,7 @@ TEST(Worlds, EveryShippedWorldLoadsAndUnknownKeysAreNamed) {
     EXPECT_GT(sim.truth().clearance_m, 0.2) << "the robot starts clear";
     ++loaded;
   }
-  EXPECT_EQ(loaded, 6);
+  EXPECT_EQ(loaded, 10);  // the paper's four, the glossy hallway, the platform edge, guard mode's four
   // Drops: each key's mistake named.
   for (const auto& [yaml, named] : std::vector<std::pair<std::string, std::string>>{
            {"openings:\n  - {min: [1, 1], max: [0, 2]}\n", "openings[0].max"},
