@@ -7,7 +7,8 @@
 # scenarios (5x slower here) a representative subset runs: each world once, the normal and the
 # high-speed profile each twice, the ablations, bad input and determinism; not the message-loss
 # repeats, the sweep sample or the sweep's resume (a shell runner over scenario runs), which only run
-# more of the same code (the plain pass runs them all).
+# more of the same code (the plain pass runs them all). Guard mode's scenarios: each world at the
+# normal profile, the person and the wall at high_speed too; goal mode's named goals, not its sample.
 #   scripts/run_sanitized_tests.sh [ctest arguments]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -31,7 +32,7 @@ export LSAN_OPTIONS="suppressions=$root/scripts/sanitizer_suppressions.txt:print
 # pass checks them as stated.
 export POLEGUARD_TIMING_SLACK=2
 status=0
-skip='^fuzz\.|^scenario\.lose_|^scenario\.sample\.|^system\.sweep_resumes_to_the_same_summary$|^scenario\.(open_room\.high_speed|hanging_cables\.normal|bridges\.high_speed|specular_table\.normal|platform_edge\.normal)$'
+skip='^fuzz\.|^scenario\.lose_|^scenario\.sample\.|^scenario\.goal\.sample\.|^scenario\.guard\.(guard_clear|guard_corridor|specular_table)\.high_speed$|^system\.sweep_resumes_to_the_same_summary$|^scenario\.(open_room\.high_speed|hanging_cables\.normal|bridges\.high_speed|specular_table\.normal|platform_edge\.normal)$'
 (cd "$build_dir" && ctest --output-on-failure -j"$(nproc)" -E "$skip" "$@") || status=$?
 if compgen -G "$reports/*" >/dev/null; then
   echo "FAILED: sanitizer reports:"
