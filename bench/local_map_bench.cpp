@@ -12,7 +12,9 @@
 #include "median_collector.hpp"
 #include "poleguard/controller/controller_views.hpp"
 #include "poleguard/controller/local_map.hpp"
+#include "poleguard/controller/goal_planner.hpp"
 #include "poleguard/controller/motion_check.hpp"
+#include "poleguard/controller/request_guard.hpp"
 
 namespace {
 using namespace poleguard;
@@ -104,6 +106,25 @@ void BM_EveryCandidateRefused(benchmark::State& state) {
 }
 BENCHMARK(BM_EveryCandidateRefused)->Unit(benchmark::kMicrosecond)->Repetitions(15)->ReportAggregatesOnly(true);
 
+// Guard and goal mode's work a frame (issue 17): the guard on a request at 0.8 m/s toward the room's
+// posts (the zones' arc and the around arcs it tries, then the motion check), and the goal planner's
+// way across the map to a goal 4 m off beyond the room's wall (the whole window searched).
+void BM_GuardRequest(benchmark::State& state) {
+  LocalMap map(LocalMapParams{}, Footprint{});
+  map.update(roomGrid(), {}, false);
+  const GuardView view{map, {}, 0.0, 0.0, false};
+  for (auto _ : state)
+    benchmark::DoNotOptimize(guardRequest(0.8, 0.2, view, GuardZones{}, MotionCheckParams{}).command.linear_mps);
+}
+BENCHMARK(BM_GuardRequest)->Unit(benchmark::kMicrosecond)->Repetitions(15)->ReportAggregatesOnly(true);
+
+void BM_GoalPlan(benchmark::State& state) {
+  LocalMap map(LocalMapParams{}, Footprint{});
+  map.update(roomGrid(), {}, false);
+  for (auto _ : state) benchmark::DoNotOptimize(planToGoal(map, {}, 4.0, 0.5, GoalParams{})->length_m);
+}
+BENCHMARK(BM_GoalPlan)->Unit(benchmark::kMicrosecond)->Repetitions(15)->ReportAggregatesOnly(true);
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -116,5 +137,15 @@ int main(int argc, char** argv) {
   const double update_us = reporter.median["BM_LocalMapUpdate"];
   const bool met = update_us > 0.0 && update_us <= 1000.0;
   std::printf("local map update %.1f us a frame; target <= 1000 us on one core: %s\n", update_us, met ? "met" : "MISSED");
-  return check && !met ? 1 : 0;
+  // Guard and goal mode's own work a frame, beside the map's: within a tenth and a sixth of the
+  // controller's 33 ms frame (filtered out, a benchmark that did not run is not judged).
+  bool modes_met = true;
+  for (const auto& [name, target_us] : {std::pair{"BM_GuardRequest", 3000.0}, std::pair{"BM_GoalPlan", 5000.0}}) {
+    if (!reporter.median.count(name)) continue;
+    const double us = reporter.median[name];
+    const bool ok = us > 0.0 && us <= target_us;
+    modes_met &= ok;
+    std::printf("%s %.1f us a frame; target <= %.0f us on one core: %s\n", name, us, target_us, ok ? "met" : "MISSED");
+  }
+  return check && !(met && modes_met) ? 1 : 0;
 }

@@ -81,7 +81,9 @@ std::optional<GoalPath> planToGoal(const LocalMap& map, const Pose2& from, doubl
   const long gi = w.rowOf(gx), gj = w.colOf(gy);
   const bool goal_inside = w.inside(gi, gj);
   // The robot's own footprint may stand in closed cells (beside a wall): it may leave them, not enter more.
-  const double footprint_r = map.footprint().cornerRadiusM();
+  const double footprint_r2 = std::pow(map.footprint().cornerRadiusM(), 2);
+  const double goal_r2 = std::pow(p.inflate_m + w.res, 2), unknown_r2 = std::pow(p.unknown_closed_within_m, 2);
+  auto squared = [](double dx, double dy) { return dx * dx + dy * dy; };
   while (!open.empty()) {
     const auto [c, k] = open.top();
     open.pop();
@@ -92,16 +94,17 @@ std::optional<GoalPath> planToGoal(const LocalMap& map, const Pose2& from, doubl
       for (int dj = -1; dj <= 1; ++dj) {
         if ((di == 0 && dj == 0) || !w.inside(i + di, j + dj)) continue;
         const auto m = static_cast<std::int32_t>((i + di) * w.n + (j + dj));
-        const bool near_start = std::hypot(w.x(i + di) - from.x, w.y(j + dj) - from.y) <= footprint_r;
+        const double mx = w.x(i + di), my = w.y(j + dj);
+        const double from_start2 = squared(mx - from.x, my - from.y);
+        const bool near_start = from_start2 <= footprint_r2;
         // Near the goal the centre may come as near as the footprint's half width and the margin:
         // a goal beside a wall or a desk is reached, not refused.
-        const bool near_goal = std::hypot(w.x(i + di) - gx, w.y(j + dj) - gy) <= p.inflate_m + w.res;
-        if (clearance[m] < (near_goal ? p.goal_inflate_m : p.inflate_m) && !near_start) continue;
+        if (clearance[m] < p.inflate_m && !near_start &&
+            !(clearance[m] >= p.goal_inflate_m && squared(mx - gx, my - gy) <= goal_r2))
+          continue;
         // Unseen floor near the robot is not to be driven into: the guard keeps out of it, and the
         // camera sees no floor nearer than about 0.6 m; farther on it will be seen on the way.
-        if (map.cells()[m] == MapCell::kUnknown && !near_start &&
-            std::hypot(w.x(i + di) - from.x, w.y(j + dj) - from.y) < p.unknown_closed_within_m)
-          continue;
+        if (map.cells()[m] == MapCell::kUnknown && !near_start && from_start2 < unknown_r2) continue;
         const double step = (di != 0 && dj != 0 ? M_SQRT2 : 1.0) * w.res;
         double weight = map.cells()[m] == MapCell::kUnknown ? p.unknown_cost : 1.0;
         // Nearer than keep_off_m to something held: dearer, the nearer the dearer.
