@@ -7,7 +7,7 @@
 #   scripts/run_goal_sweep.sh --family clutter,office --seeds 2000-2009 --profile normal [--duration-s 60]
 #       [--jobs N] --out DIR
 # A run passes when it touched nothing and the goal was reached, or said blocked with a reason; the
-# script exits 1 unless every run passed.
+# script exits 1 unless every run passed (a world with no such place for a goal is not run).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${POLEGUARD_BUILD_DIR:-$root/build}
@@ -55,6 +55,9 @@ for f in "${fams[@]}"; do for s in $(seq "${seeds%-*}" "${seeds#*-}"); do for p 
 echo "family,seed,profile,way_m,collisions,goal,after_s,why" > "$out/goals.csv"
 cat "$out"/*/row.csv | sort >> "$out/goals.csv"
 # Exits 1 when a run touched something, or ended with its goal neither reached nor said blocked.
-awk -F, 'NR > 1 { n++; c += ($5 != 0); r += ($6 == "reached"); b += ($6 == "blocked") }
-  END { printf "goal sweep: %d runs, %d with contact, %d reached, %d blocked (said why), %d neither\n", n, c, r, b, n - r - b;
+# A world with no place for a goal (a dense room) is counted apart, not run.
+awk -F, 'NR > 1 && $6 == "no goal" { none++; next }
+  NR > 1 { n++; c += ($5 + 0 > 0 || $5 == "?"); r += ($6 == "reached"); b += ($6 == "blocked") }
+  END { printf "goal sweep: %d runs, %d with contact, %d reached, %d blocked (said why), %d neither; %d worlds without a goal\n",
+               n, c, r, b, n - r - b, none;
         exit (c > 0 || n - r - b > 0) ? 1 : 0 }' "$out/goals.csv"
