@@ -44,3 +44,6 @@ target_link_libraries(poleguard_sweep_report PRIVATE CLI11::CLI11)
 
 add_executable(poleguard_pick_goal pick_goal.cpp)
 target_link_libraries(poleguard_pick_goal PRIVATE poleguard::simulator_io CLI11::CLI11)
+
+add_executable(poleguard_send_goal send_goal.cpp)
+target_link_libraries(poleguard_send_goal PRIVATE poleguard::process_shell poleguard::message_auth poleguard::lcmtypes CLI11::CLI11)
