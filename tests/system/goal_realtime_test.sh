@@ -10,11 +10,7 @@ source "$(dirname "$0")/lib.sh"
 build=$1
 root=$(cd "$(dirname "$0")/../.." && pwd)
 write_stack_launch "$build" "$root/worlds/guard_clear.yaml" 8121 1.0 "SIM_TRUTH|VELOCITY_COMMAND|GOAL|GOAL_STATUS"
-sed -i 's|poleguard_controller\]|poleguard_controller, --mode, goal]|' "$work/launch.yaml"
-grep -q -- "--mode, goal" "$work/launch.yaml" || fail "could not put the controller in goal mode"
-"$build/launch/poleguard_launch" "$work/launch.yaml" > "$work/launch.log" 2>&1 &
-launch_pid=$!
-wait_for_launch_line "controller started" || fail "the controller did not start"
+launch_controller_in_mode goal
 sleep 4
 status=0
 "$build/tools/poleguard_send_goal" --x 2.0 --y 0.5 --wait 40 > "$work/goal.log" 2>&1 || status=$?

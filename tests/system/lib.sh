@@ -56,6 +56,16 @@ processes:
   - {name: controller, command: [$build/controller/poleguard_controller]}
 YAML
 }
+# launch_controller_in_mode MODE: the controller of $work/launch.yaml (write_stack_launch's) in MODE
+# (guard, goal); then poleguard_launch started on it, in the background ($launch_pid), and waited for
+# until the controller has started.
+launch_controller_in_mode() {
+  sed -i "s|poleguard_controller\]|poleguard_controller, --mode, $1]|" "$work/launch.yaml"
+  grep -q -- "--mode, $1" "$work/launch.yaml" || fail "could not put the controller in $1 mode"
+  "$build/launch/poleguard_launch" "$work/launch.yaml" > "$work/launch.log" 2>&1 &
+  launch_pid=$!
+  wait_for_launch_line "controller started" || fail "the controller did not start"
+}
 # pid_of NAME: the pid poleguard_launch last reported for NAME in $work/launch.log.
 pid_of() { grep -o "$1 started (pid [0-9]*" "$work/launch.log" | tail -n 1 | grep -o '[0-9]*$'; }
 # Waits (up to 60 s) until poleguard_launch's log holds a line matching the pattern; false if never.

@@ -14,11 +14,7 @@ source "$(dirname "$0")/lib.sh"
 build=$1
 root=$(cd "$(dirname "$0")/../.." && pwd)
 write_stack_launch "$build" "$root/worlds/guard_wall.yaml" 8119 1.0 "SIM_TRUTH|VELOCITY_COMMAND|VELOCITY_REQUEST"
-sed -i 's|poleguard_controller\]|poleguard_controller, --mode, guard]|' "$work/launch.yaml"
-grep -q -- "--mode, guard" "$work/launch.yaml" || fail "could not put the controller in guard mode"
-"$build/launch/poleguard_launch" "$work/launch.yaml" > "$work/launch.log" 2>&1 &
-launch_pid=$!
-wait_for_launch_line "controller started" || fail "the controller did not start"
+launch_controller_in_mode guard
 sleep 4
 asked_from=$(date +%s%6N)
 # Keys on a pipe that this script holds open: teleop reads them as a terminal's.
