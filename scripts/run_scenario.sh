@@ -12,6 +12,9 @@
 # likewise to the detector's. POLEGUARD_LOG_LOCAL_MAP=1 records LOCAL_MAP (about 25 KB a frame) and BASE_STATE too.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+for arg in "$@"; do
+  case "$arg" in -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
+done
 source "$root/scripts/private_bus.sh" "$@"
 build=${POLEGUARD_BUILD_DIR:-$root/build}
 
@@ -47,8 +50,17 @@ done
 name=$(basename "${world%.yaml}" | tr ':' '_')
 [ -n "$out" ] || out=$root/out/scenario/$name-$profile-seed$seed
 out=$(realpath -m "$out")
+# DIR is emptied first, but only if it is new, empty, or a scenario run's (its marker, or the
+# calibration log and recording that every run leaves): a user's folder is never deleted.
+if [ -d "$out" ] && [ -n "$(ls -A "$out")" ] && [ ! -e "$out/.poleguard_scenario" ] &&
+   ! { [ -e "$out/calibration.log" ] && [ -e "$out/run.lcmlog" ]; }; then
+  echo "run_scenario.sh: --out $out holds files that are not a scenario run's; give a new or empty folder" >&2
+  exit 2
+fi
+[ ! -e "$out" ] || [ -d "$out" ] || { echo "run_scenario.sh: --out $out is a file, not a folder" >&2; exit 2; }
 rm -rf "$out"
 mkdir -p "$out/snapshots"
+touch "$out/.poleguard_scenario"
 
 # The paper's system exactly, beside the shipped one (the sweep's baseline): the detector's grid of
 # 12.5 cm and a pole from every invalid pixel; the box as wide as the robot, v = c1 d, no minimum turn,

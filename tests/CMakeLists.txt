@@ -320,6 +320,8 @@ foreach(goal_run "clutter_2001 reached 40" "office_2001 reached 45" "random_2002
             --require-no-collisions --require-goal ${expect} --goal-within-s ${within})
   set_tests_properties(scenario.goal.${world}.normal PROPERTIES TIMEOUT 300 ENVIRONMENT POLEGUARD_BUILD_DIR=${CMAKE_BINARY_DIR})
 endforeach()
+add_test(NAME system.scenario_out_keeps_a_users_folder COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/scenario_out_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(system.scenario_out_keeps_a_users_folder PROPERTIES TIMEOUT 120)
 add_test(NAME system.goal_reached_in_real_time COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/goal_realtime_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(system.goal_reached_in_real_time PROPERTIES TIMEOUT 120)
 add_test(NAME system.teleop_dies_the_robot_stops COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/teleop_dies_test.sh ${CMAKE_BINARY_DIR})
