@@ -273,7 +273,7 @@ TEST(GoalPlanner, UnseenFloorNearTheRobotIsClosedAndFarOnOnlyDearer) {
   EXPECT_LT(direct->length_m, path->length_m);
 }
 
-TEST(GoalPlanner, WalledInThereIsNoWay) {
+TEST(GoalPlanner, WalledInTheWayEndsAtTheReachableCellNearestTheGoal) {
   ControllerParams params;
   LocalMap map(params.local_map, footprintOf(params.near_memory));
   // Obstacles all round at 0.6 m: the start disc inside, nothing else seen.

@@ -177,19 +177,25 @@ VelocityCommand Controller::followRequest(const GridView& grid, const GuardView&
   }
   following_ = request ? request->source : "";
   followed_w_ = request ? request->angular_radps : 0.0;
-  if (!request) {
-    limiter_.stopNow(now_us);
-    VelocityCommand rest;
-    rest.reason = CommandReason::kStop;
-    rest.detail = "no request in force";
-    rest.utime = grid.utime;
-    rest.seq = grid.seq;
-    return rest;
-  }
+  if (!request) return restNow("no request in force", grid.utime, grid.seq, now_us);
   VelocityCommand safe = lookAgainOr(
       guardRequest(request->linear_mps, request->angular_radps, view, params_.guard, params_.motion_check, around_offset_rad_),
       *request, view, now_us);
   addDetail(safe, "request of " + request->source);
+  return limitedGuarded(std::move(safe), grid, now_us);
+}
+
+VelocityCommand Controller::restNow(const std::string& why, std::int64_t utime, std::int64_t seq, std::int64_t now_us) {
+  limiter_.stopNow(now_us);
+  VelocityCommand rest;
+  rest.reason = CommandReason::kStop;
+  rest.detail = why;
+  rest.utime = utime;
+  rest.seq = seq;
+  return rest;
+}
+
+VelocityCommand Controller::limitedGuarded(VelocityCommand safe, const GridView& grid, std::int64_t now_us) {
   safe.utime = grid.utime;
   safe.seq = grid.seq;
   if (safe.reason == CommandReason::kGuardStop && safe.still()) {
@@ -243,15 +249,8 @@ VelocityCommand Controller::lookAgainOr(GuardedRequest guarded, const MotionRequ
 std::optional<VelocityCommand> Controller::stopIfRequestLapsed(std::int64_t now_us) {
   if (params_.mode != ControlMode::kGuard || (limiter_.linear() == 0.0 && limiter_.angular() == 0.0)) return std::nullopt;
   if (arbiter_.inForce(now_us)) return std::nullopt;
-  limiter_.stopNow(now_us);
-  VelocityCommand rest;
-  rest.reason = CommandReason::kStop;
-  rest.detail = "the request lapsed (its source stopped sending)";
-  if (const auto& grid = inputs_.latestGrid()) {
-    rest.utime = grid->utime;
-    rest.seq = grid->seq;
-  }
-  return rest;
+  const auto& grid = inputs_.latestGrid();
+  return restNow("the request lapsed (its source stopped sending)", grid ? grid->utime : 0, grid ? grid->seq : 0, now_us);
 }
 
 GridView Controller::rememberedForLaw(const GridView& grid) const {

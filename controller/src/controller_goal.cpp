@@ -1,7 +1,9 @@
 // Goal mode (issue 17): the controller's way to a goal, its status, and when it is blocked.
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <limits>
+#include <vector>
 
 #include "poleguard/controller/controller.hpp"
 
@@ -45,35 +47,34 @@ std::optional<GuardedRequest> Controller::admissibleTowardTarget(const GuardView
     return std::hypot(wish.target_x - at.x, wish.target_y - at.y) + 0.2 * std::abs(off);
   };
   const double now_gap = gap(pose_);
-  std::optional<GuardedRequest> best;
-  double best_gap = now_gap - 0.02;  // at least 2 cm better than standing still
+  // Nearest the way's point first (a stable sort: of equals, the faster, then the more right-turning),
+  // and the guard asked only until one can be had as it is.
+  struct Motion1s {
+    double v, w, gap;
+  };
+  std::vector<Motion1s> motions;
   for (double share : {1.0, 0.6, 0.3, 0.0})
     for (double w = -turn; w <= turn + 1e-9; w += turn / 4) {
       const double v = top * share;
       if (v == 0.0 && w == 0.0) continue;
       const double after = gap(compose(pose_, arcMotion(v, w, 1.0)));
-      if (after >= best_gap) continue;
-      GuardedRequest c = guardRequest(v, w, view, params_.guard, params_.motion_check, 0.0);
-      if (c.command.still() || c.command.linear_mps < v - 1e-9 || c.command.angular_radps != w) continue;
-      addDetail(c.command, "goal: the way's wish cannot be had, the nearest of what can");
-      best_gap = after;
-      best = std::move(c);
+      if (after < now_gap - 0.02) motions.push_back({v, w, after});  // at least 2 cm better than standing still
     }
-  return best;
+  std::stable_sort(motions.begin(), motions.end(), [](const Motion1s& a, const Motion1s& b) { return a.gap < b.gap; });
+  for (const Motion1s& m : motions) {
+    GuardedRequest c = guardRequest(m.v, m.w, view, params_.guard, params_.motion_check, 0.0);
+    if (c.command.still() || c.command.linear_mps < m.v - 1e-9 || c.command.angular_radps != m.w) continue;
+    addDetail(c.command, "goal: the way's wish cannot be had, the nearest of what can");
+    return c;
+  }
+  return std::nullopt;
 }
 
 VelocityCommand Controller::followGoal(const GridView& grid, const GuardView& view, std::int64_t now_us) {
   GoalStatus& s = goal_status_;
   const GoalParams& p = params_.goal;
-  auto rest = [&](const std::string& why) {
-    limiter_.stopNow(now_us);
-    VelocityCommand c;
-    c.reason = CommandReason::kStop;
-    c.detail = why;
-    c.utime = grid.utime;
-    c.seq = grid.seq;
-    return c;
-  };
+  auto rest = [&](const std::string& why) { return restNow(why, grid.utime, grid.seq, now_us); };
+
   if (s.state == GoalStatus::State::kNone) return rest("no goal");
   if (s.state == GoalStatus::State::kReached) return rest("goal reached");
   if (s.state == GoalStatus::State::kBlocked) return rest("goal blocked: " + s.reason);
@@ -130,13 +131,7 @@ VelocityCommand Controller::followGoal(const GridView& grid, const GuardView& vi
   VelocityCommand safe = lookAgainOr(std::move(guarded), request, view, now_us);
   addDetail(safe, "goal " + metres(s.distance_m) + " away");
   s.reason = toString(safe.reason) + std::string(": ") + safe.detail;
-  safe.utime = grid.utime;
-  safe.seq = grid.seq;
-  if (safe.reason == CommandReason::kGuardStop && safe.still()) {
-    limiter_.stopNow(now_us);
-    return safe;
-  }
-  return limiter_.limit(std::move(safe), now_us);
+  return limitedGuarded(std::move(safe), grid, now_us);
 }
 
 }  // namespace poleguard

@@ -126,6 +126,10 @@ class Controller {
   // Goal mode's command: toward the goal by the planner, through the guard; rest when there is none,
   // it is reached or blocked.
   VelocityCommand followGoal(const GridView& grid, const GuardView& view, std::int64_t now_us);
+  // A zero command at once (not ramped), with its reason's detail and the frame it is of.
+  VelocityCommand restNow(const std::string& why, std::int64_t utime, std::int64_t seq, std::int64_t now_us);
+  // A guarded command of `grid`'s frame: a stop of the guard at once, anything else rate-limited.
+  VelocityCommand limitedGuarded(VelocityCommand safe, const GridView& grid, std::int64_t now_us);
   std::optional<GuardedRequest> admissibleTowardTarget(const GuardView& view, const GoalWish& wish) const;
   VelocityCommand lookAgainOr(GuardedRequest guarded, const MotionRequest& request, const GuardView& view,
                               std::int64_t now_us);
