@@ -32,6 +32,12 @@ add_library(poleguard::process_shell ALIAS poleguard_process_shell)
 target_include_directories(poleguard_process_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(poleguard_process_shell PUBLIC PkgConfig::LCM poleguard::lcmtypes PRIVATE spdlog::spdlog)
 
+# PROCESS_STATUS gathered into a table (the launcher's live table, poleguard_status): no LCM.
+add_library(poleguard_status_board src/status_board.cpp)
+add_library(poleguard::status_board ALIAS poleguard_status_board)
+target_include_directories(poleguard_status_board PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(poleguard_status_board PUBLIC poleguard::lcmtypes)
+
 # Reading lcm-logger files (tools and the tests' checks).
 add_library(poleguard_lcm_log src/lcm_log.cpp)
 add_library(poleguard::lcm_log ALIAS poleguard_lcm_log)

@@ -1,10 +1,11 @@
-# poleguard_launch: the stack on the robot (run from the project's root).
+# poleguard_launch: the stack on the robot (from any folder: the paths below are from root).
 #   build/launch/poleguard_launch config/launch_robot.yaml [--record]
 # Calibrate first, in a clear room: build/detector/poleguard_calibrate -o config/ground_plane.yaml
-log_dir: out/launch
+root: ..                            # the project's root, from this file's folder: programs, configs, worlds and log_dir are from here
+log_dir: out/launch                 # <log_dir>/<name>.log, and launch.log (its own)
 record:
   enabled: false
-  file: out/launch/bus.lcmlog
+  file: "${log_dir}/bus.lcmlog"    # a new file each start: bus-1.lcmlog, bus-2.lcmlog, ... if it is there
   channels: ".*"
 restart_delay_s: 1.0
 max_restarts: 5

@@ -1,13 +1,14 @@
 # poleguard_launch: the stack on the robot, the controller in goal mode: it drives to GOAL's point
 # (poleguard_send_goal here or on the desk host, a planner) through the same safety layer as guard
-# mode, says how it goes on GOAL_STATUS, and rests without a goal (run from the project's root).
+# mode, says how it goes on GOAL_STATUS, and rests without a goal (from any folder: the paths below are from root).
 #   build/launch/poleguard_launch config/launch_robot_goal.yaml [--record]
 #   build/tools/poleguard_send_goal --x 3 --y 1 --wait 60   # here, or on the desk host (README)
 # Calibrate first, in a clear room: build/detector/poleguard_calibrate -o config/ground_plane.yaml
-log_dir: out/launch
+root: ..                            # the project's root, from this file's folder: programs, configs, worlds and log_dir are from here
+log_dir: out/launch                 # <log_dir>/<name>.log, and launch.log (its own)
 record:
   enabled: false
-  file: out/launch/bus.lcmlog
+  file: "${log_dir}/bus.lcmlog"    # a new file each start: bus-1.lcmlog, bus-2.lcmlog, ... if it is there
   channels: ".*"
 restart_delay_s: 1.0
 max_restarts: 5

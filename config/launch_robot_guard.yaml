@@ -1,13 +1,14 @@
 # poleguard_launch: the stack on the robot, the controller in guard mode: it follows VELOCITY_REQUEST
 # (poleguard_teleop on the robot or on the desk host, a planner) through its safety layer, and holds
-# the robot at rest while nobody asks (run from the project's root).
+# the robot at rest while nobody asks (from any folder: the paths below are from root).
 #   build/launch/poleguard_launch config/launch_robot_guard.yaml [--record]
 #   build/teleop/poleguard_teleop [--joystick /dev/input/js0]     # here, or on the desk host (README)
 # Calibrate first, in a clear room: build/detector/poleguard_calibrate -o config/ground_plane.yaml
-log_dir: out/launch
+root: ..                            # the project's root, from this file's folder: programs, configs, worlds and log_dir are from here
+log_dir: out/launch                 # <log_dir>/<name>.log, and launch.log (its own)
 record:
   enabled: false
-  file: out/launch/bus.lcmlog
+  file: "${log_dir}/bus.lcmlog"    # a new file each start: bus-1.lcmlog, bus-2.lcmlog, ... if it is there
   channels: ".*"
 restart_delay_s: 1.0
 max_restarts: 5

@@ -1,14 +1,16 @@
 # poleguard_launch: the stack against the simulator in real time, the controller in guard mode: it
 # follows VELOCITY_REQUEST (poleguard_teleop, a planner, a script) through its safety layer, and
-# holds the robot at rest while nobody asks (run from the project's root).
+# holds the robot at rest while nobody asks (from any folder: the paths below are from root).
 #   build/launch/poleguard_launch config/launch_sim_guard.yaml [--record]
 #   build/teleop/poleguard_teleop                     # in another terminal: w a s d, space stops, q quits
-# The simulator is the robot's side of P2OS, so base_driver is in the loop as on the robot.
-log_dir: out/launch
+# The simulator is the robot's side of P2OS, so base_driver is in the loop as on the robot. Its DEPTH is
+# zstd-compressed, as sensor_driver's, and recorded: poleguard_logplayer replays it into a detector.
+root: ..                            # the project's root, from this file's folder: programs, configs, worlds and log_dir are from here
+log_dir: out/launch                 # <log_dir>/<name>.log, and launch.log (its own)
 record:
   enabled: false
-  file: out/launch/bus.lcmlog
-  channels: "SIM_TRUTH|VELOCITY_COMMAND|VELOCITY_REQUEST|OBSTACLE_GRID|DEPTH_VALIDITY|BASE_STATE|PROCESS_STATUS|GROUND_PLANE"
+  file: "${log_dir}/bus.lcmlog"    # a new file each start: bus-1.lcmlog, bus-2.lcmlog, ... if it is there
+  channels: "DEPTH|SIM_TRUTH|VELOCITY_COMMAND|VELOCITY_REQUEST|OBSTACLE_GRID|DEPTH_VALIDITY|BASE_STATE|PROCESS_STATUS|GROUND_PLANE"
 restart_delay_s: 1.0
 max_restarts: 5
 restart_window_s: 60.0
@@ -16,14 +18,14 @@ hang_timeout_s: 3.0
 stop_timeout_s: 3.0
 processes:
   - name: calibration
-    command: [build/simulator/poleguard_simulator, --world, worlds/open_room.yaml, --write-calibration, out/launch/plane.yaml]
+    command: [build/simulator/poleguard_simulator, --world, worlds/open_room.yaml, --write-calibration, "${log_dir}/plane.yaml"]
     once: true
   - name: simulator
-    command: [build/simulator/poleguard_simulator, --world, worlds/open_room.yaml, --mode, realtime, --duration-s, "0",
+    command: [build/simulator/poleguard_simulator, --world, worlds/open_room.yaml, --mode, realtime, --duration-s, "0", --compress-depth,
               --p2os-tcp, "127.0.0.1:8101"]
   - name: base_driver
     command: [build/base_driver/poleguard_base_driver, --tcp, "127.0.0.1:8101"]
   - name: detector
-    command: [build/detector/poleguard_detector, --plane, out/launch/plane.yaml]
+    command: [build/detector/poleguard_detector, --plane, "${log_dir}/plane.yaml"]
   - name: controller
     command: [build/controller/poleguard_controller, -c, config/controller.yaml, --mode, guard]

@@ -5,4 +5,4 @@ target_include_directories(poleguard_launch_core PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(poleguard_launch_core PUBLIC poleguard::common)
 
 add_executable(poleguard_launch src/launch_main.cpp src/supervisor.cpp)
-target_link_libraries(poleguard_launch PRIVATE poleguard::launch_core poleguard::process_shell CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(poleguard_launch PRIVATE poleguard::launch_core poleguard::status_board poleguard::process_shell CLI11::CLI11 spdlog::spdlog)

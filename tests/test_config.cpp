@@ -1,9 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <filesystem>
+#include <fstream>
+#include <set>
 
 #include "poleguard/common/depth_image.hpp"
 #include "poleguard/common/process_shell.hpp"
+#include "poleguard/common/status_board.hpp"
 #include "poleguard/launch/launch_config.hpp"
 #include "poleguard/simulator/simulator_config.hpp"
 
@@ -11,6 +15,7 @@
 #include "poleguard/controller/controller_config.hpp"
 #include "poleguard/detector/detector_config.hpp"
 #include "poleguard/sensor_driver/sensor_driver_core.hpp"
+#include "scratch_dir.hpp"
 
 namespace poleguard {
 namespace {
@@ -237,6 +242,99 @@ TEST(RestartPolicy, RestartsAfterTheDelayUntilItCrashesTooOften) {
   EXPECT_EQ(p.onExit(10'000'000), 11'000'000);
   EXPECT_EQ(p.onExit(20'000'000), -1);  // a fourth crash within 60 s
   EXPECT_EQ(p.onExit(61'000'000), 62'000'000);  // the first has aged out of the window
+}
+
+TEST(LaunchConfig, PathsAreFromTheRootAndTheRootFromTheLaunchFile) {
+  LaunchConfig c = loadLaunchConfig(ConfigReader::fromString(
+      "root: ..\nlog_dir: out/launch\nrecord: {file: \"${log_dir}/bus.lcmlog\"}\n"
+      "processes:\n  - {name: a, command: [build/a/prog, --plane, \"${log_dir}/plane.yaml\", -c, config/a.yaml]}\n"
+      "  - {name: b, command: [lcm-logger, x]}\n"));
+  resolveLaunchPaths(c, "/robot/poleguard/config");
+  EXPECT_EQ(c.root, "/robot/poleguard");
+  EXPECT_EQ(c.log_dir, "/robot/poleguard/out/launch");
+  EXPECT_EQ(c.record_file, "/robot/poleguard/out/launch/bus.lcmlog");
+  EXPECT_EQ(c.processes[0].command[0], "/robot/poleguard/build/a/prog");
+  EXPECT_EQ(c.processes[0].command[2], "/robot/poleguard/out/launch/plane.yaml");
+  EXPECT_EQ(c.processes[0].command[4], "config/a.yaml");  // an argument: the process runs in the root
+  EXPECT_EQ(c.processes[1].command[0], "lcm-logger");      // from PATH
+  LaunchConfig elsewhere = c;
+  resolveLaunchPaths(elsewhere, "/robot/poleguard/config", "/var/log/poleguard");
+  EXPECT_EQ(elsewhere.log_dir, "/var/log/poleguard");
+}
+
+TEST(LaunchConfig, MissingProgramsAndConfigsAreFoundBeforeAnythingStarts) {
+  ScratchDir dir("launch_problems");
+  std::ofstream(dir.file("good.yaml")) << "a: 1\n";
+  std::ofstream(dir.file("bad.yaml")) << "a: [1, 2\n";
+  std::ofstream(dir.file("not_executable")) << "#!/bin/sh\n";
+  LaunchConfig c = loadLaunchConfig(ConfigReader::fromString(
+      "log_dir: logs\nprocesses:\n"
+      "  - {name: first, once: true, command: [sh, -c, true, --write, out/plane.yaml]}\n"
+      "  - {name: fine, command: [sh, -c, good.yaml, \"${log_dir}/written_later.yaml\", out/plane.yaml]}\n"
+      "  - {name: missing, command: [build/nothing/here, -c, absent.yaml]}\n"
+      "  - {name: plain, command: [./not_executable, bad.yaml]}\n"
+      "  - {name: unknown, command: [no_such_program_anywhere]}\n"));
+  resolveLaunchPaths(c, dir.path);
+  const auto problems = launchProblems(c);
+  ASSERT_EQ(problems.size(), 5u);
+  EXPECT_NE(problems[0].find("missing: the program " + dir.file("build/nothing/here") + " does not exist"), std::string::npos);
+  EXPECT_NE(problems[1].find("missing: " + dir.file("absent.yaml") + " does not exist"), std::string::npos);
+  EXPECT_NE(problems[2].find("plain: the program " + dir.file("not_executable") + " is not executable"), std::string::npos);
+  EXPECT_NE(problems[3].find("plain: " + dir.file("bad.yaml") + " is not YAML"), std::string::npos);
+  EXPECT_EQ(problems[4], "unknown: the program no_such_program_anywhere is not in PATH");
+}
+
+TEST(LaunchConfig, ARefusalBeforeTheFirstReportIsNotACrash) {
+  auto exited = [](int code) { return code << 8; };  // as waitpid gives an exit
+  EXPECT_EQ(classifyEnd(exited(0), false), ProcessEnd::clean);
+  EXPECT_EQ(classifyEnd(exited(2), false), ProcessEnd::refused);    // exitCodeOf: a bad config
+  EXPECT_EQ(classifyEnd(exited(105), false), ProcessEnd::refused);  // CLI11: a bad flag value
+  EXPECT_EQ(classifyEnd(exited(127), false), ProcessEnd::refused);  // cannot run
+  EXPECT_EQ(classifyEnd(exited(2), true), ProcessEnd::crashed);     // it ran, then failed: a restart may help
+  EXPECT_EQ(classifyEnd(exited(1), false), ProcessEnd::crashed);
+  EXPECT_EQ(classifyEnd(SIGSEGV, false), ProcessEnd::crashed);      // killed by a signal
+}
+
+TEST(LaunchConfig, ARecordingNeverOverwritesOne) {
+  std::set<std::string> there{"/r/bus.lcmlog", "/r/bus-1.lcmlog"};
+  auto exists = [&](const std::string& p) { return there.count(p) > 0; };
+  EXPECT_EQ(freshRecordingPath("/r/new.lcmlog", exists), "/r/new.lcmlog");
+  EXPECT_EQ(freshRecordingPath("/r/bus.lcmlog", exists), "/r/bus-2.lcmlog");
+}
+
+TEST(LaunchConfig, TheLastLinesOfALog) {
+  ScratchDir dir("log_end");
+  std::ofstream(dir.file("a.log")) << "one\ntwo\nthree\nfour\n";
+  EXPECT_EQ(lastLinesOf(dir.file("a.log"), 2), (std::vector<std::string>{"three", "four"}));
+  EXPECT_EQ(lastLinesOf(dir.file("a.log"), 9).size(), 4u);
+  EXPECT_TRUE(lastLinesOf(dir.file("none.log"), 3).empty());
+}
+
+TEST(StatusBoard, RatesFromTheSendersClockAndATableOfThem) {
+  StatusBoard board;
+  process_status_t s{};
+  s.name = "detector";
+  s.state = "running";
+  s.utime = 10'000'000;
+  s.received = 100;
+  s.published = 50;
+  board.update(s, 1'000'000);
+  EXPECT_EQ(board.find("detector")->received_hz, 0.0);  // one report: no rate yet
+  s.utime = 12'000'000;
+  s.received = 160;
+  s.published = 110;
+  s.rejected = 3;
+  board.update(s, 3'000'000);
+  EXPECT_DOUBLE_EQ(board.find("detector")->received_hz, 30.0);
+  EXPECT_DOUBLE_EQ(board.find("detector")->published_hz, 30.0);
+  s.utime = 13'000'000;
+  s.received = 5;  // restarted: counts from zero, no rate
+  board.update(s, 4'000'000);
+  EXPECT_EQ(board.find("detector")->received_hz, 0.0);
+  EXPECT_EQ(board.cells("detector", 4'500'000),
+            (std::vector<std::string>{"running", "0.5 s ago", "0.0", "0.0", "0", "3", "0"}));
+  EXPECT_EQ(board.cells("controller", 0), std::vector<std::string>(statusColumns().size(), "-"));
+  EXPECT_EQ(formatTable({"A", "BB"}, {{"long cell", "x"}, {"y", ""}}), "A          BB\nlong cell  x\ny\n");
 }
 
 }  // namespace

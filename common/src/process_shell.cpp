@@ -56,16 +56,24 @@ volatile std::sig_atomic_t g_stop_requested = 0;
 extern "C" void onStopSignal(int) { g_stop_requested = 1; }
 }  // namespace
 
-void installStopSignalHandlers() {
+void installStopSignalHandlers(bool stop_on_sigpipe) {
   struct sigaction action {};
   action.sa_handler = onStopSignal;
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
-  signal(SIGPIPE, SIG_IGN);
+  sigaction(SIGHUP, &action, nullptr);
+  if (stop_on_sigpipe) sigaction(SIGPIPE, &action, nullptr);
+  else signal(SIGPIPE, SIG_IGN);
 }
 
 bool stopRequested() { return g_stop_requested != 0; }
+
+bool stopSignalHandlersInstalled() {
+  struct sigaction current {};
+  sigaction(SIGHUP, nullptr, &current);
+  return current.sa_handler == onStopSignal;
+}
 
 StatusReporter::StatusReporter(Bus& bus, std::string process_name, std::int64_t period_us)
     : bus_(bus), name_(std::move(process_name)), period_us_(period_us) {}
@@ -88,7 +96,7 @@ bool StatusReporter::update(std::int64_t now_us, const std::string& state, const
 }
 
 int runProcess(const std::string& name, ProcessNode& node, Bus& bus, double status_period_s) {
-  installStopSignalHandlers();
+  if (!stopSignalHandlersInstalled()) installStopSignalHandlers();
   node.attach(bus);
   StatusReporter status(bus, name, static_cast<std::int64_t>(status_period_s * 1e6));
   while (!stopRequested() && !node.done()) {

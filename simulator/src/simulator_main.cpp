@@ -37,6 +37,7 @@ void addRunOptions(CLI::App& app, SimulatorRun& run, std::string& mode) {
 int main(int argc, char** argv) {
   CLI::App app{"poleguard simulator: a robot, a Kinect v1 and a world, on LCM"};
   std::string world_spec, config_path, lcm_url, mode = "lockstep", calibration_path, key_file;
+  bool compress_depth = false;
   SimulatorRun run;
   app.add_option("-w,--world", world_spec, "world file (worlds/*.yaml) or random:SEED")->required();
   app.add_option("-c,--config", config_path, "simulator YAML config")->check(CLI::ExistingFile);
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
                  "calibrate on the clear floor at the start pose, write this plane file and exit");
   app.add_option("--key-file", key_file,
                  "bus key commands must be signed with (default $POLEGUARD_KEY_FILE, else ~/.config/poleguard/bus.key)");
+  app.add_flag("--compress-depth", compress_depth, "zstd on DEPTH, as sensor_driver does (the config's compress_depth)");
   addRunOptions(app, run, mode);
   CLI11_PARSE(app, argc, argv);
   return exitCodeOf([&] {
@@ -52,6 +54,7 @@ int main(int argc, char** argv) {
         loadSimulatorConfig(config_path.empty() ? ConfigReader::fromString("{}") : ConfigReader::fromFile(config_path));
     if (!lcm_url.empty()) config.lcm_url = lcm_url;
     if (!key_file.empty()) config.auth.key_file = key_file;
+    if (compress_depth) config.compress_depth = true;
     const World world = loadWorld(world_spec);
     if (!calibration_path.empty()) return writeStartCalibration(world, config, run.seed, calibration_path);
     run.lockstep = mode == "lockstep";

@@ -22,9 +22,12 @@ std::int64_t steadyClockMicros();
 // back, so that a frame's buffers are not mapped in afresh (page faults) every frame.
 void keepFreedMemoryForFrames();
 
-// SIGINT and SIGTERM set a flag that stopRequested() reads. SIGPIPE is ignored: a peer that
-// vanishes mid-write makes the write fail (EPIPE) instead of killing the process.
-void installStopSignalHandlers();
+// SIGINT, SIGTERM and SIGHUP (the terminal or ssh session gone) set a flag that stopRequested()
+// reads. SIGPIPE is ignored: a peer that vanishes mid-write makes the write fail (EPIPE) instead of
+// killing the process; or, `stop_on_sigpipe`, it stops the process as Ctrl-C does (the launcher, whose
+// output piped into `head` is gone). runProcess installs them unless they are already.
+void installStopSignalHandlers(bool stop_on_sigpipe = false);
+bool stopSignalHandlersInstalled();
 bool stopRequested();
 
 // Publishes PROCESS_STATUS at most once per period.
