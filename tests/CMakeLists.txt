@@ -25,9 +25,10 @@ add_executable(poleguard_unit_tests
   test_simulator.cpp
   test_simulated_drops.cpp
   test_logplayer.cpp
+  test_log_summary.cpp
   test_viewer.cpp)
 target_link_libraries(poleguard_unit_tests PRIVATE
-  poleguard::detector_process poleguard::controller_process poleguard::detector_node poleguard::simulator_io poleguard::common poleguard::base_driver_config poleguard::controller_node poleguard::sensor_driver_core poleguard::logplayer_core poleguard::viewer_core poleguard::launch_core poleguard::status_board poleguard::teleop_core poleguard::command_intake poleguard::process_shell poleguard::lcm_log GTest::gtest_main)
+  poleguard::detector_process poleguard::controller_process poleguard::detector_node poleguard::simulator_io poleguard::common poleguard::base_driver_config poleguard::controller_node poleguard::sensor_driver_core poleguard::logplayer_core poleguard::viewer_core poleguard::launch_core poleguard::status_board poleguard_log_summary_core poleguard::teleop_core poleguard::command_intake poleguard::process_shell poleguard::lcm_log GTest::gtest_main)
 target_compile_definitions(poleguard_unit_tests PRIVATE
   POLEGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   POLEGUARD_FIXTURE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
@@ -192,6 +193,9 @@ set_tests_properties(system.launch_restarts_and_stops_the_stack PROPERTIES TIMEO
 add_test(NAME system.launch_leaves_no_orphans_and_stops_on_config_errors
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/launch_supervision_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(system.launch_leaves_no_orphans_and_stops_on_config_errors PROPERTIES TIMEOUT 240)
+add_test(NAME system.launch_records_onto_a_full_disk_and_drives_on
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/launch_full_disk_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(system.launch_records_onto_a_full_disk_and_drives_on PROPERTIES TIMEOUT 120)
 add_executable(poleguard_check_fault_stop check_fault_stop.cpp)
 target_link_libraries(poleguard_check_fault_stop PRIVATE poleguard::lcm_log poleguard::lcmtypes poleguard::common PkgConfig::LCM)
 add_test(NAME system.killed_processes_stop_the_robot_and_restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/kill_test.sh ${CMAKE_BINARY_DIR})

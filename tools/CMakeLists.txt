@@ -47,3 +47,13 @@ target_link_libraries(poleguard_pick_goal PRIVATE poleguard::simulator_io CLI11:
 
 add_executable(poleguard_send_goal send_goal.cpp)
 target_link_libraries(poleguard_send_goal PRIVATE poleguard::process_shell poleguard::message_auth poleguard::lcmtypes CLI11::CLI11)
+
+add_executable(poleguard_status status.cpp)
+target_link_libraries(poleguard_status PRIVATE poleguard::process_shell poleguard::status_board poleguard::lcmtypes CLI11::CLI11)
+
+# What a recording holds (the summary as a core, log_summary.hpp; the tool reads the file).
+add_library(poleguard_log_summary_core log_summary.cpp)
+target_include_directories(poleguard_log_summary_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(poleguard_log_summary_core PUBLIC poleguard::lcmtypes poleguard::common poleguard::status_board)
+add_executable(poleguard_log_summary log_summary_main.cpp)
+target_link_libraries(poleguard_log_summary PRIVATE poleguard_log_summary_core poleguard::lcm_log CLI11::CLI11)

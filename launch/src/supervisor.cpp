@@ -77,11 +77,12 @@ void showLogEnd(const std::string& log, std::uintmax_t from) {
   for (const auto& line : lines) spdlog::error("  | {}", line);
 }
 
-std::string freeSpaceOf(const std::string& file) {
+constexpr std::uintmax_t kFullDiskBytes = 1 << 20;  // less free than this: full, for a recording
+
+std::uintmax_t freeBytesBeside(const std::string& file) {
   std::error_code error;
   const auto space = fs::space(fs::path(file).parent_path(), error);
-  if (error) return "its folder cannot be read";
-  return std::to_string(space.available / 1024) + " KB free on its disk";
+  return error ? 0 : space.available;
 }
 
 }  // namespace
@@ -142,10 +143,14 @@ void Supervisor::onExit(pid_t pid, int status, std::int64_t now) {
     r.pid = -1;
     const ProcessEnd end = classifyEnd(status, hang_watch_.hasReported(r.spec.status_name));
     if (r.spec.recorder && end != ProcessEnd::clean) {
-      spdlog::error("recording stopped: lcm-logger {} ({}; {}); the stack goes on", describe(status),
-                    lastLinesOf(logOf(r), 1, r.log_start).empty() ? "no word in its log"
-                                                                  : lastLinesOf(logOf(r), 1, r.log_start).front(),
-                    freeSpaceOf(r.spec.command.back()));
+      const auto said = lastLinesOf(logOf(r), 1, r.log_start);
+      const std::uintmax_t free_bytes = freeBytesBeside(r.spec.command.back());
+      spdlog::error("recording stopped: lcm-logger {} ({}; {} KB free on its disk); the stack goes on", describe(status),
+                    said.empty() ? "no word in its log" : said.front(), free_bytes / 1024);
+      if (free_bytes < kFullDiskBytes) {
+        spdlog::error("the disk of {} is full: no more recording until poleguard_launch is started again", r.spec.command.back());
+        continue;
+      }
     }
     if (end == ProcessEnd::refused && !r.spec.recorder) {
       spdlog::error("{} {} before it ran: a config or usage error, not restarted; stopping the stack", r.spec.name,
@@ -158,8 +163,8 @@ void Supervisor::onExit(pid_t pid, int status, std::int64_t now) {
       spdlog::error("{} {}; it crashed {} times within {:.0f} s: left down", r.spec.name, describe(status),
                     config_.max_restarts, config_.restart_window_s);
     } else {
-      spdlog::warn("{} {}; restarting in {:.1f} s (the base stops meanwhile)", r.spec.name, describe(status),
-                   config_.restart_delay_s);
+      spdlog::warn("{} {}; restarting in {:.1f} s ({})", r.spec.name, describe(status), config_.restart_delay_s,
+                   r.spec.recorder ? "into a new file" : "the base stops meanwhile");
     }
   }
 }

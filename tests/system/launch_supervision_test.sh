@@ -5,7 +5,8 @@
 #  - a process with a config error is not restarted: the launcher prints its log's last lines and
 #    stops the stack (exit 2); a missing program or config file is found before anything starts;
 #  - the shipped config/launch_sim.yaml runs from another folder (paths from its root), prints the
-#    status table, and records the bus with DEPTH (zstd) into a new file each start.
+#    status table, and records the bus with DEPTH (zstd) into a new file each start; poleguard_status
+#    lists every process from its PROCESS_STATUS (and exits 1 when nobody reports).
 #   launch_supervision_test.sh BUILD_DIR
 set -euo pipefail
 source "$(dirname "$0")/../../scripts/private_bus.sh" "$@"
@@ -99,7 +100,7 @@ run_shipped() {
     grep -q "^controller  *running .* running " "$work/shipped.log" && break
     sleep 0.1
   done
-  sleep 2
+  "$build/tools/poleguard_status" --listen-s 2 > "$work/status.txt" || true
   kill -INT "$launch_pid"
   wait "$launch_pid" || { cat "$work/shipped.log"; fail "the shipped launch file: the launcher exited with an error"; }
 }
@@ -112,12 +113,28 @@ awk '$1 == "controller" && $2 == "running" && $5 == "running" && $10 + 0 > 5 { o
 for name in lcm-logger calibration simulator base_driver detector; do
   grep -q "^$name " "$work/shipped.log" || fail "the status table has no row for $name"
 done
+# poleguard_status, as from any host on the bus: every process's own report.
+cat "$work/status.txt"
+for name in launch simulator base_driver detector controller; do
+  grep -q "^$name  *[a-z_]* " "$work/status.txt" || fail "poleguard_status did not list $name"
+done
+status=0
+"$build/tools/poleguard_status" --listen-s 1.5 > "$work/status.txt" || status=$?
+[ "$status" -eq 1 ] && grep -q "no PROCESS_STATUS heard" "$work/status.txt" ||
+  fail "poleguard_status with nobody on the bus: exit $status, $(cat "$work/status.txt")"
 [ -s "$project/out/launch/controller.log" ] && [ -s "$project/out/launch/launch.log" ] ||
   fail "the logs are not in the launch file's root's out/launch"
 first=$project/out/launch/bus.lcmlog
-depth=$("$build/tests/poleguard_check_replay_timing" "$first" "$first" DEPTH DEPTH 0 any | grep -o '^[0-9]*')
-[ "$depth" -gt 10 ] || fail "the recording holds $depth DEPTH frames"
-# (zstd: checked by poleguard_log_summary below)
+"$build/tools/poleguard_log_summary" "$first" > "$work/summary.txt"
+cat "$work/summary.txt"
+depth=$(awk '$1 == "DEPTH" { print $3 }' "$work/summary.txt")
+zstd=$(awk '$1 == "DEPTH" && $8 == "zstd" { print $9 }' "$work/summary.txt")
+[ "${depth:-0}" -gt 10 ] || fail "the recording holds ${depth:-no} DEPTH frames"
+[ "$zstd" = "$depth" ] || fail "of $depth recorded DEPTH frames, ${zstd:-none} are zstd-compressed"
+"$build/tools/poleguard_log_summary" "$first" --csv VELOCITY_COMMAND > "$work/commands.csv"
+head -n 1 "$work/commands.csv" | grep -q "^log_utime,utime,seq,linear_mps,angular_radps,reason," ||
+  fail "the CSV export has no header"
+[ "$(wc -l < "$work/commands.csv")" -gt 10 ] || fail "the CSV export has $(wc -l < "$work/commands.csv") lines"
 size=$(stat -c %s "$first")
 run_shipped
 [ -s "$project/out/launch/bus-1.lcmlog" ] || fail "the second start did not record into a new file"

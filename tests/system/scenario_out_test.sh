@@ -27,4 +27,14 @@ echo "left over" > "$work/run/old.txt"
 run --out "$work/run" > /dev/null 2>&1 || fail "a scenario run's folder was not run again"
 [ ! -e "$work/run/old.txt" ] || fail "a scenario run's folder was not emptied"
 [ -e "$work/run/summary.txt" ] || fail "the second run left no summary"
-echo "scenario --out: a user's folder refused and kept, a run's folder run again, --help helps"
+# A picture of the run's timeline.csv (scripts/plot_timeline.sh, gnuplot): a PNG; a CSV that is not
+# a timeline is refused, naming the missing column.
+"$root/scripts/plot_timeline.sh" "$work/run/timeline.csv" "$work/timeline.png" > /dev/null 2> "$work/plot.log" ||
+  { cat "$work/plot.log"; fail "plot_timeline.sh failed"; }
+[ "$(head -c 8 "$work/timeline.png" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] && [ "$(stat -c %s "$work/timeline.png")" -gt 20000 ] ||
+  fail "plot_timeline.sh did not draw a PNG"
+echo "a,b" > "$work/other.csv"
+status=0
+"$root/scripts/plot_timeline.sh" "$work/other.csv" 2> "$work/plot.log" || status=$?
+[ "$status" -eq 2 ] && grep -q "has no column t_s" "$work/plot.log" || fail "a CSV that is not a timeline was not refused"
+echo "scenario --out: a user's folder refused and kept, a run's folder run again, --help helps; the timeline drawn"

@@ -8,7 +8,8 @@
 // error: classifyEnd) is not restarted: its log's last lines are printed and the stack is stopped
 // (exit 2); so is a restart that cannot be made. A process that stops sending PROCESS_STATUS for
 // hang_timeout_s (frozen, deadlocked, SIGSTOPped) is killed and restarted like one that crashed.
-// lcm-logger's end (a full disk) is said and never stops the stack. While a process is down the
+// lcm-logger's end is said and never stops the stack; on a full disk (under 1 MB free) it is not
+// restarted, elsewhere restarted into a new file. While a process is down the
 // robot stops by itself: base_driver halts the base 200 ms after the last command's frame, and the
 // Pioneer's own watchdog halts it 2 s after base_driver.
 #include <sys/types.h>
