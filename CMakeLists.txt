@@ -69,6 +69,7 @@ add_subdirectory(viewer)
 add_subdirectory(launch)
 add_subdirectory(teleop)
 add_subdirectory(tools)
+include(PoleguardInstall)
 
 if(POLEGUARD_BUILD_TESTS)
   enable_testing()

@@ -32,7 +32,9 @@ export LSAN_OPTIONS="suppressions=$root/scripts/sanitizer_suppressions.txt:print
 # pass checks them as stated.
 export POLEGUARD_TIMING_SLACK=2
 status=0
-skip='^fuzz\.|^scenario\.lose_|^scenario\.sample\.|^scenario\.goal\.sample\.|^scenario\.guard\.(guard_clear|guard_corridor|specular_table)\.high_speed$|^system\.sweep_resumes_to_the_same_summary$|^scenario\.(open_room\.high_speed|hanging_cables\.normal|bridges\.high_speed|specular_table\.normal|platform_edge\.normal)$'
+# Left out: the fuzzers (their own pass), sampled and dropped-depth scenarios (a representative subset
+# runs), the sweep's resume, and packaging (the installed tree and the .deb: nothing to sanitize).
+skip='^fuzz\.|^scenario\.lose_|^scenario\.sample\.|^scenario\.goal\.sample\.|^scenario\.guard\.(guard_clear|guard_corridor|specular_table)\.high_speed$|^system\.sweep_resumes_to_the_same_summary$|^system\.install_and_deb_run_the_stack$|^scenario\.(open_room\.high_speed|hanging_cables\.normal|bridges\.high_speed|specular_table\.normal|platform_edge\.normal)$'
 (cd "$build_dir" && ctest --output-on-failure -j"$(nproc)" -E "$skip" "$@") || status=$?
 if compgen -G "$reports/*" >/dev/null; then
   echo "FAILED: sanitizer reports:"

@@ -196,6 +196,9 @@ set_tests_properties(system.launch_leaves_no_orphans_and_stops_on_config_errors 
 add_test(NAME system.launch_records_onto_a_full_disk_and_drives_on
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/launch_full_disk_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(system.launch_records_onto_a_full_disk_and_drives_on PROPERTIES TIMEOUT 120)
+# The installed tree and the .deb (packaging: the plain pass only).
+add_test(NAME system.install_and_deb_run_the_stack COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/install_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(system.install_and_deb_run_the_stack PROPERTIES TIMEOUT 300)
 add_executable(poleguard_check_fault_stop check_fault_stop.cpp)
 target_link_libraries(poleguard_check_fault_stop PRIVATE poleguard::lcm_log poleguard::lcmtypes poleguard::common PkgConfig::LCM)
 add_test(NAME system.killed_processes_stop_the_robot_and_restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/kill_test.sh ${CMAKE_BINARY_DIR})

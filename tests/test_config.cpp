@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -260,6 +261,16 @@ TEST(LaunchConfig, PathsAreFromTheRootAndTheRootFromTheLaunchFile) {
   LaunchConfig elsewhere = c;
   resolveLaunchPaths(elsewhere, "/robot/poleguard/config", "/var/log/poleguard");
   EXPECT_EQ(elsewhere.log_dir, "/var/log/poleguard");
+  LaunchConfig at_home = loadLaunchConfig(ConfigReader::fromString(
+      "log_dir: \"${HOME}/.local/state/poleguard\"\nprocesses: [{name: a, command: [x]}]\n"));
+  const std::string home = std::getenv("HOME") ? std::getenv("HOME") : "";
+  setenv("HOME", "/home/robot", 1);
+  LaunchConfig resolved = at_home;
+  resolveLaunchPaths(resolved, "/anywhere");
+  EXPECT_EQ(resolved.log_dir, "/home/robot/.local/state/poleguard");
+  unsetenv("HOME");
+  EXPECT_THROW(resolveLaunchPaths(at_home, "/anywhere"), ConfigError);
+  if (!home.empty()) setenv("HOME", home.c_str(), 1);
 }
 
 TEST(LaunchConfig, MissingProgramsAndConfigsAreFoundBeforeAnythingStarts) {

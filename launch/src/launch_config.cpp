@@ -90,10 +90,19 @@ std::string findProgram(const std::string& program) {
 }
 }  // namespace
 
+std::string withHome(const std::string& text) {
+  if (text.find("${HOME}") == std::string::npos) return text;
+  const char* home = std::getenv("HOME");
+  if (home == nullptr || *home == '\0') throw ConfigError("'" + text + "' names ${HOME}, and HOME is not set (give --log-dir)");
+  return replaceAll(text, "${HOME}", home);
+}
+
 void resolveLaunchPaths(LaunchConfig& c, const fs::path& launch_file_dir, const std::string& log_dir_override) {
-  const fs::path root = from(fs::absolute(launch_file_dir), c.root);
+  const fs::path root = from(fs::absolute(launch_file_dir), withHome(c.root));
   c.root = root.string();
-  c.log_dir = log_dir_override.empty() ? from(root, c.log_dir).string() : from(fs::current_path(), log_dir_override).string();
+  c.log_dir = log_dir_override.empty() ? from(root, withHome(c.log_dir)).string()
+                                       : from(fs::current_path(), log_dir_override).string();
+  c.record_file = withHome(c.record_file);
   c.record_file = from(root, replaceAll(c.record_file, "${log_dir}", c.log_dir)).string();
   for (auto& p : c.processes) {
     for (auto& arg : p.command) arg = replaceAll(arg, "${log_dir}", c.log_dir);

@@ -44,7 +44,8 @@ LaunchConfig loadLaunchConfig(ConfigReader reader);
 
 // The config's paths made absolute: root from `launch_file_dir`; log_dir (or `log_dir_override`,
 // taken from the working directory, when not empty), record_file and programs named with a '/' from
-// root. "${log_dir}" in an argument or in record_file is the log folder.
+// root. "${log_dir}" in an argument or in record_file is the log folder; "${HOME}" in root, log_dir or
+// record_file is $HOME (a ConfigError if it is not set).
 void resolveLaunchPaths(LaunchConfig& config, const std::filesystem::path& launch_file_dir,
                         const std::string& log_dir_override = "");
 
