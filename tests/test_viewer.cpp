@@ -37,7 +37,7 @@ TEST(ViewerPicture, CellsBoxDepthAndTextAreWhereAndWhatTheyShouldBe) {
   const cv::Mat m = viewerPicture(in);
   ASSERT_EQ(gridPixelsPerCell(*in.grid), 12);
   ASSERT_EQ(m.cols, 640 + 8 + 40 * 12);
-  ASSERT_EQ(m.rows, 480 + kViewerTextHeight);
+  ASSERT_EQ(m.rows, 480 + kViewerLegendHeight + kViewerTextHeight);
   namespace c = picture_colours;
   EXPECT_EQ(pixel(m, viewerCellCentre(in, 4, 20)), c::kObstacle);
   EXPECT_EQ(pixel(m, viewerCellCentre(in, 6, 10)), c::kPole);
@@ -59,11 +59,38 @@ TEST(ViewerPicture, CellsBoxDepthAndTextAreWhereAndWhatTheyShouldBe) {
   // The text line: light (anti-aliased white) letters in the bottom strip.
   int light = 0;
   for (int x = 0; x < m.cols; ++x)
-    for (int y = 480; y < m.rows; ++y) {
+    for (int y = 480 + kViewerLegendHeight; y < m.rows; ++y) {
       const cv::Vec3b p = pixel(m, {x, y});
       light += p[0] > 150 && p[1] > 150 && p[2] > 150;
     }
   EXPECT_GT(light, 300);
+  // The legend beneath the panels: its first swatch is the floor's colour; the grid's 1 m scale bar
+  // (96 pixels) in its bottom-left corner, white.
+  EXPECT_EQ(pixel(m, {13, 480 + 13}), c::kFloorCell);
+  EXPECT_EQ(pixel(m, {640 + 8 + 10 + 48, 480 - 10}), viewer_colours::kText);
+  EXPECT_NE(pixel(m, {640 + 8 + 10 + 48, 480 - 30}), viewer_colours::kText);
+}
+
+TEST(ViewerPicture, WithoutAPlaneTheDepthPanelSaysWhyItIsGrey) {
+  ViewerInputs in;
+  DepthImage f;
+  f.width = 640;
+  f.height = 480;
+  f.encoding = DepthEncoding::millimetres();
+  f.pixels.assign(640 * 480, 2000);
+  in.depth = f;  // no classes: no plane to classify with
+  const cv::Mat m = viewerPicture(in);
+  int light = 0, dark = 0;
+  for (int x = 0; x < 640; ++x)
+    for (int y = 0; y < 30; ++y) {
+      const cv::Vec3b p = pixel(m, {x, y});
+      light += p[0] > 150 && p[1] > 150 && p[2] > 150;
+      dark += p == cv::Vec3b(0, 0, 0);
+    }
+  EXPECT_GT(light, 300);        // the words
+  EXPECT_GT(dark, 640 * 30 / 2);  // on a black band
+  in.classes.assign(640 * 480, PixelClass::kFloor);
+  EXPECT_EQ(pixel(viewerPicture(in), {5, 5}), pixel(viewerPicture(in), {5, 100}));  // classified: no band
 }
 
 // A 4 x 4 m window of 5 cm cells from (-2, -2), the robot at (0.5, 0) facing +y (90 degrees left):
@@ -122,7 +149,7 @@ TEST(ViewerPicture, GuardModesZonesAreDrawnWhileARequestHolds) {
 
 TEST(ViewerPicture, WithoutInputsItStillDrawsAndSaysSo) {
   const cv::Mat m = viewerPicture(ViewerInputs{});
-  EXPECT_EQ(m.rows, 480 + kViewerTextHeight);
+  EXPECT_EQ(m.rows, 480 + kViewerLegendHeight + kViewerTextHeight);
   EXPECT_EQ(pixel(m, viewerCellCentre(ViewerInputs{}, 10, 10)), picture_colours::kUnknownCell);
 }
 

@@ -38,6 +38,10 @@ viewer_pid=$!
 # The viewer with a window, on a display of its own.
 DISPLAY=:88 "$build/viewer/poleguard_viewer" --plane "$work/plane.yaml" --duration-s 30 > "$work/viewer_window.log" 2>&1 &
 window_pid=$!
+# DISPLAY set, but no X server there (a dropped ssh -X): no abort, snapshots instead.
+DISPLAY=:86 "$build/viewer/poleguard_viewer" --plane "$work/plane.yaml" --snapshot-dir "$work/no_x" --every-s 1 \
+  --duration-s 5 > "$work/viewer_no_x.log" 2>&1 &
+no_x_pid=$!
 sleep 4
 start_logger "$work/live.lcmlog"
 sleep 4
@@ -50,6 +54,10 @@ kill -TERM "$window_pid"
 wait "$viewer_pid" || { cat "$work/viewer.log"; fail "the viewer failed"; }
 wait "$window_pid" || { cat "$work/viewer_window.log"; fail "the viewer with a window failed"; }
 grep -q "viewer: a window" "$work/viewer_window.log" || fail "the viewer did not open a window on :88"
+wait "$no_x_pid" || { cat "$work/viewer_no_x.log"; fail "the viewer with no X server at its DISPLAY failed"; }
+grep -q "DISPLAY is :86, but no X server answers there" "$work/viewer_no_x.log" || fail "the missing X server was not said"
+no_x=("$work"/no_x/viewer_*.png)
+[ "${#no_x[@]}" -ge 2 ] || fail "with no X server the viewer wrote ${#no_x[@]} snapshots"
 window_colours=$(pngtopnm "$(dirname "$out_png")/viewer_window.png" | ppmhist -noheader | wc -l)
 [ "$window_colours" -gt 20 ] || fail "the viewer's window shows $window_colours colours: nothing drawn"
 cat "$work/spy.log" "$work/viewer.log"
@@ -63,14 +71,19 @@ java -cp "/usr/share/java/lcm.jar:$build/lcmtypes/poleguard_lcmtypes_java.jar:$w
   fail "a channel was not live, or lcm-spy could not decode all of it"
 colours=$(pngtopnm "$out_png" | ppmhist -noheader | wc -l)
 [ "$colours" -gt 20 ] || fail "the screenshot has $colours colours: no window"
-# The viewer's snapshots: depth, the grid and the local map side by side over a text line, 1616 x 508.
+# The viewer's snapshots: depth, the grid and the local map side by side over the legend and a text
+# line, 1616 x 534.
 snapshots=("$work"/viewer/viewer_*.png)
 [ "${#snapshots[@]}" -ge 4 ] || fail "the viewer wrote ${#snapshots[@]} snapshots in 7 s"
 pngtopnm "${snapshots[-1]}" > "$work/snapshot.pnm"
 size=$(pnmfile "$work/snapshot.pnm" | grep -o '[0-9]* by [0-9]*')
-[ "$size" = "1616 by 508" ] || fail "a viewer snapshot is $size, not 1616 by 508 (depth 640, grid 480, LOCAL_MAP 480)"
+[ "$size" = "1616 by 534" ] || fail "a viewer snapshot is $size, not 1616 by 534 (depth 640, grid 480, LOCAL_MAP 480)"
 # The map's panel (from x 1136) has the robot, white, at its centre.
 centre=$(pamcut -left 1376 -top 240 -width 1 -height 1 "$work/snapshot.pnm" | pnmtoplainpnm | tail -n 1 | xargs)
 [ "$centre" = "255 255 255" ] || fail "the map panel's centre is '$centre', not the robot (white)"
+# The floor ahead (depth panel, bottom middle) is classified floor, green, with the plane file: the
+# log's GROUND_PLANE, another robot's, does not replace it.
+read -r red green blue < <(pamcut -left 320 -top 400 -width 1 -height 1 "$work/snapshot.pnm" | pnmtoplainpnm | tail -n 1)
+[ "$green" -gt $((red + 40)) ] || fail "the floor ahead is ($red $green $blue) in the depth panel, not floor green"
 cp "${snapshots[-1]}" "$(dirname "$out_png")/viewer.png"
 echo "lcm-spy screenshot: $out_png ($colours colours), 14 types, 10 live channels; viewer: ${#snapshots[@]} snapshots"

@@ -34,6 +34,11 @@ cv::Mat depthPanel(const ViewerInputs& in) {
   cv::Mat picture = classifiedDepthPicture(f, classes);
   if (picture.cols != kDepthWidth || picture.rows != kDepthHeight)
     cv::resize(picture, picture, {kDepthWidth, kDepthHeight}, 0, 0, cv::INTER_NEAREST);
+  if (in.classes.size() != f.pixelCount()) {
+    cv::rectangle(picture, {0, 0}, {kDepthWidth - 1, 30}, cv::Scalar(0, 0, 0), cv::FILLED);
+    cv::putText(picture, "no plane: depth in grey, unclassified (--plane FILE, or wait for GROUND_PLANE)", {8, 21},
+                cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(viewer_colours::kText), 1, cv::LINE_AA);
+  }
   return picture;
 }
 
@@ -107,6 +112,40 @@ void drawZones(cv::Mat& panel, const ViewerZones& z) {
 }
 }  // namespace
 
+namespace {
+// A bar `metres` long at `pixels_per_metre` in the panel's bottom-left corner, labelled.
+void drawScale(cv::Mat& panel, double pixels_per_metre) {
+  const int length = static_cast<int>(std::lround(pixels_per_metre)), y = panel.rows - 10;
+  cv::line(panel, {10, y}, {10 + length, y}, cv::Scalar(viewer_colours::kText), 2);
+  for (const int x : {10, 10 + length}) cv::line(panel, {x, y - 4}, {x, y + 4}, cv::Scalar(viewer_colours::kText), 1);
+  cv::putText(panel, "1 m", {14 + length, y + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(viewer_colours::kText), 1,
+              cv::LINE_AA);
+}
+
+// The colours, a swatch and a word each, from the left of the band at `top`.
+void drawLegend(cv::Mat& out, int top, bool with_map) {
+  namespace c = picture_colours;
+  std::vector<std::pair<cv::Vec3b, const char*>> keys{
+      {c::kFloorCell, "floor"},          {c::kObstacle, "obstacle"},  {c::kPole, "pole"},
+      {c::kBelowFloor, "below floor"},   {c::kNoReading, "no reading"}, {c::kUnknownCell, "unseen"},
+      {viewer_colours::kControlBox, "control box"}};
+  if (with_map) {
+    keys.push_back({viewer_colours::kDriven, "driven"});
+    keys.push_back({viewer_colours::kHeard, "sonar only"});
+    keys.push_back({c::kDropCell, "drop"});
+  }
+  int x = 6;
+  for (const auto& [colour, word] : keys) {
+    cv::rectangle(out, {x, top + 6}, {x + 14, top + 20}, cv::Scalar(colour), cv::FILLED);
+    cv::rectangle(out, {x, top + 6}, {x + 14, top + 20}, cv::Scalar(120, 120, 120), 1);
+    cv::putText(out, word, {x + 19, top + 18}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(viewer_colours::kText), 1,
+                cv::LINE_AA);
+    int baseline = 0;
+    x += 19 + cv::getTextSize(word, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, &baseline).width + 14;
+  }
+}
+}  // namespace
+
 cv::Mat viewerPicture(const ViewerInputs& in) {
   const GridGeometry g = gridOf(in);
   const int p = gridPixelsPerCell(g);
@@ -119,16 +158,20 @@ cv::Mat viewerPicture(const ViewerInputs& in) {
   };
   cv::rectangle(grid, at(in.box_x_max_m, in.box_y_max_m), at(in.box_x_min_m, in.box_y_min_m),
                 cv::Scalar(viewer_colours::kControlBox), 2);
+  drawScale(grid, p / g.cell_size_m);
 
   const cv::Mat depth = depthPanel(in);
   cv::Mat map = in.local_map ? mapPanel(*in.local_map) : cv::Mat();
   if (!map.empty() && in.request) drawZones(map, in.zones);
-  const int height = std::max({depth.rows, grid.rows, map.rows}) + kViewerTextHeight;
+  if (!map.empty()) drawScale(map, kViewerMapPixelsPerMetre);
+  const int panels = std::max({depth.rows, grid.rows, map.rows});
+  const int height = panels + kViewerLegendHeight + kViewerTextHeight;
   const int width = depth.cols + kGap + grid.cols + (map.empty() ? 0 : kGap + map.cols);
   cv::Mat out(height, width, CV_8UC3, cv::Scalar(0, 0, 0));
   depth.copyTo(out(cv::Rect(0, 0, depth.cols, depth.rows)));
   grid.copyTo(out(cv::Rect(depth.cols + kGap, 0, grid.cols, grid.rows)));
   if (!map.empty()) map.copyTo(out(cv::Rect(depth.cols + kGap + grid.cols + kGap, 0, map.cols, map.rows)));
+  drawLegend(out, panels, !map.empty());
 
   char line[384];
   char velocity[64] = "no command yet", ratio[48] = "no validity yet", request[96] = "";
@@ -138,7 +181,8 @@ cv::Mat viewerPicture(const ViewerInputs& in) {
   if (in.request)
     std::snprintf(request, sizeof request, "asked by %.24s %+.2f m/s %+.2f rad/s  |  ", in.request->source.c_str(),
                   in.request->linear_mps, in.request->angular_radps);
-  std::snprintf(line, sizeof line, "%s%s  %s  |  %s", request, velocity, in.command_reason.c_str(), ratio);
+  std::snprintf(line, sizeof line, "%s%s%s%s  %s  |  %s", in.frame_time.c_str(), in.frame_time.empty() ? "" : "  |  ",
+                request, velocity, in.command_reason.c_str(), ratio);
   cv::putText(out, line, {6, height - 9}, cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(viewer_colours::kText), 1,
               cv::LINE_AA);
   return out;

@@ -5,6 +5,8 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <cstring>
+#include <ctime>
 #include <filesystem>
 
 #include "poleguard/common/channels.hpp"
@@ -26,6 +28,7 @@ ViewerProcess::ViewerProcess(const ViewerOptions& options, std::optional<Calibra
   if (calibration) {
     plane_ = calibration->plane;
     mask_ = calibration->mask;
+    plane_from_file_ = true;
   }
   inputs_.box_x_min_m = options.box[0];
   inputs_.box_x_max_m = options.box[1];
@@ -66,6 +69,25 @@ void ViewerProcess::onRequest(const void* data, int size) {
   changed_ = true;
 }
 
+namespace {
+// A frame's utime as the wall-clock time of day in UTC, to the millisecond (a simulated lockstep
+// frame's small utime as seconds).
+std::string frameTimeText(std::int64_t utime) {
+  char text[48];
+  if (utime < 1'000'000'000'000'000LL) {
+    std::snprintf(text, sizeof text, "t %.3f s", utime * 1e-6);
+    return text;
+  }
+  const std::time_t seconds = static_cast<std::time_t>(utime / 1'000'000);
+  std::tm utc{};
+  gmtime_r(&seconds, &utc);
+  std::strftime(text, sizeof text, "%H:%M:%S", &utc);
+  std::snprintf(text + std::strlen(text), sizeof text - std::strlen(text), ".%03lld UTC",
+                static_cast<long long>(utime / 1000 % 1000));
+  return text;
+}
+}  // namespace
+
 void ViewerProcess::reject(const char* channel) {
   ++counters_.rejected;
   warnLimited(*log_limit_, std::string(channel) + " message rejected");
@@ -85,6 +107,7 @@ void ViewerProcess::onDepth(const void* data, int size) {
     detector_->detect(frame, detection, &inputs_.classes);
   }
   inputs_.depth = std::move(frame);
+  inputs_.frame_time = frameTimeText(msg.utime);
   changed_ = true;
 }
 
@@ -92,6 +115,7 @@ void ViewerProcess::onPlane(const void* data, int size) {
   ground_plane_t msg{};
   GroundPlane plane;
   if (!decodeMessage(msg, data, size) || !planeFromMessage(msg, plane).empty()) return reject("GROUND_PLANE");
+  if (plane_from_file_) return;  // the plane file given stays: the bus's plane may be another robot's, or stale
   if (!plane_ || plane.normal != plane_->normal || plane.offset != plane_->offset) detector_.reset();
   plane_ = plane;
 }

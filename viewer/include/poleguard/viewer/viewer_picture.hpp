@@ -3,7 +3,9 @@
 // marked), the bird's-eye grid (obstacle and pole cells in their colours) with the control box,
 // once the controller publishes one the local map around the robot (heading up, as the grid), and
 // a line with the commanded velocities, the command's reason and the validity ratio; with a request
-// in force (guard mode), the request on that line and guard mode's zones on the map panel.
+// in force (guard mode), the request on that line and guard mode's zones on the map panel. Beneath
+// the panels a legend of the colours and a 1 m scale for the grid and the map; the depth frame's
+// time on the line; without a plane the depth panel says why it is grey.
 #include <opencv2/core.hpp>
 
 #include <optional>
@@ -60,10 +62,13 @@ struct ViewerInputs {
   std::optional<ViewerLocalMap> local_map;
   std::optional<ViewerRequest> request;  // while one holds
   ViewerZones zones;
+  std::string frame_time;  // when the depth frame was taken, as the line shows it ("" if none)
 };
 
 // The grid's panel is drawn at gridPixelsPerCell (detection_pictures.hpp): 96 pixels to the metre.
 inline constexpr int kViewerTextHeight = 28;
+// The legend's band, between the panels and the text line.
+inline constexpr int kViewerLegendHeight = 26;
 // The map's panel: 480 pixels square, 60 to the metre (8 m across), the robot at its centre facing up.
 inline constexpr int kViewerMapPanel = 480;
 inline constexpr double kViewerMapPixelsPerMetre = 60.0;

@@ -54,6 +54,7 @@ class ViewerProcess : public ProcessNode {
   ViewerOptions options_;
   ViewerInputs inputs_;
   std::optional<GroundPlane> plane_;
+  bool plane_from_file_ = false;  // then GROUND_PLANE is not taken
   std::optional<CalibrationMask> mask_;
   std::optional<ObstacleDetector> detector_;
   bool changed_ = false, done_ = false;
