@@ -119,7 +119,9 @@ TEST(RealFrameReaders, ErrorsNameTheFileAndTheProblem) {
     readDepthFile(colour, DepthFileSpec{}, CameraIntrinsics::kinectV1());
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("16-bit"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(colour + ": a colour image (3 channels) of 8-bit samples, not a depth image"),
+              std::string::npos)
+        << e.what();
   }
   // A big-endian millimetre PGM read as a fakenect raw dump has samples above 11 bits.
   DepthFileSpec raw;
@@ -131,6 +133,23 @@ TEST(RealFrameReaders, ErrorsNameTheFileAndTheProblem) {
 
 CalibrationResult calibrateOne(const std::string& name) {
   return calibrate({loadRealFrame(realFrame(name))}, CalibrationParams{});
+}
+
+// The frame table says which frames show the floor below: exactly those are accepted. The TUM desk
+// frames' fit is the desk top, with the floor beyond its edge well below it.
+TEST(RealFrameCalibration, AFrameIsTakenAsFloorExactlyWhenTheTableSaysItShowsOne) {
+  for (const auto& frame : realFrames()) {
+    const CalibrationResult c = calibrateOne(frame.name);
+    EXPECT_EQ(c.fit.acceptable(), frame.floor_visible_below) << frame.name;
+    if (!frame.floor_visible_below) {
+      ASSERT_FALSE(c.fit.problems.empty()) << frame.name;
+      EXPECT_NE(c.fit.problems.back().find("it is not the floor (a table or desk top?)"), std::string::npos)
+          << frame.name << ": " << c.fit.problems.back();
+      EXPECT_GT(c.fit.quality.below_share, 0.15) << frame.name;
+    } else {
+      EXPECT_LT(c.fit.quality.below_share, 0.03) << frame.name;
+    }
+  }
 }
 
 TEST(RealFrameCalibration, CapeTunnelFloor) {

@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
               "inliers", "invalid", "obstacle", "poles", "drops", "picture");
   const CalibrationParams calibration_params;
   const DetectorParams detector_params;
-  int refused = 0;
+  int refused = 0, misjudged = 0;  // misjudged: refused though the frame table says it shows a floor, or the other way
   for (const RealFrame& real : realFrames()) {
     DepthImage frame;
     try {
@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
     }
     const CalibrationResult calibration = calibrate({frame}, calibration_params);
     const auto& q = calibration.fit.quality;
+    if (calibration.fit.acceptable() != real.floor_visible_below) ++misjudged;
     if (!calibration.fit.acceptable()) {
       ++refused;
       std::printf("%-17s calibration refused: %s\n", real.name.c_str(),
@@ -98,6 +99,7 @@ int main(int argc, char** argv) {
   std::printf("%-17s %9.3f %8.1f %8s %8s %8s %8.1f%% %9d %6d %6d  %s\n", "synthetic", kFixtureCameraHeight,
               kFixturePitch * 180 / M_PI, "-", "-", "-", detection.invalidRatio() * 100, countFlag(flags, kCellObstacle),
               countFlag(flags, kCellPole), countFlag(flags, kCellDrop), picture.c_str());
-  std::printf("%d real frames refused calibration (no floor in the lower half of the image)\n", refused);
-  return 0;
+  std::printf("%d real frames refused calibration; %d judged otherwise than the frame table (which frames show a floor)\n",
+              refused, misjudged);
+  return misjudged == 0 ? 0 : 1;
 }

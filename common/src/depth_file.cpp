@@ -14,9 +14,14 @@ namespace {
 cv::Mat readSixteenBit(const std::string& path) {
   cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
   if (image.empty()) throw std::runtime_error(path + ": cannot be read as an image (missing or not PNG/PGM)");
-  if (image.type() != CV_16UC1)
-    throw std::runtime_error(path + ": expected a single-channel 16-bit image, got OpenCV type " +
-                             std::to_string(image.type()));
+  if (image.type() != CV_16UC1) {
+    const int bits = image.depth() == CV_8U || image.depth() == CV_8S ? 8 : image.depth() == CV_32F || image.depth() == CV_32S ? 32 : 16;
+    const std::string what = image.channels() >= 3 ? "a colour image (" + std::to_string(image.channels()) + " channels)"
+                                                   : image.channels() == 2 ? "a grey image with alpha" : "a grey image";
+    throw std::runtime_error(path + ": " + what + " of " + std::to_string(bits) +
+                             "-bit samples, not a depth image (one channel of 16-bit samples, PNG or PGM)" +
+                             (image.channels() >= 3 ? ": the colour frame beside the depth one?" : ""));
+  }
   return image;
 }
 

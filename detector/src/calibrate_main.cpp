@@ -16,9 +16,14 @@ int main(int argc, char** argv) {
   app.add_option("--lcm-url", lcm_url, "LCM URL for live capture");
   app.add_option("-n,--frames", frames_wanted, "frames to capture (overrides the config)");
   app.add_option("--from-file", request.files, "depth files instead of live capture (repeatable)")->check(CLI::ExistingFile);
-  app.add_option("--file-format", request.file_format, "format of --from-file: mm, units, sun, fakenect");
-  app.add_option("--units-per-metre", request.units_per_metre, "for --file-format units");
-  app.add_option("--intrinsics", request.intrinsics, "fx fy cx cy for --from-file")->expected(4);
+  app.add_option("--file-format", request.file_format,
+                 "format of --from-file: mm, units, sun, fakenect (default mm; a frame of shared/data/real: its own)")
+      ->check(CLI::IsMember({"mm", "units", "sun", "fakenect"}));
+  app.add_option("--units-per-metre", request.units_per_metre, "for --file-format units (required with it)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--intrinsics", request.intrinsics,
+                 "fx fy cx cy of --from-file's camera (required, but for a frame of shared/data/real)")
+      ->expected(4);
   app.add_flag("--publish", request.publish,
                "also publish the plane on GROUND_PLANE, signed with the bus key (for a detector run with --plane-from-bus)");
   app.add_option("--key-file", key_file, "bus key for --publish (default $POLEGUARD_KEY_FILE, else ~/.config/poleguard/bus.key)");

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <filesystem>
 #include <optional>
 #include <stdexcept>
 
@@ -11,6 +12,7 @@
 #include "poleguard/common/depth_message.hpp"
 #include "poleguard/common/message_checks.hpp"
 #include "poleguard/common/process_shell.hpp"
+#include "poleguard/common/real_frames.hpp"
 #include "poleguard/detector/detector_messages.hpp"
 #include "poleguard/detector/plane_file.hpp"
 
@@ -46,12 +48,40 @@ DepthFileSpec parseFileFormat(const std::string& name, double units_per_metre) {
   DepthFileSpec spec;
   if (name == "mm") spec.format = DepthFileFormat::kMillimetres;
   else if (name == "units") {
+    if (!(units_per_metre > 0.0))
+      throw std::invalid_argument("--file-format units needs --units-per-metre (e.g. 5000 for TUM's PNGs)");
     spec.format = DepthFileFormat::kUnitsPerMetre;
     spec.units_per_metre = units_per_metre;
   } else if (name == "sun") spec.format = DepthFileFormat::kSunRotatedMillimetres;
   else if (name == "fakenect") spec.format = DepthFileFormat::kFakenectRaw11Bit;
   else throw std::invalid_argument("unknown --file-format '" + name + "' (mm, units, sun, fakenect)");
   return spec;
+}
+
+// The frame of shared/data/real's table that `path` is, if any.
+const RealFrame* knownRealFrame(const std::string& path) {
+  std::error_code error;
+  const auto file = std::filesystem::weakly_canonical(path, error);
+  for (const auto& frame : realFrames()) {
+    const auto known = std::filesystem::weakly_canonical(realDataDirectory() + "/" + frame.relative_path, error);
+    if (!error && known == file) return &frame;
+  }
+  return nullptr;
+}
+
+DepthImage readCalibrationFile(const std::string& path, const CalibrationRequest& request) {
+  const RealFrame* known = knownRealFrame(path);
+  if (known && request.intrinsics.empty() && request.file_format.empty()) {
+    spdlog::info("{}: the real frame {} (shared/data/real): its format and intrinsics {} {} {} {} from the frame table",
+                 path, known->name, known->intrinsics.fx, known->intrinsics.fy, known->intrinsics.cx, known->intrinsics.cy);
+    return loadRealFrame(*known);
+  }
+  if (request.intrinsics.size() != 4)
+    throw std::invalid_argument(path + ": give the camera's --intrinsics fx fy cx cy (the Kinect v1's: 594.2 591.0 339.3 "
+                                "242.7); a wrong focal length gives a wrong camera height");
+  const DepthFileSpec spec = parseFileFormat(request.file_format.empty() ? "mm" : request.file_format, request.units_per_metre);
+  const auto& k = request.intrinsics;
+  return readDepthFile(path, spec, {k[0], k[1], k[2], k[3]});
 }
 
 }  // namespace
@@ -61,9 +91,7 @@ int calibrateAndWrite(const CalibrateConfig& config, const CalibrationRequest& r
   if (request.publish) signer.emplace(auth::readKeyFile(config.auth.resolvedKeyPath()), "calibrate", wallClockMicros());
   std::vector<DepthImage> frames;
   if (!request.files.empty()) {
-    const DepthFileSpec spec = parseFileFormat(request.file_format, request.units_per_metre);
-    const auto& k = request.intrinsics;
-    for (const auto& f : request.files) frames.push_back(readDepthFile(f, spec, {k[0], k[1], k[2], k[3]}));
+    for (const auto& f : request.files) frames.push_back(readCalibrationFile(f, request));
   } else {
     std::int64_t rejected = 0;
     spdlog::info("capturing {} frames from {} (timeout {} s)", config.frames, channels::kDepth, config.timeout_s);

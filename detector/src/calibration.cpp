@@ -1,6 +1,7 @@
 #include "poleguard/detector/calibration.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 
 namespace poleguard {
@@ -29,6 +30,23 @@ CalibrationResult calibrate(const std::vector<DepthImage>& frames, const Calibra
       throw std::invalid_argument("calibration frames differ in size");
   CalibrationResult result;
   result.fit = fitFloor(calibrationPoints(frames, params), params.fit);
+  if (result.fit.found) {
+    CalibrationParams whole = params;
+    whole.region_top_fraction = 0.0;
+    const PointList all = calibrationPoints(frames, whole);
+    const auto below = std::count_if(all.begin(), all.end(),
+                                     [&](const auto& p) { return result.fit.plane.height(p) < -params.below_floor_m; });
+    const double share = all.empty() ? 0.0 : static_cast<double>(below) / static_cast<double>(all.size());
+    result.fit.quality.below_share = share;
+    if (share > params.max_below_share) {
+      char problem[200];
+      std::snprintf(problem, sizeof problem,
+                    "%.1f %% of what the camera sees lies more than %.2f m below this plane (at most %.1f %%): "
+                    "it is not the floor (a table or desk top?)",
+                    100.0 * share, params.below_floor_m, 100.0 * params.max_below_share);
+      result.fit.problems.push_back(problem);
+    }
+  }
   auto& c = result.calibration;
   c.plane = result.fit.plane;
   c.quality = result.fit.quality;

@@ -58,4 +58,32 @@ status=0
 cat "$work/none.log"
 [ "$status" -eq 3 ] || fail "expected exit 3, got $status"
 grep -q "no usable DEPTH frame" "$work/none.log" || fail "no clear message"
-echo "calibrate system test: 4 passed, 0 failed"
+echo "--- files: nothing guessed"
+cape=$real_data/cape_tunnel/Data/seq_example/depth_0.png
+# A frame of shared/data/real is read as its table says: the CAPE floor at 1.360 m (default Kinect
+# intrinsics gave 1.321 m).
+"$calibrate" -o "$work/cape.yaml" --from-file "$cape" > "$work/cape.log" 2>&1 || { cat "$work/cape.log"; fail "the CAPE frame was refused"; }
+grep -q "the real frame cape_tunnel (shared/data/real): its format and intrinsics 575.93 576.41 315.15 230.59" "$work/cape.log" ||
+  { cat "$work/cape.log"; fail "the frame table's intrinsics were not said"; }
+height=$(awk '/^camera_height_m:/ {print $2}' "$work/cape.yaml")
+awk -v h="$height" 'BEGIN { exit !((h - 1.360)^2 < 0.002^2) }' || fail "the CAPE floor at $height m, not 1.360 m"
+# Any other file needs its intrinsics; units need their scale; a colour image is said to be one.
+cp "$cape" "$work/mine.png"
+expect_refusal() {  # WHAT PATTERN ARGS...: exit 2 and PATTERN in the output
+  local what=$1 pattern=$2 status=0
+  shift 2
+  "$calibrate" -o "$work/x.yaml" "$@" > "$work/x.log" 2>&1 || status=$?
+  [ "$status" -eq 2 ] && grep -q -- "$pattern" "$work/x.log" || { cat "$work/x.log"; fail "$what: exit $status"; }
+  [ ! -e "$work/x.yaml" ] || fail "$what: a plane file was written"
+}
+expect_refusal "no intrinsics" "give the camera's --intrinsics fx fy cx cy" --from-file "$work/mine.png"
+expect_refusal "units without a scale" "--file-format units needs --units-per-metre" --from-file "$work/mine.png" \
+  --file-format units --intrinsics 575.93 576.41 315.15 230.59
+expect_refusal "a colour image" "rgb_0.png: a colour image (3 channels) of 8-bit samples, not a depth image" \
+  --from-file "$real_data/cape_tunnel/Data/seq_example/rgb_0.png" --intrinsics 575.93 576.41 315.15 230.59
+# The TUM desk frame (the table: no floor below): its fit is the desk top, refused.
+status=0
+"$calibrate" -o "$work/desk.yaml" --from-file "$real_data/slambook2_nyu_tum/ch7/1_depth.png" > "$work/desk.log" 2>&1 || status=$?
+[ "$status" -eq 3 ] && grep -q "refused: .* below this plane .*it is not the floor (a table or desk top?)" "$work/desk.log" ||
+  { cat "$work/desk.log"; fail "the TUM desk top was taken as the floor (exit $status)"; }
+echo "calibrate system test: 9 passed, 0 failed"

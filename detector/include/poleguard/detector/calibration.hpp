@@ -17,6 +17,10 @@ struct CalibrationParams {
   double mask_min_invalid_share = 0.5;  // mask what has no reading in this share of the frames
   double min_depth_m = 0.3;
   double max_depth_m = 10.0;
+  // Nothing is seen below the floor (but for a drop): a fit with more than this share of the whole
+  // frames' points farther than below_floor_m below it is a table or desk top, not the floor.
+  double below_floor_m = 0.15;
+  double max_below_share = 0.05;
 };
 
 struct Calibration {
@@ -35,7 +39,8 @@ struct CalibrationResult {
 // Camera-frame points of the valid pixels of the calibration region of `frames`.
 PointList calibrationPoints(const std::vector<DepthImage>& frames, const CalibrationParams& params);
 
-// Fits the floor over the frames (all of one camera, all the same size) and builds the mask.
+// Fits the floor over the frames (all of one camera, all the same size) and builds the mask. A fit
+// with too much of the frames below it (max_below_share) is refused, saying so.
 CalibrationResult calibrate(const std::vector<DepthImage>& frames, const CalibrationParams& params);
 
 }  // namespace poleguard

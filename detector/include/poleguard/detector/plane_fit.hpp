@@ -41,6 +41,7 @@ struct FloorFitQuality {
   double pitch_deg = 0.0;
   double roll_deg = 0.0;
   double tilt_from_expected_deg = 0.0;
+  double below_share = 0.0;  // of the whole frames' points, those well below the plane (calibrate())
 };
 
 struct FloorFit {
