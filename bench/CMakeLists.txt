@@ -13,3 +13,7 @@ target_link_libraries(poleguard_message_auth_bench PRIVATE poleguard::message_au
 
 add_executable(poleguard_local_map_bench local_map_bench.cpp)
 target_link_libraries(poleguard_local_map_bench PRIVATE poleguard::controller_core benchmark::benchmark)
+
+add_executable(poleguard_logplayer_timing_bench logplayer_timing_bench.cpp)
+target_link_libraries(poleguard_logplayer_timing_bench PRIVATE poleguard::logplayer_process poleguard::lcm_log)
+target_compile_definitions(poleguard_logplayer_timing_bench PRIVATE POLEGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

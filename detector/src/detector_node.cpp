@@ -39,6 +39,10 @@ std::optional<DetectorOutputs> DetectorNode::onDepth(const void* data, int size,
       *problem = "DEPTH frame " + std::to_string(msg.seq) + " rejected: " + error;
       return std::nullopt;
     }
+    // Frames that never arrived (the receive queue overflowed, the link lost them): gaps in seq. A
+    // seq that goes back is a restarted sensor driver, counting afresh.
+    if (last_depth_seq_ && frame_.seq > *last_depth_seq_ + 1) counters_.lost += frame_.seq - *last_depth_seq_ - 1;
+    last_depth_seq_ = frame_.seq;
     const std::string frame_name = "DEPTH frame " + std::to_string(frame_.seq);
     if (newest_utime_ && frame_.utime <= *newest_utime_ && now_us - newest_at_us_ <= 1'000'000) {
       ++counters_.dropped;

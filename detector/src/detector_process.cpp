@@ -85,7 +85,7 @@ void DetectorProcess::onGroundPlane(const void* data, int size) {
 
 ProcessCounters DetectorProcess::counters() const {
   ProcessCounters out = node_.counters();
-  out.lost = lost_;
+  out.lost = lost_ + node_.counters().lost;  // GROUND_PLANE's seq gaps, and DEPTH's
   out.received += unauthenticated_;
   out.rejected += unauthenticated_;
   return out;
@@ -93,8 +93,9 @@ ProcessCounters DetectorProcess::counters() const {
 
 void DetectorProcess::finish(std::int64_t) {
   const ProcessCounters c = counters();
-  spdlog::info("stopped: received {}, published {}, dropped {} ({} from a frozen sensor), rejected {}", c.received,
-               c.published, c.dropped, node_.counters().frozen, c.rejected);
+  spdlog::info("stopped: received {}, published {}, dropped {} ({} from a frozen sensor), rejected {}, lost {} ({} DEPTH "
+               "frames that never arrived: gaps in their seq)",
+               c.received, c.published, c.dropped, node_.counters().frozen, c.rejected, c.lost, node_.counters().lost);
 }
 
 }  // namespace poleguard

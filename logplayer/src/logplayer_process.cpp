@@ -98,7 +98,13 @@ const lcm::LogEvent* LogplayerProcess::nextPlannedEvent() {
 void LogplayerProcess::tick(std::int64_t) {
   if (awaited_utime_ >= 0) {
     if (latest_answered_ != awaited_utime_ && steadyClockMicros() < give_up_us_) return;
-    unanswered_ += latest_answered_ != awaited_utime_;
+    if (latest_answered_ != awaited_utime_) {
+      // Said at the first and then every tenth: with nobody listening, each frame waits the timeout.
+      if (unanswered_++ % 10 == 0)
+        spdlog::warn("no {} answered the {} of utime {} within {:.1f} s: is a detector listening? ({} unanswered so far; "
+                     "--lockstep-timeout-s sets the wait)",
+                     pacing_.answer_channel, pacing_.paced_channel, awaited_utime_, pacing_.lockstep_timeout_s, unanswered_);
+    }
     awaited_utime_ = -1;
   }
   if (!log_ && !startPassIfDue()) return;

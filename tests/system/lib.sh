@@ -13,9 +13,10 @@ fail() {
   echo "FAILED: $*"
   exit 1
 }
-# start_logger FILE: records the bus into FILE; stop_logger ends it.
+# start_logger FILE [CHANNELS]: records the bus (or the channels matching CHANNELS) into FILE;
+# stop_logger ends it.
 start_logger() {
-  lcm-logger -q -f "$1" &
+  lcm-logger -q -c "${2:-.*}" -f "$1" &
   logger_pid=$!
   # lcm-logger says nothing once it listens: give it that long (on a loaded machine, a process
   # started at once had its first message go by unrecorded).

@@ -53,6 +53,7 @@ class DetectorNode {
   DepthImage frame_, previous_frame_;  // swapped after each frame: the comparison needs no copy
   bool have_previous_ = false, sensor_frozen_ = false;
   std::optional<std::int64_t> newest_utime_;
+  std::optional<std::int64_t> last_depth_seq_;  // for DEPTH's lost frames (counters().lost)
   std::int64_t newest_at_us_ = 0;
   FrameDetection detection_;
   DetectorCounters counters_;
