@@ -12,6 +12,24 @@ target_link_libraries(poleguard_floor_geometry PUBLIC Eigen3::Eigen poleguard::c
 # -ffp-contract=off: the same results on any machine (as the detector's and the simulator's cores).
 target_compile_options(poleguard_floor_geometry PRIVATE -O3 -ffp-contract=off -Wno-psabi)
 
+# The version --version says (cli_app.hpp): the project's, and the commit configured at.
+find_package(Git QUIET)
+set(POLEGUARD_GIT_DESCRIBE "not from git")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE describe OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE described)
+  if(described EQUAL 0)
+    set(POLEGUARD_GIT_DESCRIBE "commit ${describe}")
+  endif()
+endif()
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/poleguard/version.hpp @ONLY)
+
+# Every program's standard command line (cli_app.hpp: --version, defaults in --help).
+add_library(poleguard_cli INTERFACE)
+add_library(poleguard::cli ALIAS poleguard_cli)
+target_include_directories(poleguard_cli INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(poleguard_cli INTERFACE CLI11::CLI11)
+
 # Core helpers: no LCM.
 add_library(poleguard_common
   src/config_reader.cpp
@@ -19,7 +37,7 @@ add_library(poleguard_common
   src/depth_file.cpp
   src/real_frames.cpp)
 add_library(poleguard::common ALIAS poleguard_common)
-target_include_directories(poleguard_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(poleguard_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
 set(POLEGUARD_REAL_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/real" CACHE PATH "shared/data/real")
 target_compile_definitions(poleguard_common PRIVATE POLEGUARD_DEFAULT_REAL_DATA_DIR="${POLEGUARD_REAL_DATA_DIR}")
 target_link_libraries(poleguard_common
@@ -29,7 +47,7 @@ target_link_libraries(poleguard_common
 # Process-shell helpers: the buses (LCM live, a log in replay), running a node, signals, status.
 add_library(poleguard_process_shell src/process_shell.cpp src/lcm_bus.cpp)
 add_library(poleguard::process_shell ALIAS poleguard_process_shell)
-target_include_directories(poleguard_process_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(poleguard_process_shell PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(poleguard_process_shell PUBLIC PkgConfig::LCM poleguard::lcmtypes PRIVATE spdlog::spdlog)
 
 # PROCESS_STATUS gathered into a table (the launcher's live table, poleguard_status): no LCM.

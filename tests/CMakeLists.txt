@@ -199,6 +199,9 @@ set_tests_properties(system.launch_records_onto_a_full_disk_and_drives_on PROPER
 add_test(NAME system.replay_in_lockstep_is_reproducible_and_counts_lost_frames
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/replay_lockstep_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(system.replay_in_lockstep_is_reproducible_and_counts_lost_frames PROPERTIES TIMEOUT 180)
+add_test(NAME system.every_program_has_help_version_and_refuses_bad_mixes
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/flags_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(system.every_program_has_help_version_and_refuses_bad_mixes PROPERTIES TIMEOUT 120)
 # The installed tree and the .deb (packaging: the plain pass only).
 add_test(NAME system.install_and_deb_run_the_stack COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/system/install_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(system.install_and_deb_run_the_stack PROPERTIES TIMEOUT 300)

@@ -20,7 +20,7 @@ target_link_libraries(poleguard_scenario_report PRIVATE poleguard::simulator_io 
   poleguard::common poleguard::lcm_log PkgConfig::LCM CLI11::CLI11 OpenCV::imgproc OpenCV::imgcodecs OpenCV::core)
 
 add_executable(poleguard_latency_report latency_report.cpp)
-target_link_libraries(poleguard_latency_report PRIVATE poleguard::lcm_log poleguard::lcmtypes poleguard::common PkgConfig::LCM)
+target_link_libraries(poleguard_latency_report PRIVATE poleguard::lcm_log poleguard::lcmtypes poleguard::common poleguard::cli PkgConfig::LCM)
 
 add_executable(poleguard_bad_input bad_input.cpp)
 target_link_libraries(poleguard_bad_input PRIVATE poleguard::lcmtypes poleguard::process_shell CLI11::CLI11)
@@ -40,7 +40,7 @@ add_executable(poleguard_draw_world draw_world.cpp)
 target_link_libraries(poleguard_draw_world PRIVATE poleguard::simulator_io poleguard::simulator_pictures CLI11::CLI11 OpenCV::imgcodecs)
 
 add_executable(poleguard_sweep_report sweep_report.cpp)
-target_link_libraries(poleguard_sweep_report PRIVATE CLI11::CLI11)
+target_link_libraries(poleguard_sweep_report PRIVATE poleguard::cli)
 
 add_executable(poleguard_pick_goal pick_goal.cpp)
 target_link_libraries(poleguard_pick_goal PRIVATE poleguard::simulator_io CLI11::CLI11)

@@ -10,6 +10,7 @@
 #include <random>
 #include <thread>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/process_shell.hpp"
 #include "poleguard/depth_image_t.hpp"
@@ -125,6 +126,7 @@ Bytes anotherTypes(const std::string& channel, std::mt19937_64& rng) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Publishes bad messages on every poleguard channel"};
+  poleguard::standardFlags(app);
   double rate = 500.0, duration = 10.0;
   std::uint64_t seed = 1;
   std::string lcm_url;

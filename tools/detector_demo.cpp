@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/real_frames.hpp"
 #include "poleguard/detector/calibration.hpp"
 #include "poleguard/detector/detection_pictures.hpp"
@@ -39,6 +40,7 @@ int countFlag(const std::vector<std::uint8_t>& flags, std::uint8_t flag) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Detector demo: pictures of what the detector finds in real and synthetic frames"};
+  poleguard::standardFlags(app);
   std::string out_dir = "out/demo";
   app.add_option("-o,--output-dir", out_dir, "where to write the pictures");
   CLI11_PARSE(app, argc, argv);

@@ -6,12 +6,14 @@
 
 #include <cstdio>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/simulator/world_file.hpp"
 #include "poleguard/simulator/world_picture.hpp"
 
 int main(int argc, char** argv) {
   using namespace poleguard;
   CLI::App app{"Draw worlds from above"};
+  poleguard::standardFlags(app);
   std::vector<std::string> specs;
   std::string output;
   app.add_option("-w,--world", specs, "world file or FAMILY:SEED (repeatable)")->required();

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/depth_file.hpp"
 #include "poleguard/common/depth_message.hpp"
@@ -92,6 +93,7 @@ int toLog(const std::string& dir, const std::string& log_path, const CameraIntri
 
 int main(int argc, char** argv) {
   CLI::App app{"DEPTH in an LCM log to a fakenect dump and back"};
+  poleguard::standardFlags(app);
   app.require_subcommand(1);
   std::string log_path, dir;
   std::vector<double> k{594.2, 591.0, 339.3, 242.7};

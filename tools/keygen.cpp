@@ -4,11 +4,13 @@
 
 #include <cstdio>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/message_auth.hpp"
 
 int main(int argc, char** argv) {
   using namespace poleguard;
   CLI::App app{"poleguard keygen: a new key for authenticated commands and planes"};
+  poleguard::standardFlags(app);
   std::string output;
   bool force = false;
   app.add_option("-o,--output", output,

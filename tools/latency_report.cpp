@@ -3,29 +3,33 @@
 // the simulator in real time sets as it publishes the frame). Prints count, median, p99 and worst;
 // with --check exits 1 when the p99 misses its target of 8 ms.
 //   poleguard_latency_report LOG [--check]
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/lcm_log.hpp"
 #include "poleguard/common/tool_main.hpp"
 #include "poleguard/velocity_command_t.hpp"
 
 static int run(int argc, char** argv) {
-  const bool check = argc == 3 && std::string(argv[2]) == "--check";
-  if (argc != 2 && !check) {
-    std::fprintf(stderr, "usage: %s LOG [--check]\n", argv[0]);
-    return 2;
-  }
+  CLI::App app{"poleguard latency report: each VELOCITY_COMMAND's arrival minus its frame's capture time, from a log"};
+  poleguard::standardFlags(app);
+  std::string log;
+  bool check = false;
+  app.add_option("log", log, "lcm-logger file recorded beside base_driver")->required()->check(CLI::ExistingFile);
+  app.add_flag("--check", check, "exit 1 when the p99 misses its 8 ms target");
+  CLI11_PARSE(app, argc, argv);
   constexpr double kTargetP99Ms = 8.0;
   std::vector<double> ms;
   poleguard::forEachLogMessage<poleguard::velocity_command_t>(
-      argv[1], "VELOCITY_COMMAND", [&](const poleguard::velocity_command_t& c, std::int64_t timestamp) {
+      log, "VELOCITY_COMMAND", [&](const poleguard::velocity_command_t& c, std::int64_t timestamp) {
         if (c.utime > 0) ms.push_back((timestamp - c.utime) / 1000.0);
       });
   if (ms.empty()) {
-    std::printf("no VELOCITY_COMMAND with a source frame in %s\n", argv[1]);
+    std::printf("no VELOCITY_COMMAND with a source frame in %s\n", log.c_str());
     return 1;
   }
   std::sort(ms.begin(), ms.end());

@@ -8,11 +8,13 @@
 #include <cstdio>
 
 #include "log_summary.hpp"
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/lcm_log.hpp"
 
 int main(int argc, char** argv) {
   using namespace poleguard;
   CLI::App app{"poleguard log summary: what a bus recording holds"};
+  poleguard::standardFlags(app);
   std::string path, csv_channel;
   double status_every_s = 10.0;
   app.add_option("log", path, "the recording (lcm-logger's file)")->required()->check(CLI::ExistingFile);

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/depth_message.hpp"
 #include "poleguard/common/message_bytes.hpp"
@@ -44,6 +45,7 @@ void writeEvent(lcm::LogFile& log, std::int64_t timestamp, const char* channel, 
 
 int main(int argc, char** argv) {
   CLI::App app{"Generate the detector replay fixture"};
+  poleguard::standardFlags(app);
   std::string output_dir = "tests/fixtures";
   app.add_option("--output-dir", output_dir, "where to write the logs");
   CLI11_PARSE(app, argc, argv);

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "../fuzz/fuzz_inputs.hpp"
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/base_driver/base_link.hpp"
 #include "poleguard/base_driver/emulated_pioneer.hpp"
 #include "poleguard/base_state_t.hpp"
@@ -220,6 +221,7 @@ void p2osSeeds(const fs::path& dir) {
 
 int main(int argc, char** argv) {
   CLI::App app{"Write the fuzzers' seed inputs"};
+  poleguard::standardFlags(app);
   std::string output_dir;
   app.add_option("--output-dir", output_dir, "where to write messages_fuzz/ and p2os_fuzz/")->required();
   CLI11_PARSE(app, argc, argv);

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <random>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/base_driver/transport.hpp"
 #include "poleguard/common/process_shell.hpp"
 
@@ -19,6 +20,7 @@ using namespace poleguard;
 
 int main(int argc, char** argv) {
   CLI::App app{"A lossy, noisy loopback relay for P2OS link tests"};
+  poleguard::standardFlags(app);
   std::string listen = "127.0.0.1:8110", to = "127.0.0.1:8111";
   double flip = 0.002, drop = 0.002, duplicate = 0.002, noise_s = 4.0;
   std::uint64_t seed = 1;

@@ -11,6 +11,7 @@
 #include <deque>
 #include <vector>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/tool_main.hpp"
 #include "poleguard/simulator/simulation.hpp"
 #include "poleguard/simulator/world_file.hpp"
@@ -20,6 +21,7 @@ using namespace poleguard;
 
 int run(int argc, char** argv) {
   CLI::App app{"A goal a world's robot can reach, as an operator script"};
+  poleguard::standardFlags(app);
   std::string spec, source = "planner";
   double min_m = 3.0, max_m = 6.0;
   app.add_option("--world", spec, "world file or FAMILY:SEED")->required();

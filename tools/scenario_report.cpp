@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/tool_main.hpp"
 #include "run_pictures.hpp"
 #include "run_summary.hpp"
@@ -18,6 +19,7 @@ using namespace poleguard;
 
 int report(int argc, char** argv) {
   CLI::App app{"Summary and pictures of a simulated run, and checks on it"};
+  poleguard::standardFlags(app);
   std::string world_spec, log_path, out_dir, config_path, plane_path, snapshot_dir, title, row_csv, row_prefix;
   RunRequirements required;
   app.add_option("-w,--world", world_spec, "the run's world")->required();
@@ -33,8 +35,9 @@ int report(int argc, char** argv) {
                  "for ablations: the first collision must be with this (box, cylinder, person, mover; "
                  "'specular cylinder' for a specular one)");
   app.add_flag("--require-pass-under", required.pass_under, "the robot must pass under something at least once");
-  app.add_option("--min-distance-m", required.min_distance_m);
-  app.add_option("--min-made-good-m", required.min_made_good_m, "the centre's way along the start heading at least this");
+  app.add_option("--min-distance-m", required.min_distance_m)->default_str("no check");
+  app.add_option("--min-made-good-m", required.min_made_good_m, "the centre's way along the start heading at least this")
+      ->default_str("no check");
   app.add_option("--max-made-good-m", required.max_made_good_m, "and at most this");
   app.add_option("--require-goal", required.goal, "goal mode: the goal reached, or reached or blocked with a reason")
       ->check(CLI::IsMember({"reached", "reached_or_blocked"}));
@@ -43,7 +46,7 @@ int report(int argc, char** argv) {
                  "append the run's figures as one CSV row: collisions, distance_m, moving_pct, mean_speed_mps, stops, "
                  "min_clearance_m, passes_under, stuck_s, first_collision_s (empty without one), first_hit");
   app.add_option("--row-prefix", row_prefix, "fields to put first in that row (already comma-separated)");
-  app.add_option("--min-moving-share", required.min_moving_share);
+  app.add_option("--min-moving-share", required.min_moving_share)->default_str("no check");
   CLI11_PARSE(app, argc, argv);
   const SimulatorConfig config =
       loadSimulatorConfig(config_path.empty() ? ConfigReader::fromString("{}") : ConfigReader::fromFile(config_path));

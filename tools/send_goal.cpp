@@ -10,6 +10,7 @@
 #include <optional>
 #include <thread>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/lcm_bus.hpp"
 #include "poleguard/common/message_auth.hpp"
@@ -22,16 +23,17 @@
 int main(int argc, char** argv) {
   using namespace poleguard;
   CLI::App app{"Send a goal to the controller in goal mode, and follow how it goes"};
+  poleguard::standardFlags(app);
   double x = 0.0, y = 0.0, tolerance = 0.0, wait_s = 0.0;
   std::optional<double> heading_deg;
   std::int64_t seq = 0;
   std::string lcm_url;
   SigningOptions signing;
-  app.add_option("--x", x, "the goal's x, odometry frame, metres")->required();
-  app.add_option("--y", y, "the goal's y, odometry frame, metres")->required();
+  app.add_option("--x", x, "the goal's x, odometry frame, metres")->required()->default_str("");
+  app.add_option("--y", y, "the goal's y, odometry frame, metres")->required()->default_str("");
   app.add_option("--heading-deg", heading_deg, "turn to this heading there, degrees counter-clockwise from x");
   app.add_option("--tolerance-m", tolerance, "reached within this (0: the controller's)")->check(CLI::Range(0.0, 2.0));
-  app.add_option("--seq", seq, "the goal's number (default: the time, so that each send is a new goal)");
+  app.add_option("--seq", seq, "the goal's number (a new one each send)")->default_str("the time");
   app.add_option("--wait", wait_s, "follow GOAL_STATUS this many seconds (0: send and exit)")->check(CLI::Range(0.0, 3600.0));
   app.add_option("--lcm-url", lcm_url, "LCM URL (default LCM_DEFAULT_URL)");
   signing.addTo(app, "send_goal");

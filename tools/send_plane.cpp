@@ -9,6 +9,7 @@
 #include <optional>
 #include <thread>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/message_auth.hpp"
 #include "poleguard/common/process_shell.hpp"
@@ -20,6 +21,7 @@
 int main(int argc, char** argv) {
   using namespace poleguard;
   CLI::App app{"Publish a ground plane from a plane file"};
+  poleguard::standardFlags(app);
   std::string plane_path, lcm_url;
   SigningOptions signing;
   double rate_hz = 1.0, duration_s = 0.0, raise_m = 0.0;

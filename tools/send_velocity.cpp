@@ -8,6 +8,7 @@
 #include <optional>
 #include <thread>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/message_auth.hpp"
 #include "poleguard/common/process_shell.hpp"
@@ -17,6 +18,7 @@
 int main(int argc, char** argv) {
   using namespace poleguard;
   CLI::App app{"Publish a constant velocity command"};
+  poleguard::standardFlags(app);
   double linear = 0.0, angular = 0.0, rate_hz = 20.0, duration_s = 1.0, utime_offset_s = 0.0;
   std::string lcm_url;
   SigningOptions signing;

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/lcm_bus.hpp"
 #include "poleguard/common/message_checks.hpp"
@@ -15,6 +16,7 @@
 int main(int argc, char** argv) {
   using namespace poleguard;
   CLI::App app{"poleguard status: the processes on the bus, as their PROCESS_STATUS says"};
+  poleguard::standardFlags(app);
   double listen_s = 2.5;
   bool watch = false;
   std::string lcm_url;

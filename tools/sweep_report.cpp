@@ -5,6 +5,8 @@
 //   poleguard_sweep_report --sweep DIR
 #include <CLI/CLI.hpp>
 
+#include "poleguard/common/cli_app.hpp"
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -114,6 +116,7 @@ std::string firstContactPlace(const std::filesystem::path& simulator_log) {
 
 int main(int argc, char** argv) {
   CLI::App app{"The report of a scenario sweep"};
+  poleguard::standardFlags(app);
   std::string sweep;
   app.add_option("--sweep", sweep, "the sweep's folder (summary.csv in it)")->required()->check(CLI::ExistingDirectory);
   CLI11_PARSE(app, argc, argv);

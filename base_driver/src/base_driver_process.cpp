@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "poleguard/base_driver/transport.hpp"
@@ -47,16 +48,27 @@ std::string Endpoint::describe() const {
 }
 
 Endpoint endpointOf(const BaseDriverConfig& config, const std::string& serial, int baud, const std::string& tcp) {
+  if (!serial.empty() && !tcp.empty()) throw std::invalid_argument("give --serial or --tcp, not both");
+  if (baud != 0 && baud != 9600 && baud != 19200 && baud != 38400 && baud != 57600 && baud != 115200)
+    throw std::invalid_argument("--baud must be 9600, 19200, 38400, 57600 or 115200, got " + std::to_string(baud));
   Endpoint endpoint{config.serial_port, config.baud, config.tcp_host, config.tcp_port};
   if (!serial.empty()) endpoint.serial_port = serial;
   if (baud != 0) endpoint.baud = baud;
   if (!tcp.empty()) {
     const auto colon = tcp.rfind(':');
-    if (colon == std::string::npos) throw std::invalid_argument("--tcp wants host:port, got '" + tcp + "'");
+    const std::string port = colon == std::string::npos ? "" : tcp.substr(colon + 1);
+    char* end = nullptr;
+    const long number = port.empty() ? 0 : std::strtol(port.c_str(), &end, 10);
+    if (colon == 0 || port.empty() || *end != '\0' || number < 1 || number > 65535)
+      throw std::invalid_argument("--tcp wants host:port (a port 1 to 65535), got '" + tcp + "'");
     endpoint.serial_port.clear();
     endpoint.tcp_host = tcp.substr(0, colon);
-    endpoint.tcp_port = std::stoi(tcp.substr(colon + 1));
+    endpoint.tcp_port = static_cast<int>(number);
   }
+  if (baud != 0 && endpoint.serial_port.empty())
+    throw std::invalid_argument("--baud " + std::to_string(baud) +
+                                " is a serial port's speed, but the base is reached over TCP (" + endpoint.tcp_host + ":" +
+                                std::to_string(endpoint.tcp_port) + "): give --serial PORT with it");
   return endpoint;
 }
 

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/base_driver/emulated_pioneer.hpp"
 #include "poleguard/base_driver/transport.hpp"
 #include "poleguard/common/process_shell.hpp"
@@ -23,6 +24,7 @@ using namespace poleguard::p2os;
 
 int main(int argc, char** argv) {
   CLI::App app{"Emulated Pioneer: the robot's side of P2OS"};
+  poleguard::standardFlags(app);
   std::string tcp = "127.0.0.1:8101";
   bool use_pty = false;
   EmulatorParams params;

@@ -2,12 +2,14 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/process_shell.hpp"
 #include "poleguard/controller/controller_process.hpp"
 
 int main(int argc, char** argv) {
   using namespace poleguard;
   CLI::App app{"poleguard controller: obstacle grids and validity ratios to velocity commands"};
+  poleguard::standardFlags(app);
   std::string config_path, lcm_url, profile, key_file, mode, clock;
   app.add_option("-c,--config", config_path, "controller YAML config")->check(CLI::ExistingFile);
   app.add_option("--profile", profile, "speed profile: normal or high_speed (overrides the config's)");

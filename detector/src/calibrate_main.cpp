@@ -3,18 +3,20 @@
 #include <CLI/CLI.hpp>
 
 #include "calibrate_run.hpp"
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/process_shell.hpp"
 
 int main(int argc, char** argv) {
   using namespace poleguard;
   CLI::App app{"poleguard calibration: fit the floor plane and write the plane file"};
+  poleguard::standardFlags(app);
   std::string config_path, lcm_url, key_file;
   CalibrationRequest request;
   int frames_wanted = 0;
   app.add_option("-o,--output", request.output, "plane file to write (YAML; the mask goes beside it)")->required();
   app.add_option("-c,--config", config_path, "calibration YAML config")->check(CLI::ExistingFile);
   app.add_option("--lcm-url", lcm_url, "LCM URL for live capture");
-  app.add_option("-n,--frames", frames_wanted, "frames to capture (overrides the config)");
+  app.add_option("-n,--frames", frames_wanted, "frames to capture (overrides the config)")->default_str("the config's (30)");
   app.add_option("--from-file", request.files, "depth files instead of live capture (repeatable)")->check(CLI::ExistingFile);
   app.add_option("--file-format", request.file_format,
                  "format of --from-file: mm, units, sun, fakenect (default mm; a frame of shared/data/real: its own)")

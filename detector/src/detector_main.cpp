@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/process_shell.hpp"
 #include "poleguard/detector/detector_process.hpp"
@@ -9,6 +10,7 @@
 int main(int argc, char** argv) {
   using namespace poleguard;
   CLI::App app{"poleguard detector: depth frames to obstacle grids and validity ratios"};
+  poleguard::standardFlags(app);
   std::string config_path, plane_path, lcm_url, key_file;
   bool plane_from_bus = false, plane_path_given = false;
   app.add_option("-c,--config", config_path, "detector YAML config (defaults apply to missing keys)")->check(CLI::ExistingFile);

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/process_shell.hpp"
 #include "poleguard/launch/supervisor.hpp"
 
@@ -35,6 +36,7 @@ std::shared_ptr<spdlog::sinks::ringbuffer_sink_mt> routeLog(const std::string& l
 
 int main(int argc, char** argv) {
   CLI::App app{"poleguard launch: the whole stack from one config, restarted when it crashes"};
+  poleguard::standardFlags(app);
   std::string config_path, log_dir, table = "auto";
   bool record = false;
   app.add_option("config", config_path, "launch YAML (config/launch_sim.yaml, config/launch_robot.yaml, ...)")

@@ -1,6 +1,7 @@
 // poleguard_logplayer: replays an lcm-logger file on LCM (logplayer_process.hpp says how).
 #include <CLI/CLI.hpp>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/process_shell.hpp"
 #include "poleguard/logplayer/logplayer_process.hpp"
@@ -8,6 +9,7 @@
 int main(int argc, char** argv) {
   using namespace poleguard;
   CLI::App app{"poleguard logplayer: replay an lcm-logger file"};
+  poleguard::standardFlags(app);
   std::string log_path, lcm_url;
   PlaybackOptions options;
   Pacing pacing;
@@ -16,8 +18,8 @@ int main(int argc, char** argv) {
   app.add_option("log", log_path, "lcm-logger file")->required()->check(CLI::ExistingFile);
   app.add_option("-s,--speed", options.speed, "speed factor (2: twice as fast as recorded)");
   app.add_option("--loop", options.loops, "times through the log (0: until stopped)")->expected(0, 1)->default_str("1");
-  app.add_option("--start", start_s, "start this many seconds into the log");
-  app.add_option("--end", end_s, "end this many seconds into the log");
+  app.add_option("--start", start_s, "start this many seconds into the log")->default_str("its first event");
+  app.add_option("--end", end_s, "end this many seconds into the log")->default_str("its last event");
   app.add_option("-c,--channels", options.channel_regex, "only channels matching this regular expression");
   app.add_option("--rename", renames, "FROM=TO: publish channel FROM as TO (repeatable)");
   app.add_flag("--step", pacing.step, "wait for Enter before each lockstep-channel message (DEPTH)");

@@ -1,6 +1,7 @@
 // poleguard_simulator: a robot, a Kinect and a world (simulator_process.hpp says what it does).
 #include <CLI/CLI.hpp>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/channels.hpp"
 #include "poleguard/common/process_shell.hpp"
 #include "poleguard/simulator/simulator_process.hpp"
@@ -25,17 +26,21 @@ void addRunOptions(CLI::App& app, SimulatorRun& run, std::string& mode) {
       ->check(CLI::ExistingFile);
   app.add_option("--snapshot-every-s", run.snapshot_every_s, "simulated seconds between snapshots")->check(CLI::PositiveNumber);
   app.add_option("--snapshot-from-s", run.snapshot_from_s, "no snapshot before this simulated time")->check(CLI::NonNegativeNumber);
-  app.add_option("--snapshot-to-s", run.snapshot_to_s, "no snapshot after this simulated time")->check(CLI::NonNegativeNumber);
+  app.add_option("--snapshot-to-s", run.snapshot_to_s, "no snapshot after this simulated time")
+      ->check(CLI::NonNegativeNumber)
+      ->default_str("the end");
   app.add_option("--freeze-depth-after-s", run.freeze_depth_after_s,
                  "real time: from this simulated time on, DEPTH repeats the last frame's pixels with new seq and utime "
                  "(a stuck camera, for fault tests)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::NonNegativeNumber)
+      ->default_str("never");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"poleguard simulator: a robot, a Kinect v1 and a world, on LCM"};
+  poleguard::standardFlags(app);
   std::string world_spec, config_path, lcm_url, mode = "lockstep", calibration_path, key_file;
   bool compress_depth = false;
   SimulatorRun run;

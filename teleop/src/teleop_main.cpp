@@ -12,6 +12,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/lcm_bus.hpp"
 #include "poleguard/common/process_shell.hpp"
 #include "poleguard/teleop/teleop_process.hpp"
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
   using namespace poleguard;
   CLI::App app{"poleguard teleop: the keyboard (w a s d or the arrows, space stops, q quits) or a joystick, "
                "as VELOCITY_REQUEST through the controller's safety layer (its guard mode)"};
+  poleguard::standardFlags(app);
   TeleopConfig config;
   std::string lcm_url, key_file, joystick;
   app.add_option("--joystick", joystick, "a Linux joystick device, e.g. /dev/input/js0 (instead of the keyboard)");

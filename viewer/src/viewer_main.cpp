@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "poleguard/common/cli_app.hpp"
 #include "poleguard/common/process_shell.hpp"
 #include "poleguard/detector/plane_file.hpp"
 #include "poleguard/viewer/viewer_process.hpp"
@@ -65,6 +66,7 @@ bool xServerAnswers(const std::string& display) {
 int main(int argc, char** argv) {
   using namespace poleguard;
   CLI::App app{"poleguard viewer: depth, grid, control box, command and validity, live"};
+  poleguard::standardFlags(app);
   std::string plane_path, lcm_url;
   ViewerOptions options;
   bool headless = false;
