@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # poleguard_launch's children never outlive it, and what cannot start is said, not retried:
+#  - a restart after the log folder was removed makes it again;
 #  - SIGHUP (the ssh session gone), a closed output (`| head`: SIGPIPE) and SIGKILL of the launcher
 #    itself (the children's parent-death signal) each leave no process of the stack running;
 #  - a process with a config error is not restarted: the launcher prints its log's last lines and
@@ -35,6 +36,11 @@ echo "--- SIGHUP"
 "$build/launch/poleguard_launch" "$work/launch.yaml" > "$work/launch.log" 2>&1 &
 launch_pid=$!
 wait_for_launch_line "controller started (pid" || { cat "$work/launch.log"; fail "the stack did not start"; }
+# The log folder removed under it, then a crash: the restart makes the folder again.
+rm -rf "$work/logs"
+kill -KILL "$(pid_of controller)"
+wait_for_launch_line "controller started (pid [0-9]*, again)" || { cat "$work/launch.log"; fail "no restart without the log folder"; }
+[ -f "$work/logs/controller.log" ] || fail "the restart did not make the log folder again"
 kill -HUP "$launch_pid"
 status=0
 wait "$launch_pid" || status=$?
