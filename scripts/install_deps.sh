@@ -12,7 +12,7 @@ packages=(
   libfreenect-dev freenect
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
   iproute2 util-linux procps parallel
-  default-jre libjchart2d-java xvfb x11-apps netpbm gnuplot-nox
+  default-jre libjchart2d-java xvfb x11-apps netpbm gnuplot-nox systemd
 )
 
 missing=()

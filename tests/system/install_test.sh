@@ -23,6 +23,17 @@ grep -q "^ExecStart=$prefix/bin/poleguard_launch $prefix/share/poleguard/config/
 grep -q 'ATTR{idVendor}=="045e", ATTR{idProduct}=="02ae", MODE="0660", GROUP="plugdev"' \
   "$prefix/lib/udev/rules.d/60-poleguard-kinect.rules" || fail "the udev rule does not open the Kinect's camera to plugdev"
 if grep -q "build/" "$prefix/share/poleguard/config/"launch_*.yaml; then fail "an installed launch file names the build tree"; fi
+# systemd finds nothing wrong with the unit (its programs there, its keys known).
+systemd-analyze verify "$prefix/lib/systemd/system/poleguard.service" > "$work/verify.log" 2>&1 ||
+  { cat "$work/verify.log"; fail "systemd-analyze verify refused the unit"; }
+# poleguard_lcm_spy gives lcm-spy the installed jar (an lcm-spy of the test's own says its CLASSPATH).
+mkdir -p "$work/fakebin"
+printf '#!/bin/sh\necho "$CLASSPATH"\n' > "$work/fakebin/lcm-spy"
+chmod +x "$work/fakebin/lcm-spy"
+classpath=$(PATH=$work/fakebin:$PATH "$prefix/bin/poleguard_lcm_spy")
+jar=${classpath%%:*}
+[ -f "$jar" ] && [ "$(realpath "$jar")" = "$(realpath "$prefix/share/poleguard/java/poleguard_lcmtypes_java.jar")" ] ||
+  fail "poleguard_lcm_spy gave lcm-spy the CLASSPATH '$classpath'"
 
 echo "--- the simulated stack from the prefix"
 mkdir -p "$work/home"

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # poleguard_launch's children never outlive it, and what cannot start is said, not retried:
 #  - a restart after the log folder was removed makes it again;
-#  - SIGHUP (the ssh session gone), a closed output (`| head`: SIGPIPE) and SIGKILL of the launcher
+#  - SIGHUP (the ssh session gone), SIGTERM, a closed output (`| head`: SIGPIPE) and SIGKILL of the launcher
 #    itself (the children's parent-death signal) each leave no process of the stack running;
 #  - a process with a config error is not restarted: the launcher prints its log's last lines and
 #    stops the stack (exit 2); a missing program or config file is found before anything starts;
 #  - the shipped config/launch_sim.yaml runs from another folder (paths from its root), prints the
-#    status table, and records the bus with DEPTH (zstd) into a new file each start; poleguard_status
+#    status table, and records the bus with DEPTH (zstd, replayed into a detector: every frame
+#    answered) into a new file each start; poleguard_status
 #    lists every process from its PROCESS_STATUS (and exits 1 when nobody reports).
 #   launch_supervision_test.sh BUILD_DIR
 set -euo pipefail
@@ -59,6 +60,16 @@ for _ in $(seq 100); do [ -s "$work/pipe_status" ] || grep -q "stopping" "$work/
 cp "$work/logs/launch.log" "$work/pipe.log"
 grep -q "stopping" "$work/pipe.log" || { cat "$work/pipe.log"; fail "SIGPIPE: the launcher did not stop the stack"; }
 expect_none_left "$work/pipe.log" SIGPIPE
+
+echo "--- SIGTERM"
+"$build/launch/poleguard_launch" "$work/launch.yaml" > "$work/launch.log" 2>&1 &
+launch_pid=$!
+wait_for_launch_line "controller started (pid" || { cat "$work/launch.log"; fail "the stack did not start"; }
+kill -TERM "$launch_pid"
+status=0
+wait "$launch_pid" || status=$?
+[ "$status" -eq 0 ] && grep -q "stopping" "$work/launch.log" || { cat "$work/launch.log"; fail "SIGTERM: exit $status, not as on Ctrl-C"; }
+expect_none_left "$work/launch.log" SIGTERM
 
 echo "--- SIGKILL of the launcher"
 "$build/launch/poleguard_launch" "$work/launch.yaml" > "$work/launch.log" 2>&1 &
@@ -141,9 +152,19 @@ zstd=$(awk '$1 == "DEPTH" && $8 == "zstd" { print $9 }' "$work/summary.txt")
 head -n 1 "$work/commands.csv" | grep -q "^log_utime,utime,seq,linear_mps,angular_radps,reason," ||
   fail "the CSV export has no header"
 [ "$(wc -l < "$work/commands.csv")" -gt 10 ] || fail "the CSV export has $(wc -l < "$work/commands.csv") lines"
+# What replay needs: the recording's DEPTH replayed in lockstep into a detector with the run's plane,
+# every frame answered.
+"$build/detector/poleguard_detector" --plane "$project/out/launch/plane.yaml" > "$work/replay_detector.log" 2>&1 &
+detector_pid=$!
+sleep 0.5
+"$build/logplayer/poleguard_logplayer" -q --lockstep --channels DEPTH "$first" > "$work/replay.log" 2>&1 ||
+  { cat "$work/replay.log"; fail "the recording's replay failed"; }
+stop_process "$detector_pid" detector "$work/replay_detector.log"
+grep -q "sent $depth messages .*, 0 frames unanswered" "$work/replay.log" ||
+  { cat "$work/replay.log"; fail "the recording's DEPTH did not replay into a detector"; }
 size=$(stat -c %s "$first")
 run_shipped
 [ -s "$project/out/launch/bus-1.lcmlog" ] || fail "the second start did not record into a new file"
 [ "$(stat -c %s "$first")" -eq "$size" ] || fail "the second start changed the first recording"
-echo "launch supervision: SIGHUP, SIGPIPE and SIGKILL leave nothing running; a config error stops the stack with its reason;" \
-  "missing files are named before a start; the shipped launch file runs from / and records $depth DEPTH frames, a new file each start"
+echo "launch supervision: SIGHUP, SIGTERM, SIGPIPE and SIGKILL leave nothing running; a config error stops the stack with its reason;" \
+  "missing files are named before a start; the shipped launch file runs from / and records $depth DEPTH frames (replayed into a detector, all answered), a new file each start"
