@@ -45,6 +45,7 @@ TEST(LogSummary, ChannelsSeqGapsReasonsAndStatusOverTime) {
   LogSummary summary(10.0);
   // Commands 0, 1, 4 (two missing), then 0 again (a restart); a second of them.
   add(summary, "VELOCITY_COMMAND", 0, command(0, velocity_command_t::REASON_CRUISE));
+  add(summary, "VELOCITY_COMMAND", 100'000, command(0, velocity_command_t::REASON_CRUISE));  // the same seq: no restart
   add(summary, "VELOCITY_COMMAND", 250'000, command(1, velocity_command_t::REASON_CRUISE));
   add(summary, "VELOCITY_COMMAND", 500'000, command(4, velocity_command_t::REASON_AVOID));
   add(summary, "VELOCITY_COMMAND", 1'000'000, command(0, velocity_command_t::REASON_STALE));
@@ -61,15 +62,15 @@ TEST(LogSummary, ChannelsSeqGapsReasonsAndStatusOverTime) {
   const std::uint8_t junk[4] = {1, 2, 3, 4};
   summary.add("NOISE", 300'000, junk, 4);
   const std::string text = summary.text();
-  EXPECT_NE(text.find("8 events over 12.0 s on 4 channels"), std::string::npos) << text;
-  // Four in a second: 3 Hz between the first and the last; seq 0, 1, 4, 0: two missing, one restart.
+  EXPECT_NE(text.find("9 events over 12.0 s on 4 channels"), std::string::npos) << text;
+  // Five in a second: 4 Hz between the first and the last; seq 0, 0, 1, 4, 0: two missing, one restart.
   EXPECT_EQ(row(text, "VELOCITY_COMMAND"),
-            (std::vector<std::string>{"VELOCITY_COMMAND", "velocity_command_t", "4", "3.0", "108", "2", "1"}));
+            (std::vector<std::string>{"VELOCITY_COMMAND", "velocity_command_t", "5", "4.0", "108", "2", "1"}));
   EXPECT_EQ(row(text, "DEPTH").back(), "1");  // "zstd 1"
   EXPECT_EQ(row(text, "DEPTH").at(7), "zstd");
   EXPECT_EQ(row(text, "NOISE").at(1), "(not");
-  EXPECT_EQ(row(text, "CRUISE"), (std::vector<std::string>{"CRUISE", "2", "50.0", "%"}));
-  EXPECT_EQ(row(text, "STALE"), (std::vector<std::string>{"STALE", "1", "25.0", "%"}));
+  EXPECT_EQ(row(text, "CRUISE"), (std::vector<std::string>{"CRUISE", "3", "60.0", "%"}));
+  EXPECT_EQ(row(text, "STALE"), (std::vector<std::string>{"STALE", "1", "20.0", "%"}));
   EXPECT_EQ(row(text, "0"), (std::vector<std::string>{"0", "s", "detector", "running", "0", "0", "0", "3", "0"}));
   EXPECT_EQ(row(text, "10").at(3), "waiting_for_plane");
 }

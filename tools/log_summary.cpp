@@ -220,7 +220,7 @@ void LogSummary::add(const std::string& channel, std::int64_t t, const void* dat
   if (!seq_text.empty()) {
     const std::int64_t seq = std::stoll(seq_text);
     if (c.has_seq && seq > c.last_seq + 1) c.seq_missing += seq - c.last_seq - 1;
-    if (c.has_seq && seq <= c.last_seq) ++c.seq_restarts;
+    if (c.has_seq && seq < c.last_seq) ++c.seq_restarts;  // the same again is no restart (a command answers its frame's seq)
     c.has_seq = true;
     c.last_seq = seq;
   }
