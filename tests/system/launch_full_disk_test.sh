@@ -38,7 +38,8 @@ grep -q "recording stopped: lcm-logger exited with 1 (.*No space left on device.
 if grep -q "stopping the stack\|controller.*again\|detector.*again" "$work/launch.log"; then
   fail "the full disk stopped or restarted the robot's stack"
 fi
-awk '$1 == "controller" && $2 == "running" && $8 + 0 > 5 { ok = 1 } END { exit ok ? 0 : 1 }' "$work/status.txt" ||
+# poleguard_status: PROCESS STATE HEARD ("0.2 s ago": $3-$5) RX/S TX/S ...: the controller's TX/S is $7.
+awk '$1 == "controller" && $2 == "running" && $7 + 0 > 5 { ok = 1 } END { exit ok ? 0 : 1 }' "$work/status.txt" ||
   fail "the controller was not publishing with the disk full"
 [ "$(stat -c %s "$work/disk/bus.lcmlog")" -eq "$first_size" ] && [ "$first_size" -gt 100000 ] ||
   fail "the first recording changed or is empty ($first_size bytes, now $(stat -c %s "$work/disk/bus.lcmlog"))"
